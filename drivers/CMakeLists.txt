@@ -1,0 +1,2 @@
+# Device protocols, one target per driver, over irbnav_hal only (never the core, never Eigen, no OS).
+add_subdirectory(gx3)

@@ -1,0 +1,9 @@
+# irbnav_drv_gx3: MicroStrain 3DM-GX3-35 (MIP protocol). Framing, decode and device layers land with
+# issue 4; the time base (tick unwrapping) is here from the foundation.
+add_library(irbnav_drv_gx3 STATIC
+  src/tick_unwrapper.cpp
+)
+add_library(irbnav::drv_gx3 ALIAS irbnav_drv_gx3)
+target_include_directories(irbnav_drv_gx3 PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
+target_link_libraries(irbnav_drv_gx3 PUBLIC irbnav_hal)
+irbnav_strict(irbnav_drv_gx3)

@@ -1,0 +1,32 @@
+#pragma once
+/// @file
+/// The one time base of irbnav: signed 64-bit integer microseconds (docs/conventions.md, "Time").
+///
+/// Every timestamp in irbnav is a TimeUs on the host's (or the replayed capture's) monotonic time base.
+/// Device tick counters are converted and unwrapped explicitly by their drivers before they become a TimeUs.
+/// Seconds appear only at I/O edges and inside the numerics, after a difference of two TimeUs.
+/// An int64 of microseconds spans ±292,000 years: no wrap is possible on this type.
+
+#include <cstdint>
+
+namespace irbnav::hal {
+
+using TimeUs = std::int64_t;      ///< A point in time, µs on the monotonic time base.
+using DurationUs = std::int64_t;  ///< A signed difference of two TimeUs, µs.
+
+/// Marks a time that is not known (for example t_rx_us of a synthetic sample).
+inline constexpr TimeUs kTimeUnknownUs = INT64_MIN;
+
+inline constexpr DurationUs kUsPerMs = 1000;
+inline constexpr DurationUs kUsPerS = 1000 * 1000;
+
+/// Seconds from a duration. Exact for |d| < 2^53 µs (285 years).
+constexpr double durationToSeconds(DurationUs d_us) { return static_cast<double>(d_us) * 1e-6; }
+
+/// Nearest duration to a time in seconds (rounds half away from zero).
+constexpr DurationUs secondsToDuration(double t_s) {
+  const double us = t_s * 1e6;
+  return static_cast<DurationUs>(us < 0.0 ? us - 0.5 : us + 0.5);
+}
+
+}  // namespace irbnav::hal

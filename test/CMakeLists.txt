@@ -1,0 +1,66 @@
+# CppUTest suites, run through ctest. Every test binary force-includes support/cpputest_prelude.hpp (the
+# Eigen/STL-before-TestHarness order) and links the support library (main, heap guard, eigen_assert hook).
+
+set(IRBNAV_TEST_PRELUDE ${CMAKE_CURRENT_SOURCE_DIR}/support/cpputest_prelude.hpp)
+
+if(IRBNAV_HEAP_GUARD)
+  set(IRBNAV_HEAP_COUNTERS support/heap_interposer.cpp)
+else()
+  set(IRBNAV_HEAP_COUNTERS support/heap_counters_off.cpp)
+endif()
+# OBJECT library: the interposer's malloc must land in every test executable, not in an archive member.
+add_library(irbnav_test_support OBJECT
+  support/all_tests.cpp
+  support/eigen_assert_hook.cpp
+  support/heap_guard.cpp
+  ${IRBNAV_HEAP_COUNTERS}
+)
+target_include_directories(irbnav_test_support PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/support)
+target_link_libraries(irbnav_test_support PUBLIC PkgConfig::CPPUTEST irbnav_core)
+target_compile_options(irbnav_test_support PUBLIC -include ${IRBNAV_TEST_PRELUDE})
+if(IRBNAV_HEAP_GUARD)
+  target_compile_definitions(irbnav_test_support PUBLIC IRBNAV_HEAP_GUARD=1)
+endif()
+irbnav_warnings(irbnav_test_support)
+
+# irbnav_add_test_binary(<name> SOURCES ... LIBS ...): one executable, one ctest entry per CppUTest group
+# would be finer but slower under qemu; one entry per binary with -v keeps the log readable.
+function(irbnav_add_test_binary name)
+  cmake_parse_arguments(ARG "" "" "SOURCES;LIBS" ${ARGN})
+  add_executable(${name} ${ARG_SOURCES})
+  target_link_libraries(${name} PRIVATE irbnav_test_support ${ARG_LIBS})
+  irbnav_warnings(${name})
+  add_test(NAME ${name} COMMAND ${name})
+  set_tests_properties(${name} PROPERTIES TIMEOUT 300 LABELS unit)
+endfunction()
+
+irbnav_add_test_binary(irbnav_support_tests
+  SOURCES unit/support/heap_guard_test.cpp unit/support/eigen_assert_hook_test.cpp
+  LIBS irbnav_core)
+irbnav_add_test_binary(irbnav_core_tests
+  SOURCES unit/core/so3_test.cpp unit/core/gravity_test.cpp unit/core/synthetic_motion_test.cpp
+          unit/core/strapdown_test.cpp unit/core/strapdown_status_test.cpp unit/core/strapdown_heap_test.cpp
+  LIBS irbnav_core)
+irbnav_add_test_binary(irbnav_drivers_tests
+  SOURCES unit/drivers/gx3/tick_unwrapper_test.cpp
+  LIBS irbnav_drv_gx3)
+irbnav_add_test_binary(irbnav_platform_tests
+  SOURCES unit/platform/posix_clock_test.cpp
+  LIBS irbnav_plat_posix)
+
+if(IRBNAV_BUILD_TOOLS)
+  # The command line's own behaviour: its exit codes and error messages.
+  add_test(NAME irbnav_cli_selfcheck COMMAND irbnav selfcheck)
+  add_test(NAME irbnav_cli_bad_option COMMAND irbnav selfcheck --no-such-option)
+  set_tests_properties(irbnav_cli_bad_option PROPERTIES WILL_FAIL TRUE)
+  add_test(NAME irbnav_cli_bad_value COMMAND irbnav selfcheck --rate-hz banana)
+  set_tests_properties(irbnav_cli_bad_value PROPERTIES WILL_FAIL TRUE)
+  add_test(NAME irbnav_cli_help COMMAND irbnav --help)
+  set_tests_properties(irbnav_cli_help PROPERTIES PASS_REGULAR_EXPRESSION "selfcheck")
+  set_tests_properties(irbnav_cli_selfcheck irbnav_cli_bad_option irbnav_cli_bad_value irbnav_cli_help
+                       PROPERTIES TIMEOUT 120 LABELS cli)
+endif()
+
+if(IRBNAV_CHECK_SOURCES)
+  add_subdirectory(layering)
+endif()

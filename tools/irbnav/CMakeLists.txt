@@ -1,0 +1,10 @@
+add_executable(irbnav
+  main.cpp
+  selfcheck_command.cpp
+)
+target_link_libraries(irbnav PRIVATE irbnav_core irbnav_drv_gx3 irbnav_plat_posix CLI11::CLI11 fmt::fmt)
+target_compile_definitions(irbnav PRIVATE IRBNAV_VERSION="${PROJECT_VERSION}")
+irbnav_warnings(irbnav)
+if(IRBNAV_EIGEN_ASSERT_HOOK)
+  target_sources(irbnav PRIVATE eigen_assert_failed.cpp)
+endif()

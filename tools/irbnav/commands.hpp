@@ -1,0 +1,15 @@
+#pragma once
+// Each subcommand registers its options on the parser and returns the action that runs it.
+#include <functional>
+
+#include <CLI/CLI.hpp>
+
+namespace irbnav::tools {
+
+/// The action of a parsed subcommand: returns the process exit code.
+using CommandAction = std::function<int()>;
+
+/// `irbnav selfcheck`: a synthetic trajectory through the strapdown, with its error printed.
+CommandAction addSelfcheckCommand(CLI::App& app);
+
+}  // namespace irbnav::tools

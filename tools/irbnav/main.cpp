@@ -1,0 +1,31 @@
+// irbnav: the command line of the navigation core. Exit codes: 0 success, 1 a check failed,
+// 2 bad usage (CLI11's parse errors, with the option and what was expected).
+#include <cstdio>
+#include <vector>
+
+#include <CLI/CLI.hpp>
+
+#include "commands.hpp"
+
+int main(int argc, char** argv) {
+  CLI::App app{
+      "irbnav: inertial navigation between late image-recognition fixes (Dabove, Ghinamo, Lingua 2015).\n"
+      "Frames: ENU navigation, body = sensor axes, q_nb body->ENU (Hamilton, w first). Times: seconds at\n"
+      "the I/O edges, int64 microseconds inside. See docs/ for conventions and formats.",
+      "irbnav"};
+  app.set_version_flag("--version", std::string("irbnav ") + IRBNAV_VERSION);
+  app.require_subcommand(1);
+
+  irbnav::tools::CommandAction selfcheck = irbnav::tools::addSelfcheckCommand(app);
+
+  try {
+    app.parse(argc, argv);
+  } catch (const CLI::ParseError& e) {
+    const int rc = app.exit(e);
+    // CLI11 returns 0 for --help and --version; every real parse error becomes exit code 2.
+    return rc == 0 ? 0 : 2;
+  }
+  if (app.got_subcommand("selfcheck")) return selfcheck();
+  std::fprintf(stderr, "irbnav: no command given (try --help)\n");
+  return 2;
+}
