@@ -2,7 +2,8 @@
 # error, no exceptions, no RTTI. Applied PRIVATE so that consumers (tests, tools) keep their own flags.
 function(irbnav_strict target)
   target_compile_options(${target} PRIVATE -Wall -Wextra -Werror -pedantic -Wshadow -Wconversion
-                                           -Wno-sign-conversion -fno-exceptions -fno-rtti)
+                                           -Wno-sign-conversion
+                                           $<$<COMPILE_LANGUAGE:CXX>:-fno-exceptions -fno-rtti>)
 endfunction()
 
 # irbnav_warnings(<target>): the host-side warning set for platform/, tools/, test/ (no -fno-exceptions:
