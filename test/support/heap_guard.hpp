@@ -12,6 +12,14 @@
 
 #include <cstddef>
 
+/// Declares a test that needs the heap guard: a TEST in host-nomalloc, an IGNORE_TEST elsewhere (so it
+/// shows as ignored in the summary instead of passing vacuously).
+#if defined(IRBNAV_HEAP_GUARD)
+#define IRBNAV_HEAP_TEST TEST
+#else
+#define IRBNAV_HEAP_TEST IGNORE_TEST
+#endif
+
 namespace irbnav::test {
 
 class HeapGuard {

@@ -34,12 +34,6 @@ std::size_t heapUseOfSteps(irbnav::hal::ImuKind kind) {
 
 TEST_GROUP(StrapdownHeap){};
 
-#if defined(IRBNAV_HEAP_GUARD)
-#define IRBNAV_HEAP_TEST TEST
-#else
-#define IRBNAV_HEAP_TEST IGNORE_TEST
-#endif
-
 IRBNAV_HEAP_TEST(StrapdownHeap, StepNeverAllocatesDouble) {
   CHECK_EQUAL(0u, heapUseOfSteps<double>(irbnav::hal::ImuKind::kRate));
   CHECK_EQUAL(0u, heapUseOfSteps<double>(irbnav::hal::ImuKind::kIncrement));

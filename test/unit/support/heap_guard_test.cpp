@@ -10,12 +10,6 @@ using irbnav::test::HeapGuard;
 
 TEST_GROUP(HeapGuard){};
 
-#if defined(IRBNAV_HEAP_GUARD)
-#define IRBNAV_HEAP_TEST TEST
-#else
-#define IRBNAV_HEAP_TEST IGNORE_TEST
-#endif
-
 IRBNAV_HEAP_TEST(HeapGuard, IsAvailableInThisPreset) { CHECK(HeapGuard::available()); }
 
 IRBNAV_HEAP_TEST(HeapGuard, CountsMallocAndFree) {
