@@ -1,9 +1,13 @@
 # irbnav_core: the navigation core. Sees Eigen and the hal types only; firmware-grade flags.
 add_library(irbnav_core STATIC
+  src/drift_estimator.cpp
+  src/fix_queue.cpp
   src/gravity.cpp
+  src/navigator.cpp
   src/strapdown.cpp
   src/strapdown_check.cpp
   src/synthetic_motion.cpp
+  src/velocity_bias_estimator.cpp
 )
 add_library(irbnav::core ALIAS irbnav_core)
 target_include_directories(irbnav_core PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)

@@ -46,7 +46,7 @@ fi
 if [[ " ${presets[*]} " == *" cortex-m4f "* ]] && [ -f build/cortex-m4f/platform/cortex_m4f/irbnav_firmware.elf ]; then
   echo "=== Cortex-M4F firmware image ==="
   NM=arm-none-eabi-nm SIZE=arm-none-eabi-size platform/cortex_m4f/check_image.sh \
-    build/cortex-m4f/platform/cortex_m4f/irbnav_firmware.elf 131072 32768 || true
+    build/cortex-m4f/platform/cortex_m4f/irbnav_firmware.elf 131072 65536 || true
 fi
 
 echo "=== test-all: ${#presets[@]} presets in $(( $(date +%s) - start )) s ==="

@@ -40,6 +40,8 @@ irbnav_add_test_binary(irbnav_support_tests
 irbnav_add_test_binary(irbnav_core_tests
   SOURCES unit/core/so3_test.cpp unit/core/gravity_test.cpp unit/core/synthetic_motion_test.cpp
           unit/core/strapdown_test.cpp unit/core/strapdown_status_test.cpp unit/core/strapdown_heap_test.cpp
+          unit/core/navigator_test.cpp unit/core/navigator_heap_test.cpp unit/core/drift_estimator_test.cpp
+          unit/core/fix_queue_test.cpp unit/core/sample_history_test.cpp
   LIBS irbnav_core)
 irbnav_add_test_binary(irbnav_drivers_tests
   SOURCES unit/drivers/gx3/tick_unwrapper_test.cpp

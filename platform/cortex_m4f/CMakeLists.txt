@@ -3,7 +3,7 @@
 # a planted malloc that proves the heap-symbol check can fail.
 set(IRBNAV_M4_LINKER_SCRIPT ${CMAKE_CURRENT_SOURCE_DIR}/mps2_an386.ld)
 set(IRBNAV_M4_FLASH_BUDGET 131072 CACHE STRING "Flash budget of the firmware image, bytes")
-set(IRBNAV_M4_RAM_BUDGET 32768 CACHE STRING "RAM budget of the firmware image (data + bss), bytes")
+set(IRBNAV_M4_RAM_BUDGET 65536 CACHE STRING "RAM budget of the firmware image (data + bss), bytes")
 
 # OBJECT: every board object (vector table, startup) lands in each image exactly once, and the weak
 # hooks of startup.c are overridden by an image's strong definitions.
@@ -52,7 +52,7 @@ if(IRBNAV_QEMU_SYSTEM_ARM)
            COMMAND ${IRBNAV_QEMU_SYSTEM_ARM} -M mps2-an386 -cpu cortex-m4 -nographic -monitor none -serial none
                    -semihosting-config enable=on,target=native -kernel $<TARGET_FILE:irbnav_selftest>)
   set_tests_properties(firmware_selftest_qemu_mps2_an386 PROPERTIES TIMEOUT 300
-                       PASS_REGULAR_EXPRESSION "6 passed, 0 failed")
+                       PASS_REGULAR_EXPRESSION "7 passed, 0 failed")
 else()
   message(WARNING "qemu-system-arm not found: the firmware self-test will not run (scripts/install-deps.sh)")
 endif()

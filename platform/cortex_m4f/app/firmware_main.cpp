@@ -1,14 +1,22 @@
 // The Cortex-M4F firmware image: the board's composition root. Every object is a static instance built
 // before main (no heap anywhere: the image's symbol table is checked for malloc, free, _sbrk and
 // operator new after linking). The IMU source is a stub until the GX3-35 MIP driver (issue 4) decodes
-// the UART stream; the loop already runs the float strapdown on whatever the source yields.
+// the UART stream; the loop already runs the float navigator (history, fix queue, rewind and replay) on
+// whatever the source yields, with fixes pushed into the queue by their producer (an ISR or a second core).
+//
+// Sizing (docs/navigator.md): 100 Hz, fixes every 1 s, latency up to 2 s, 1.1 s margin:
+// historyCapacityFor(100, 1, 2, 1.1) = 510 → 512 records of 40 B = 20 KiB.
 #include <array>
 #include <cstdint>
 #include <span>
 
 #include "../board/systick_clock.hpp"
 #include "../board/uart_byte_stream.hpp"
-#include "irbnav/core/strapdown.hpp"
+#include "irbnav/core/fix_history.hpp"
+#include "irbnav/core/fix_queue.hpp"
+#include "irbnav/core/nav_loop.hpp"
+#include "irbnav/core/navigator.hpp"
+#include "irbnav/core/sample_history.hpp"
 #include "irbnav/hal/clock.hpp"
 #include "irbnav/hal/imu_source.hpp"
 
@@ -37,18 +45,25 @@ class UartImuSource final : public irbnav::hal::ImuSource {
 irbnav::platform::cortex_m4f::UartRxRing g_uart_rx;  // .bss
 irbnav::platform::cortex_m4f::UartByteStream g_uart(g_uart_rx);
 UartImuSource g_imu(g_uart);
-irbnav::core::Strapdown<float> g_strapdown;
-volatile std::uint32_t g_steps = 0;  // visible to a debugger
+constexpr std::size_t kHistory = 512;
+static_assert(kHistory >= irbnav::core::historyCapacityFor(100.0, 1.0, 2.0, 1.1));
+irbnav::core::SampleHistory<float, kHistory> g_samples;
+irbnav::core::FixHistory<float, 16> g_fixes;
+irbnav::core::FixQueue<8> g_fix_queue;  // producer: the fix link's ISR (issue 9); consumer: the loop
+irbnav::core::Navigator<float> g_nav(irbnav::core::NavigatorConfig{}, g_samples, g_fixes);
+irbnav::core::NavLoop<float> g_loop(g_nav, g_fix_queue, irbnav::core::NavLoopConfig{});
+volatile std::uint32_t g_samples_in = 0;  // visible to a debugger
 
 }  // namespace
 
 int main() {
   irbnav::platform::cortex_m4f::startSysTick(25'000'000u);
-  irbnav::core::NavState<float> s0;
-  s0.t_us = irbnav::hal::monotonicNow();
-  g_strapdown.reset(s0);
+  g_fix_queue.setHorizon(2 * irbnav::hal::kUsPerS);
   for (;;) {
     ImuSample sample;
-    if (g_imu.poll(sample) == Status::kOk && g_strapdown.step(sample) == Status::kOk) g_steps = g_steps + 1;
+    while (g_imu.poll(sample) == Status::kOk) {
+      if (g_nav.onImu(sample) == Status::kOk) g_samples_in = g_samples_in + 1;
+    }
+    g_loop.step(irbnav::hal::monotonicNow());
   }
 }

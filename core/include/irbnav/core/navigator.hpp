@@ -1,0 +1,147 @@
+#pragma once
+/// @file
+/// Navigator: the paper's method with rewind and replay (docs/navigator.md).
+///
+/// onImu(sample) records the sample and propagates the real-time state. onFix(fix) takes a fix whose
+/// capture time the history covers, inserts it in capture order, and re-derives every fix from it to the
+/// newest: at each fix the position (and attitude, if the fix has one) is reset to the fix, the gyro drift
+/// is solved exactly from this fix's and the previous fix's attitudes, the velocity and accelerometer bias
+/// from this fix and the two before it (the 6×6 system), and the state is propagated with those estimates
+/// to the next fix; finally from the newest fix through the recorded samples to the present.
+/// Each derivation is a pure function of the fixes and the recorded samples, run through SegmentRunner,
+/// so the result does not depend on when or in which order the fixes arrived: with any latency pattern
+/// the trajectory equals the on-time run's, bit for bit in double (tested).
+/// Time: int64 µs; t_meas_us of a fix is its capture time. Never allocates, never throws, never reads a
+/// clock (the timed loop passes time in). Templated on the scalar; float and double are instantiated.
+
+#include <cstdint>
+
+#include "irbnav/core/drift_estimator.hpp"
+#include "irbnav/core/fix_history.hpp"
+#include "irbnav/core/nav_state.hpp"
+#include "irbnav/core/sample_history.hpp"
+#include "irbnav/core/segment_runner.hpp"
+#include "irbnav/core/velocity_bias_estimator.hpp"
+#include "irbnav/core/strapdown.hpp"
+#include "irbnav/hal/absolute_fix.hpp"
+#include "irbnav/hal/imu_sample.hpp"
+#include "irbnav/hal/status.hpp"
+
+namespace irbnav::core {
+
+/// The paper's Tables 3-7: accelerometer bias estimated or not; gyro drift from the fixes' attitudes,
+/// from the device's own AHRS attitude, or not at all.
+enum class BiasMode : std::uint8_t { kOff, kOn };
+enum class DriftMode : std::uint8_t { kOff, kFixes, kDevice };
+
+enum class NavStatus : std::uint8_t {
+  kInitialising,  ///< Fewer than two fixes: no velocity yet, position not published.
+  kTracking,      ///< The newest fix is younger than coast_after_us.
+  kCoasting,      ///< Propagating on the last estimates for longer than coast_after_us.
+};
+const char* navStatusName(NavStatus s);
+
+struct NavigatorConfig {
+  StrapdownConfig strapdown{};
+  BiasMode bias = BiasMode::kOn;
+  DriftMode drift = DriftMode::kFixes;
+  double max_condition = 1e7;                    ///< Of the 6×6 system; beyond it the bias is kept.
+  hal::DurationUs coast_after_us = 3 * hal::kUsPerS;
+  DriftSolverConfig drift_solver{};
+};
+
+enum class FixOutcome : std::uint8_t {
+  kApplied,       ///< Inserted and everything from it re-derived.
+  kNotYetCovered, ///< The history does not reach its capture time yet: offer it again later.
+  kTooOld,        ///< Its capture time is before the oldest recorded sample (never clamped).
+  kDuplicate,     ///< A fix with this capture time was already applied.
+  kUnsupported,   ///< DriftMode::kDevice: device attitude is not wired yet.
+};
+const char* fixOutcomeName(FixOutcome o);
+
+struct NavigatorDiagnostics {
+  std::uint64_t imu_samples = 0;
+  std::uint64_t imu_rejected = 0;         ///< Invalid or non-increasing samples (not recorded).
+  std::uint64_t imu_gaps = 0;             ///< Intervals longer than the strapdown's max gap (live).
+  std::uint32_t fixes_applied = 0;
+  std::uint32_t fixes_out_of_order = 0;   ///< Applied with a capture time before an applied one.
+  std::uint32_t fixes_too_old = 0;
+  std::uint32_t fixes_duplicate = 0;
+  std::uint32_t fixes_not_covered = 0;    ///< Offers refused until samples reach them.
+  std::uint32_t ill_conditioned = 0;      ///< 6×6 solves that fell back (bias kept).
+  std::uint32_t drift_not_converged = 0;
+  std::uint32_t windows_truncated = 0;    ///< History too short for a window: size the horizon up.
+  std::uint32_t fixes_evicted = 0;        ///< Records dropped because the fix history was full.
+  std::uint64_t replay_steps_total = 0;   ///< Strapdown steps spent in onFix (estimates and replays).
+  std::uint64_t replay_steps_last = 0;
+  std::uint64_t replay_steps_max = 0;     ///< The worst single fix arrival.
+  std::uint32_t refixes_max = 0;          ///< Most fixes re-derived by one arrival.
+};
+
+/// The real-time output: the estimate known now.
+template <typename S>
+struct NavOutput {
+  NavState<S> state{};
+  ImuCorrections<S> corrections{};
+  NavStatus status = NavStatus::kInitialising;
+  hal::DurationUs fix_age_us = -1;  ///< State time minus the newest applied fix's capture time; -1 before any fix.
+  bool position_valid = false;      ///< False while initialising.
+};
+
+template <typename S>
+class Navigator {
+ public:
+  Navigator(const NavigatorConfig& config, SampleHistoryBase<S>& samples, FixHistoryBase<S>& fixes);
+
+  /// Records the sample and propagates the real-time state. kInvalidSample / kTimeNotIncreasing: ignored
+  /// and counted.
+  hal::Status onImu(const hal::ImuSample& sample);
+  /// Applies a validated fix (see FixQueue) with rewind and replay.
+  FixOutcome onFix(const hal::AbsoluteFix& fix);
+
+  const NavOutput<S>& output() const { return output_; }
+  const NavigatorDiagnostics& diagnostics() const { return diag_; }
+  const NavigatorConfig& config() const { return config_; }
+  const FixHistoryBase<S>& fixHistory() const { return fixes_; }
+  const SampleHistoryBase<S>& sampleHistory() const { return samples_; }
+
+  /// The trajectory as the navigator knows it now, for every recorded sample at or after t_from_us:
+  /// visit(state, status) per sample, derived from the fixes applied so far (post-processing view).
+  template <typename Visit>
+  void replayTrajectory(hal::TimeUs t_from_us, Visit&& visit) const;
+
+ private:
+  void deriveFix(std::size_t m, std::uint64_t* steps);
+  void replayToPresent(std::uint64_t* steps);
+  void updateOutput();
+  FixAnchor<S> anchorOf(std::size_t i) const;
+
+  NavigatorConfig config_;
+  SampleHistoryBase<S>& samples_;
+  FixHistoryBase<S>& fixes_;
+  Strapdown<S> live_;
+  bool live_started_ = false;
+  NavOutput<S> output_{};
+  NavigatorDiagnostics diag_{};
+};
+
+template <typename S>
+template <typename Visit>
+void Navigator<S>::replayTrajectory(hal::TimeUs t_from_us, Visit&& visit) const {
+  if (fixes_.empty()) return;
+  SegmentRunner<S> run(samples_, config_.strapdown);
+  for (std::size_t j = 0; j < fixes_.size(); ++j) {
+    const FixRecord<S>& r = fixes_.at(j);
+    const hal::TimeUs t_next = j + 1 < fixes_.size() ? fixes_.at(j + 1).fix.t_meas_us : INT64_MAX;
+    if (t_next < t_from_us) continue;
+    run.start(r.state, r.corrections);
+    const NavStatus st = (r.flags & kFixVelocityKnown) ? NavStatus::kTracking : NavStatus::kInitialising;
+    // Samples strictly before the next fix's capture time belong to this fix's propagation; the sample at
+    // or after it is shown with the next fix applied (as the live run shows it).
+    run.advanceTo(t_next - 1, [&](const NavState<S>& s, std::size_t) {
+      if (s.t_us >= t_from_us) visit(s, st);
+    });
+  }
+}
+
+}  // namespace irbnav::core

@@ -1,0 +1,84 @@
+#pragma once
+/// @file
+/// SegmentRunner: integrates the recorded IMU history over [t_start, t_end], exactly as the live path
+/// does (the same Strapdown, the same records, the same order of operations). Every estimate and every
+/// replay of the navigator goes through it, which is what makes a late fix's result bit-identical to an
+/// on-time one (docs/navigator.md, "Why replays are exact").
+///
+/// start() primes the strapdown with the last record at or before the start time (so the first interval
+/// interpolates exactly as a live reset between two samples would), advanceTo() steps every record up to
+/// t_end and then stops exactly at t_end by interpolation. Holds a reference to the history: indices are
+/// stable only while nothing is pushed, so a runner lives within one navigator call.
+/// Never allocates.
+
+#include <cstddef>
+#include <cstdint>
+
+#include "irbnav/core/nav_state.hpp"
+#include "irbnav/core/sample_history.hpp"
+#include "irbnav/core/strapdown.hpp"
+
+namespace irbnav::core {
+
+template <typename S>
+class SegmentRunner {
+ public:
+  SegmentRunner(const SampleHistoryBase<S>& history, const StrapdownConfig& config)
+      : history_(history), sd_(config) {}
+
+  /// Starts at `state` (valid at state.t_us) with the given corrections.
+  void start(const NavState<S>& state, const ImuCorrections<S>& corrections) {
+    next_ = history_.upperBound(state.t_us);
+    sd_.forgetSamples();
+    if (next_ > 0) {
+      const ImuRecord<S>& prev = history_.at(next_ - 1);
+      NavState<S> prime;
+      prime.t_us = prev.t_meas_us;
+      sd_.reset(prime);
+      sd_.step(prev.toSample());  // same time as the state: only remembered (kPrimed)
+    }
+    sd_.reset(state);
+    sd_.setCorrections(corrections);
+  }
+
+  /// Steps every record with t ≤ t_end, then interpolates to t_end. `on_step(state, record_index)` is
+  /// called after each record's step. False if the history does not reach t_end (nothing is lost: the
+  /// state is then at the newest record).
+  template <typename OnStep>
+  bool advanceTo(hal::TimeUs t_end_us, OnStep&& on_step) {
+    while (next_ < history_.size() && history_.at(next_).t_meas_us <= t_end_us) {
+      count(sd_.step(history_.at(next_).toSample()));
+      on_step(sd_.state(), next_);
+      ++next_;
+    }
+    if (sd_.state().t_us >= t_end_us) return true;
+    if (next_ >= history_.size()) return false;
+    count(sd_.stepTo(history_.at(next_).toSample(), t_end_us));
+    return true;
+  }
+  bool advanceTo(hal::TimeUs t_end_us) {
+    return advanceTo(t_end_us, [](const NavState<S>&, std::size_t) {});
+  }
+
+  /// Replaces the state at the current time (an attitude or position reset), keeping the sample memory.
+  void resetState(const NavState<S>& state) { sd_.reset(state); }
+  void setCorrections(const ImuCorrections<S>& c) { sd_.setCorrections(c); }
+  const NavState<S>& state() const { return sd_.state(); }
+  const Strapdown<S>& strapdown() const { return sd_; }
+  std::uint64_t steps() const { return steps_; }
+  std::uint64_t gaps() const { return gaps_; }
+
+ private:
+  void count(hal::Status st) {
+    if (st == hal::Status::kOk) ++steps_;
+    if (st == hal::Status::kGap) ++gaps_;
+  }
+
+  const SampleHistoryBase<S>& history_;
+  Strapdown<S> sd_;
+  std::size_t next_ = 0;
+  std::uint64_t steps_ = 0;
+  std::uint64_t gaps_ = 0;
+};
+
+}  // namespace irbnav::core

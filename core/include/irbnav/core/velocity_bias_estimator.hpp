@@ -1,0 +1,63 @@
+#pragma once
+/// @file
+/// Velocity and accelerometer bias from three consecutive position fixes (the paper's 6×6 system).
+///
+/// With the attitude over [t0, t2] fixed (started at the first fix's attitude, reset to the second fix's
+/// attitude at t1 if it has one, drift d01 then d12), the strapdown's position is affine in the initial
+/// velocity v0 and the accelerometer bias b:
+///   p(t1) = P1 + v0 T1 - B1 b,   p(t2) = P2 + v0 T2 - B2 b
+/// where P1, P2 are the positions integrated from the first fix with v0 = 0, b = 0, and B1, B2 the
+/// double integrals of C_nb (the paper's "IMU double integrals rotated to the navigation frame"). Setting
+/// p(t1), p(t2) to the second and third fixes gives
+///   [T1 I  -B1] [v0]   [p1 - P1]
+///   [T2 I  -B2] [b ] = [p2 - P2].
+/// B1 and B2 are taken from the integrator itself (the response to a unit bias on each axis), so the
+/// system is exact for the strapdown the navigator runs. Solved by SVD; when σmax/σmin exceeds
+/// max_condition (standing still, a degenerate geometry, NaN) the bias is kept at `fallback_bias` and the
+/// velocity is the least-squares solution of the same six equations (counted by the caller).
+/// With the bias off, velocity comes from two fixes exactly: v0 = (p1 - P1) / T1.
+/// Never allocates.
+
+#include <cstdint>
+
+#include "irbnav/core/sample_history.hpp"
+#include "irbnav/core/strapdown.hpp"
+#include "irbnav/core/types.hpp"
+#include "irbnav/hal/time.hpp"
+
+namespace irbnav::core {
+
+/// A fix as the estimators see it: where the window's integration starts, or resets its attitude.
+template <typename S>
+struct FixAnchor {
+  hal::TimeUs t_us = 0;
+  Vec3<S> p_n_m = Vec3<S>::Zero();
+  Quat<S> q_nb = Quat<S>::Identity();
+  bool has_attitude = false;
+};
+
+template <typename S>
+struct VelocityBiasSolution {
+  Vec3<S> v0_n_mps = Vec3<S>::Zero();         ///< Velocity at the first fix.
+  Vec3<S> v_last_n_mps = Vec3<S>::Zero();     ///< Velocity at the last fix, with the solved bias.
+  Vec3<S> accel_bias_b_mps2 = Vec3<S>::Zero();
+  double condition = 0.0;                     ///< σmax/σmin of the 6×6 matrix (0 for the 2-fix solve).
+  bool ill_conditioned = false;               ///< The fallback was used.
+  bool covered = true;                        ///< The history reached every fix time.
+  std::uint64_t steps = 0;                    ///< Strapdown steps spent.
+};
+
+/// Three fixes: velocity at a0 and the bias. `fallback_bias` is kept when the system is ill-conditioned.
+template <typename S>
+VelocityBiasSolution<S> solveVelocityBias(const SampleHistoryBase<S>& history, const StrapdownConfig& strapdown,
+                                          const FixAnchor<S>& a0, const FixAnchor<S>& a1, const FixAnchor<S>& a2,
+                                          const Vec3<S>& drift01, const Vec3<S>& drift12,
+                                          const Vec3<S>& fallback_bias, double max_condition);
+
+/// Two fixes, bias given: velocity at a0 exactly, and at a1.
+template <typename S>
+VelocityBiasSolution<S> solveVelocityTwoFixes(const SampleHistoryBase<S>& history, const StrapdownConfig& strapdown,
+                                              const FixAnchor<S>& a0, const FixAnchor<S>& a1, const Vec3<S>& drift01,
+                                              const Vec3<S>& bias);
+
+}  // namespace irbnav::core

@@ -1,0 +1,244 @@
+// The navigator's rewind and replay (navigator.hpp; docs/navigator.md explains the timing model).
+#include "irbnav/core/navigator.hpp"
+
+#include "irbnav/core/segment_runner.hpp"
+#include "irbnav/core/velocity_bias_estimator.hpp"
+
+namespace irbnav::core {
+
+const char* navStatusName(NavStatus s) {
+  switch (s) {
+    case NavStatus::kInitialising: return "initialising";
+    case NavStatus::kTracking: return "tracking";
+    case NavStatus::kCoasting: return "coasting";
+  }
+  return "unknown";
+}
+
+const char* fixOutcomeName(FixOutcome o) {
+  switch (o) {
+    case FixOutcome::kApplied: return "applied";
+    case FixOutcome::kNotYetCovered: return "not-yet-covered";
+    case FixOutcome::kTooOld: return "too-old";
+    case FixOutcome::kDuplicate: return "duplicate";
+    case FixOutcome::kUnsupported: return "unsupported";
+  }
+  return "unknown";
+}
+
+template <typename S>
+Navigator<S>::Navigator(const NavigatorConfig& config, SampleHistoryBase<S>& samples, FixHistoryBase<S>& fixes)
+    : config_(config), samples_(samples), fixes_(fixes), live_(config.strapdown) {}
+
+template <typename S>
+hal::Status Navigator<S>::onImu(const hal::ImuSample& sample) {
+  if (!isValidSample(sample)) {
+    ++diag_.imu_rejected;
+    return hal::Status::kInvalidSample;
+  }
+  if (!samples_.empty() && sample.t_meas_us <= samples_.newestTimeUs()) {
+    ++diag_.imu_rejected;
+    return hal::Status::kTimeNotIncreasing;
+  }
+  const ImuRecord<S> rec = ImuRecord<S>::fromSample(sample);
+  samples_.push(rec);
+  ++diag_.imu_samples;
+  hal::Status st = hal::Status::kOk;
+  if (live_started_) {
+    // Integrate from the record, as every replay does: the double→S conversion happens once either way.
+    st = live_.step(rec.toSample());
+    if (st == hal::Status::kGap) ++diag_.imu_gaps;
+  } else {
+    output_.state.t_us = sample.t_meas_us;
+  }
+  updateOutput();
+  return st == hal::Status::kPrimed ? hal::Status::kOk : st;
+}
+
+template <typename S>
+FixAnchor<S> Navigator<S>::anchorOf(std::size_t i) const {
+  const FixRecord<S>& r = fixes_.at(i);
+  FixAnchor<S> a;
+  a.t_us = r.fix.t_meas_us;
+  a.p_n_m = r.state.p_n_m;
+  a.q_nb = r.state.q_nb;
+  a.has_attitude = r.fix.has_attitude;
+  return a;
+}
+
+template <typename S>
+FixOutcome Navigator<S>::onFix(const hal::AbsoluteFix& fix) {
+  if (config_.drift == DriftMode::kDevice) return FixOutcome::kUnsupported;
+  if (samples_.empty() || fix.t_meas_us > samples_.newestTimeUs()) {
+    ++diag_.fixes_not_covered;
+    return FixOutcome::kNotYetCovered;
+  }
+  if (fix.t_meas_us < samples_.oldestTimeUs()) {
+    ++diag_.fixes_too_old;
+    return FixOutcome::kTooOld;
+  }
+  bool duplicate = false;
+  std::size_t idx = fixes_.insertionIndex(fix.t_meas_us, &duplicate);
+  if (duplicate) {
+    ++diag_.fixes_duplicate;
+    return FixOutcome::kDuplicate;
+  }
+  // Records older than the history are kept only as the two predecessors a window may need.
+  std::size_t first_in_history = 0;
+  while (first_in_history < fixes_.size() && fixes_.at(first_in_history).fix.t_meas_us < samples_.oldestTimeUs()) {
+    ++first_in_history;
+  }
+  if (first_in_history > 2) {
+    fixes_.dropOldest(first_in_history - 2);
+    idx -= first_in_history - 2;
+  }
+  if (fixes_.size() == fixes_.capacity()) {
+    if (idx == 0) {
+      ++diag_.fixes_too_old;
+      return FixOutcome::kTooOld;
+    }
+    fixes_.dropOldest(1);
+    --idx;
+    ++diag_.fixes_evicted;
+  }
+  if (idx < fixes_.size()) ++diag_.fixes_out_of_order;
+  fixes_.insertAt(idx, fix);
+
+  std::uint64_t steps = 0;
+  for (std::size_t m = idx; m < fixes_.size(); ++m) deriveFix(m, &steps);
+  replayToPresent(&steps);
+  ++diag_.fixes_applied;
+  const auto refixes = static_cast<std::uint32_t>(fixes_.size() - idx);
+  if (refixes > diag_.refixes_max) diag_.refixes_max = refixes;
+  diag_.replay_steps_last = steps;
+  diag_.replay_steps_total += steps;
+  if (steps > diag_.replay_steps_max) diag_.replay_steps_max = steps;
+  updateOutput();
+  return FixOutcome::kApplied;
+}
+
+template <typename S>
+void Navigator<S>::deriveFix(std::size_t m, std::uint64_t* steps) {
+  FixRecord<S>& r = fixes_.at(m);
+  const hal::AbsoluteFix& f = r.fix;
+  const Quat<S> q_fix(static_cast<S>(f.q_nb[0]), static_cast<S>(f.q_nb[1]), static_cast<S>(f.q_nb[2]),
+                      static_cast<S>(f.q_nb[3]));
+  r.flags = 0;
+  r.condition = 0.0;
+  ImuCorrections<S> c{};
+  NavState<S> predicted{};
+  bool prev_attitude_known = false;
+  if (m > 0) {
+    const FixRecord<S>& prev = fixes_.at(m - 1);
+    c = prev.corrections;
+    prev_attitude_known = (prev.flags & kFixAttitudeKnown) != 0;
+    SegmentRunner<S> run(samples_, config_.strapdown);
+    run.start(prev.state, prev.corrections);
+    run.advanceTo(f.t_meas_us);
+    predicted = run.state();
+    *steps += run.steps();
+  }
+  r.state.t_us = f.t_meas_us;
+  r.state.p_n_m = toVec3<S>(f.p_n_m);
+  if (f.has_attitude) {
+    r.state.q_nb = q_fix;
+    r.flags |= kFixAttitudeKnown;
+  } else if (m > 0) {
+    r.state.q_nb = predicted.q_nb;  // position-only fix: keep the propagated attitude
+    if (prev_attitude_known) r.flags |= kFixAttitudeKnown;
+  } else {
+    r.state.q_nb = Quat<S>::Identity();
+  }
+
+  // Gyro drift over [m-1, m], solved exactly from the two attitudes.
+  if (config_.drift == DriftMode::kOff) {
+    c.gyro_drift_b_radps = Vec3<S>::Zero();
+  } else if (m > 0 && f.has_attitude && fixes_.at(m - 1).fix.has_attitude) {
+    const FixRecord<S>& prev = fixes_.at(m - 1);
+    const DriftSolution<S> d = solveDrift<S>(samples_, config_.strapdown, prev.fix.t_meas_us, prev.state.q_nb,
+                                             f.t_meas_us, q_fix, prev.corrections.gyro_drift_b_radps,
+                                             config_.drift_solver);
+    *steps += d.steps;
+    if (d.converged) {
+      c.gyro_drift_b_radps = d.drift_b_radps;
+      r.flags |= kFixDriftEstimated;
+    } else {
+      ++diag_.drift_not_converged;  // keep the previous drift
+    }
+  }
+
+  // Velocity (and bias) from this fix and the ones before it.
+  const bool window3 = m >= 2 && config_.bias == BiasMode::kOn;
+  const bool truncated = window3 && fixes_.at(m - 2).fix.t_meas_us < samples_.oldestTimeUs();
+  if (truncated) {
+    r.flags |= kFixWindowTruncated;
+    ++diag_.windows_truncated;
+  }
+  if (window3 && !truncated) {
+    const VelocityBiasSolution<S> vb = solveVelocityBias<S>(
+        samples_, config_.strapdown, anchorOf(m - 2), anchorOf(m - 1), anchorOf(m),
+        fixes_.at(m - 1).corrections.gyro_drift_b_radps, c.gyro_drift_b_radps, c.accel_bias_b_mps2,
+        config_.max_condition);
+    *steps += vb.steps;
+    c.accel_bias_b_mps2 = vb.accel_bias_b_mps2;
+    r.state.v_n_mps = vb.v_last_n_mps;
+    r.condition = vb.condition;
+    r.flags |= kFixVelocityKnown | kFixBiasEstimated;
+    if (vb.ill_conditioned) {
+      r.flags |= kFixIllConditioned;
+      ++diag_.ill_conditioned;
+    }
+  } else if (m >= 1 && fixes_.at(m - 1).fix.t_meas_us >= samples_.oldestTimeUs()) {
+    if (config_.bias == BiasMode::kOff) c.accel_bias_b_mps2 = Vec3<S>::Zero();
+    const VelocityBiasSolution<S> v2 = solveVelocityTwoFixes<S>(samples_, config_.strapdown, anchorOf(m - 1),
+                                                                anchorOf(m), c.gyro_drift_b_radps,
+                                                                c.accel_bias_b_mps2);
+    *steps += v2.steps;
+    r.state.v_n_mps = v2.v_last_n_mps;
+    r.flags |= kFixVelocityKnown;
+  } else if (m >= 1) {
+    r.state.v_n_mps = predicted.v_n_mps;  // no window in history: keep the propagated velocity
+    if (fixes_.at(m - 1).flags & kFixVelocityKnown) r.flags |= kFixVelocityKnown;
+  } else {
+    r.state.v_n_mps = Vec3<S>::Zero();
+  }
+  if (config_.bias == BiasMode::kOff) c.accel_bias_b_mps2 = Vec3<S>::Zero();
+  r.corrections = c;
+}
+
+template <typename S>
+void Navigator<S>::replayToPresent(std::uint64_t* steps) {
+  const FixRecord<S>& last = fixes_.at(fixes_.size() - 1);
+  SegmentRunner<S> run(samples_, config_.strapdown);
+  run.start(last.state, last.corrections);
+  run.advanceTo(samples_.newestTimeUs());
+  *steps += run.steps();
+  live_ = run.strapdown();
+  live_started_ = true;
+}
+
+template <typename S>
+void Navigator<S>::updateOutput() {
+  if (!live_started_) {
+    output_.status = NavStatus::kInitialising;
+    output_.position_valid = false;
+    return;
+  }
+  const FixRecord<S>& last = fixes_.at(fixes_.size() - 1);
+  output_.state = live_.state();
+  output_.corrections = last.corrections;
+  output_.fix_age_us = output_.state.t_us - last.fix.t_meas_us;
+  if ((last.flags & kFixVelocityKnown) == 0) {
+    output_.status = NavStatus::kInitialising;
+  } else if (output_.fix_age_us > config_.coast_after_us) {
+    output_.status = NavStatus::kCoasting;
+  } else {
+    output_.status = NavStatus::kTracking;
+  }
+  output_.position_valid = output_.status != NavStatus::kInitialising;
+}
+
+template class Navigator<float>;
+template class Navigator<double>;
+
+}  // namespace irbnav::core
