@@ -1,0 +1,84 @@
+// Cost of one fix arrival (rewind, re-estimate, replay) in steady state, and the memory it needs:
+//  - 100 Hz IMU, a fix every 1 s arriving 2 s late (history 512 records);
+//  - 1000 Hz IMU, a fix every 1 s arriving 5 s late (history 8192 records).
+// Each iteration feeds one fix interval of samples (not timed), then times the one onFix() call
+// (manual timing). Counters: strapdown steps replayed per fix and per second, bytes of history.
+#include <chrono>
+#include <memory>
+
+#include <benchmark/benchmark.h>
+
+#include "irbnav/core/fix_history.hpp"
+#include "irbnav/core/fix_queue.hpp"
+#include "irbnav/core/navigator.hpp"
+#include "irbnav/core/sample_history.hpp"
+#include "irbnav/core/synthetic_motion.hpp"
+
+namespace {
+
+using irbnav::core::SyntheticImu;
+using irbnav::core::SyntheticMotion;
+
+template <typename S, std::size_t NSamples>
+struct Rig {
+  irbnav::core::SampleHistory<S, NSamples> samples;
+  irbnav::core::FixHistory<S, 16> fixes;
+  irbnav::core::Navigator<S> nav{irbnav::core::NavigatorConfig{}, samples, fixes};
+};
+
+template <typename S, std::size_t NSamples>
+void fixArrival(benchmark::State& state, int rate_hz, irbnav::hal::DurationUs latency_us) {
+  const irbnav::hal::DurationUs period_us = 1'000'000 / rate_hz;
+  const SyntheticMotion motion = SyntheticMotion::handheldWalk();
+  const SyntheticImu imu(motion, period_us, irbnav::hal::ImuKind::kRate, irbnav::core::kStandardGravityMps2);
+  auto rig = std::make_unique<Rig<S, NSamples>>();
+  std::int64_t k = 0;
+  irbnav::hal::TimeUs next_capture = 500'000;
+  auto feedUntil = [&](irbnav::hal::TimeUs t) {
+    while (imu.timeOf(k) <= t) rig->nav.onImu(imu.sample(k++));
+  };
+  auto fixAt = [&](irbnav::hal::TimeUs tc) {
+    const irbnav::core::MotionTruth tr = motion.at(irbnav::hal::durationToSeconds(tc), irbnav::core::kStandardGravityMps2);
+    irbnav::hal::AbsoluteFix f;
+    f.t_meas_us = tc;
+    f.t_rx_us = tc + latency_us;
+    f.p_n_m = {tr.p_n_m.x(), tr.p_n_m.y(), tr.p_n_m.z()};
+    f.q_nb = {tr.q_nb.w(), tr.q_nb.x(), tr.q_nb.y(), tr.q_nb.z()};
+    f.has_attitude = true;
+    return f;
+  };
+  // Warm up: three fixes so that every later arrival solves the full 6×6 system.
+  for (int i = 0; i < 3; ++i) {
+    feedUntil(next_capture + latency_us);
+    rig->nav.onFix(fixAt(next_capture));
+    next_capture += 1'000'000;
+  }
+  std::uint64_t replayed = 0;
+  for (auto _ : state) {
+    feedUntil(next_capture + latency_us);
+    const irbnav::hal::AbsoluteFix f = fixAt(next_capture);
+    const auto t0 = std::chrono::steady_clock::now();
+    benchmark::DoNotOptimize(rig->nav.onFix(f));
+    const auto t1 = std::chrono::steady_clock::now();
+    state.SetIterationTime(std::chrono::duration<double>(t1 - t0).count());
+    replayed += rig->nav.diagnostics().replay_steps_last;
+    next_capture += 1'000'000;
+  }
+  state.counters["steps_per_fix"] = benchmark::Counter(static_cast<double>(replayed) / static_cast<double>(state.iterations()));
+  state.counters["steps_per_s"] = benchmark::Counter(static_cast<double>(replayed), benchmark::Counter::kIsRate);
+  state.counters["history_B"] = static_cast<double>(irbnav::core::SampleHistory<S, NSamples>::kBytes);
+  state.counters["fixes_B"] = static_cast<double>(irbnav::core::FixHistory<S, 16>::kBytes);
+  state.counters["worst_steps"] = static_cast<double>(rig->nav.diagnostics().replay_steps_max);
+}
+
+void BM_FixArrival_100Hz_2sLate_Float(benchmark::State& s) { fixArrival<float, 512>(s, 100, 2'000'000); }
+void BM_FixArrival_100Hz_2sLate_Double(benchmark::State& s) { fixArrival<double, 512>(s, 100, 2'000'000); }
+void BM_FixArrival_1000Hz_5sLate_Float(benchmark::State& s) { fixArrival<float, 8192>(s, 1000, 5'000'000); }
+void BM_FixArrival_1000Hz_5sLate_Double(benchmark::State& s) { fixArrival<double, 8192>(s, 1000, 5'000'000); }
+
+}  // namespace
+
+BENCHMARK(BM_FixArrival_100Hz_2sLate_Float)->UseManualTime()->Iterations(60)->Unit(benchmark::kMicrosecond);
+BENCHMARK(BM_FixArrival_100Hz_2sLate_Double)->UseManualTime()->Iterations(60)->Unit(benchmark::kMicrosecond);
+BENCHMARK(BM_FixArrival_1000Hz_5sLate_Float)->UseManualTime()->Iterations(30)->Unit(benchmark::kMicrosecond);
+BENCHMARK(BM_FixArrival_1000Hz_5sLate_Double)->UseManualTime()->Iterations(30)->Unit(benchmark::kMicrosecond);
