@@ -10,7 +10,7 @@ cd "$root" || { echo "check-layering: cannot enter $root" >&2; exit 2; }
 std_common='cstdint|cstddef|array|span|type_traits|limits|utility|cstring|initializer_list|atomic|new'
 os_headers='unistd\.h|sys/.*|termios\.h|fcntl\.h|pthread\.h|pty\.h|poll\.h|signal\.h|dlfcn\.h|windows\.h|libudev\.h|time\.h|errno\.h'
 vendor_headers='libserialport\.h|libusb\.h|libusb-1\.0/libusb\.h'
-hal_types='irbnav/hal/(time|status|imu_sample|absolute_fix)\.hpp'
+hal_types='irbnav/hal/(time|status|imu_sample|absolute_fix|attitude_sample)\.hpp'
 
 violations=0
 fail() { echo "$1: $2"; violations=$((violations + 1)); }

@@ -1,6 +1,8 @@
 // The navigator's rewind and replay (navigator.hpp; docs/navigator.md explains the timing model).
 #include "irbnav/core/navigator.hpp"
 
+#include <cmath>
+
 #include "irbnav/core/segment_runner.hpp"
 #include "irbnav/core/velocity_bias_estimator.hpp"
 
@@ -27,8 +29,36 @@ const char* fixOutcomeName(FixOutcome o) {
 }
 
 template <typename S>
-Navigator<S>::Navigator(const NavigatorConfig& config, SampleHistoryBase<S>& samples, FixHistoryBase<S>& fixes)
-    : config_(config), samples_(samples), fixes_(fixes), live_(config.strapdown) {}
+Navigator<S>::Navigator(const NavigatorConfig& config, SampleHistoryBase<S>& samples, FixHistoryBase<S>& fixes,
+                        AttitudeHistoryBase<S>* device_attitudes)
+    : config_(config), samples_(samples), fixes_(fixes), device_(device_attitudes), live_(config.strapdown) {}
+
+template <typename S>
+hal::Status Navigator<S>::onDeviceAttitude(const hal::AttitudeSample& sample) {
+  if (device_ == nullptr) return hal::Status::kUnsupported;
+  double n2 = 0.0;
+  bool finite = true;
+  for (double x : sample.q_nb) {
+    finite = finite && std::isfinite(x);
+    n2 += x * x;
+  }
+  if (!finite || std::fabs(std::sqrt(n2) - 1.0) > 1e-2) {
+    ++diag_.device_attitudes_rejected;
+    return hal::Status::kInvalidSample;
+  }
+  if (!device_->empty() && sample.t_meas_us <= device_->newestTimeUs()) {
+    ++diag_.device_attitudes_rejected;
+    return hal::Status::kTimeNotIncreasing;
+  }
+  AttitudeRecord<S> r;
+  r.t_meas_us = sample.t_meas_us;
+  r.q_nb = Quat<S>(static_cast<S>(sample.q_nb[0]), static_cast<S>(sample.q_nb[1]), static_cast<S>(sample.q_nb[2]),
+                   static_cast<S>(sample.q_nb[3]))
+               .normalized();
+  device_->push(r);
+  ++diag_.device_attitudes;
+  return hal::Status::kOk;
+}
 
 template <typename S>
 hal::Status Navigator<S>::onImu(const hal::ImuSample& sample) {
@@ -68,7 +98,7 @@ FixAnchor<S> Navigator<S>::anchorOf(std::size_t i) const {
 
 template <typename S>
 FixOutcome Navigator<S>::onFix(const hal::AbsoluteFix& fix) {
-  if (config_.drift == DriftMode::kDevice) return FixOutcome::kUnsupported;
+  if (config_.drift == DriftMode::kDevice && device_ == nullptr) return FixOutcome::kUnsupported;
   if (samples_.empty() || fix.t_meas_us > samples_.newestTimeUs()) {
     ++diag_.fixes_not_covered;
     return FixOutcome::kNotYetCovered;
@@ -140,7 +170,20 @@ void Navigator<S>::deriveFix(std::size_t m, std::uint64_t* steps) {
   }
   r.state.t_us = f.t_meas_us;
   r.state.p_n_m = toVec3<S>(f.p_n_m);
-  if (f.has_attitude) {
+  // kDevice: learn the device-frame → ENU alignment at fixes with an attitude, carry it otherwise.
+  Quat<S> q_dev_now;
+  const bool have_dev = config_.drift == DriftMode::kDevice && interpolateAttitude<S>(*device_, f.t_meas_us, &q_dev_now);
+  if (have_dev && f.has_attitude) {
+    r.device_to_n = (q_fix * q_dev_now.conjugate()).normalized();
+    r.flags |= kFixDeviceAligned;
+  } else if (m > 0 && (fixes_.at(m - 1).flags & kFixDeviceAligned)) {
+    r.device_to_n = fixes_.at(m - 1).device_to_n;
+    r.flags |= kFixDeviceAligned;
+  }
+  if (!f.has_attitude && have_dev && (r.flags & kFixDeviceAligned)) {
+    r.state.q_nb = (r.device_to_n * q_dev_now).normalized();  // the device's attitude, in ENU
+    r.flags |= kFixAttitudeKnown;
+  } else if (f.has_attitude) {
     r.state.q_nb = q_fix;
     r.flags |= kFixAttitudeKnown;
   } else if (m > 0) {
@@ -150,10 +193,28 @@ void Navigator<S>::deriveFix(std::size_t m, std::uint64_t* steps) {
     r.state.q_nb = Quat<S>::Identity();
   }
 
-  // Gyro drift over [m-1, m], solved exactly from the two attitudes.
+  // Gyro drift over [m-1, m], solved exactly from the two attitudes: the fixes' own, or (kDevice) the
+  // device's at the two fix times. Only the relative rotation matters, so the device's frame cancels.
   if (config_.drift == DriftMode::kOff) {
     c.gyro_drift_b_radps = Vec3<S>::Zero();
-  } else if (m > 0 && f.has_attitude && fixes_.at(m - 1).fix.has_attitude) {
+  } else if (config_.drift == DriftMode::kDevice && m > 0) {
+    const FixRecord<S>& prev = fixes_.at(m - 1);
+    Quat<S> qa;
+    Quat<S> qb;
+    if (interpolateAttitude<S>(*device_, prev.fix.t_meas_us, &qa) && interpolateAttitude<S>(*device_, f.t_meas_us, &qb)) {
+      const DriftSolution<S> d = solveDrift<S>(samples_, config_.strapdown, prev.fix.t_meas_us, qa, f.t_meas_us, qb,
+                                               prev.corrections.gyro_drift_b_radps, config_.drift_solver);
+      *steps += d.steps;
+      if (d.converged) {
+        c.gyro_drift_b_radps = d.drift_b_radps;
+        r.flags |= kFixDriftEstimated;
+      } else {
+        ++diag_.drift_not_converged;
+      }
+    } else {
+      ++diag_.device_attitude_missing;
+    }
+  } else if (config_.drift == DriftMode::kFixes && m > 0 && f.has_attitude && fixes_.at(m - 1).fix.has_attitude) {
     const FixRecord<S>& prev = fixes_.at(m - 1);
     const DriftSolution<S> d = solveDrift<S>(samples_, config_.strapdown, prev.fix.t_meas_us, prev.state.q_nb,
                                              f.t_meas_us, q_fix, prev.corrections.gyro_drift_b_radps,

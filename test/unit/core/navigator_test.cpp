@@ -352,3 +352,75 @@ TEST(Navigator, OneSimulatedHourKeepsItsCountersAndTimeBase) {
   CHECK(pos_err < 0.05);
   CHECK(rig.loop.diagnostics().overruns == 0);
 }
+
+TEST(Navigator, DriftFromTheDevicesOwnAttitude) {
+  // Position-only fixes (after an initial attitude) with a real gyro drift: drift off leaves it
+  // uncorrected; drift from the device's AHRS attitude, given in the device's own frame (here a fixed
+  // rotation away from ENU, as a NED frame would be), recovers it, because only relative rotations count.
+  ScenarioSpec spec;
+  spec.duration_s = 12.0;
+  Scenario sc(spec);
+  for (std::size_t i = 1; i < sc.fixes().size(); ++i) sc.fixes()[i].has_attitude = false;
+  const Eigen::Quaterniond q_dev_enu(Eigen::AngleAxisd(M_PI, Eigen::Vector3d(1, 1, 0).normalized()));
+  auto runMode = [&](irbnav::core::DriftMode mode, irbnav::core::NavOutput<double>* out,
+                     irbnav::core::NavigatorDiagnostics* diag) {
+    irbnav::core::NavigatorConfig cfg;
+    cfg.drift = mode;
+    irbnav::core::SampleHistory<double, 2048> samples;
+    irbnav::core::FixHistory<double, 32> fixes;
+    irbnav::core::AttitudeHistory<double, 2048> attitudes;
+    irbnav::core::Navigator<double> nav(cfg, samples, fixes, &attitudes);
+    std::size_t next = 0;
+    for (const auto& s : sc.samples()) {
+      nav.onImu(s);
+      irbnav::hal::AttitudeSample a;
+      a.t_meas_us = s.t_meas_us;
+      const Eigen::Quaterniond q = q_dev_enu * sc.truthAt(s.t_meas_us).q_nb;
+      a.q_nb = {q.w(), q.x(), q.y(), q.z()};
+      nav.onDeviceAttitude(a);
+      while (next < sc.fixes().size() && sc.fixes()[next].t_meas_us <= s.t_meas_us) nav.onFix(sc.fixes()[next++]);
+    }
+    *out = nav.output();
+    *diag = nav.diagnostics();
+  };
+  irbnav::core::NavOutput<double> off;
+  irbnav::core::NavOutput<double> dev;
+  irbnav::core::NavigatorDiagnostics d_off;
+  irbnav::core::NavigatorDiagnostics d_dev;
+  runMode(irbnav::core::DriftMode::kOff, &off, &d_off);
+  runMode(irbnav::core::DriftMode::kDevice, &dev, &d_dev);
+  const double drift_err = (dev.corrections.gyro_drift_b_radps - spec.gyro_drift_b_radps).norm();
+  const double pos_off = (off.state.p_n_m - sc.truthAt(off.state.t_us).p_n_m).norm();
+  const double pos_dev = (dev.state.p_n_m - sc.truthAt(dev.state.t_us).p_n_m).norm();
+  if (verbose()) {
+    std::printf("\n  device drift: drift err %.3e rad/s; end position err %.3e m (drift off: %.3e m)", drift_err,
+                pos_dev, pos_off);
+  }
+  CHECK(drift_err < 1e-5);
+  CHECK(pos_dev < 1e-3);
+  CHECK(pos_off > 100.0 * pos_dev);
+  CHECK_EQUAL(sc.samples().size(), d_dev.device_attitudes);
+  CHECK_EQUAL(0u, d_dev.device_attitude_missing);
+}
+
+TEST(Navigator, DeviceAttitudesAreValidated) {
+  irbnav::core::SampleHistory<double, 64> samples;
+  irbnav::core::FixHistory<double, 8> fixes;
+  irbnav::core::AttitudeHistory<double, 64> attitudes;
+  irbnav::core::NavigatorConfig cfg;
+  cfg.drift = irbnav::core::DriftMode::kDevice;
+  irbnav::core::Navigator<double> without(cfg, samples, fixes);
+  irbnav::hal::AttitudeSample a;
+  a.t_meas_us = 10;
+  CHECK(without.onDeviceAttitude(a) == irbnav::hal::Status::kUnsupported);
+  irbnav::core::Navigator<double> nav(cfg, samples, fixes, &attitudes);
+  CHECK(nav.onDeviceAttitude(a) == irbnav::hal::Status::kOk);
+  CHECK(nav.onDeviceAttitude(a) == irbnav::hal::Status::kTimeNotIncreasing);
+  a.t_meas_us = 20;
+  a.q_nb = {0.5, 0.5, 0.0, 0.0};
+  CHECK(nav.onDeviceAttitude(a) == irbnav::hal::Status::kInvalidSample);
+  a.q_nb = {std::numeric_limits<double>::quiet_NaN(), 0.0, 0.0, 0.0};
+  CHECK(nav.onDeviceAttitude(a) == irbnav::hal::Status::kInvalidSample);
+  CHECK_EQUAL(3u, nav.diagnostics().device_attitudes_rejected);
+  CHECK_EQUAL(1u, nav.diagnostics().device_attitudes);
+}

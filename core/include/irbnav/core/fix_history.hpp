@@ -23,6 +23,7 @@ enum FixRecordFlags : std::uint8_t {
   kFixIllConditioned = 1u << 3,  ///< The 6×6 system was ill-conditioned: bias kept, velocity by least squares.
   kFixWindowTruncated = 1u << 4, ///< The history did not reach back to the window's first fix.
   kFixAttitudeKnown = 1u << 5,   ///< q_nb is a fix attitude or was propagated from one.
+  kFixDeviceAligned = 1u << 6,   ///< device_to_n is known (DriftMode::kDevice).
 };
 
 template <typename S>
@@ -32,6 +33,9 @@ struct FixRecord {
   ImuCorrections<S> corrections{};  ///< Bias and drift used from this fix on.
   std::uint8_t flags = 0;
   double condition = 0.0;           ///< Of the 6×6 system, when solved.
+  /// DriftMode::kDevice: the rotation from the device's reference frame to ENU, learnt at the newest fix
+  /// with an attitude (q_fix ⊗ q_dev⁻¹), so that a position-only fix takes the attitude device_to_n ⊗ q_dev.
+  Quat<S> device_to_n = Quat<S>::Identity();
 };
 
 template <typename S>

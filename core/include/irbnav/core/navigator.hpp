@@ -16,6 +16,7 @@
 
 #include <cstdint>
 
+#include "irbnav/core/attitude_history.hpp"
 #include "irbnav/core/drift_estimator.hpp"
 #include "irbnav/core/fix_history.hpp"
 #include "irbnav/core/nav_state.hpp"
@@ -24,6 +25,7 @@
 #include "irbnav/core/velocity_bias_estimator.hpp"
 #include "irbnav/core/strapdown.hpp"
 #include "irbnav/hal/absolute_fix.hpp"
+#include "irbnav/hal/attitude_sample.hpp"
 #include "irbnav/hal/imu_sample.hpp"
 #include "irbnav/hal/status.hpp"
 
@@ -55,7 +57,7 @@ enum class FixOutcome : std::uint8_t {
   kNotYetCovered, ///< The history does not reach its capture time yet: offer it again later.
   kTooOld,        ///< Its capture time is before the oldest recorded sample (never clamped).
   kDuplicate,     ///< A fix with this capture time was already applied.
-  kUnsupported,   ///< DriftMode::kDevice: device attitude is not wired yet.
+  kUnsupported,   ///< DriftMode::kDevice without a device-attitude history.
 };
 const char* fixOutcomeName(FixOutcome o);
 
@@ -72,6 +74,9 @@ struct NavigatorDiagnostics {
   std::uint32_t drift_not_converged = 0;
   std::uint32_t windows_truncated = 0;    ///< History too short for a window: size the horizon up.
   std::uint32_t fixes_evicted = 0;        ///< Records dropped because the fix history was full.
+  std::uint64_t device_attitudes = 0;     ///< Device attitudes recorded (DriftMode::kDevice).
+  std::uint64_t device_attitudes_rejected = 0;  ///< Non-finite, far from unit norm, or not increasing.
+  std::uint32_t device_attitude_missing = 0;    ///< Drift solves skipped: no device attitude at a fix time.
   std::uint64_t replay_steps_total = 0;   ///< Strapdown steps spent in onFix (estimates and replays).
   std::uint64_t replay_steps_last = 0;
   std::uint64_t replay_steps_max = 0;     ///< The worst single fix arrival.
@@ -91,11 +96,16 @@ struct NavOutput {
 template <typename S>
 class Navigator {
  public:
-  Navigator(const NavigatorConfig& config, SampleHistoryBase<S>& samples, FixHistoryBase<S>& fixes);
+  /// `device_attitudes` is needed by DriftMode::kDevice only (may be null otherwise).
+  Navigator(const NavigatorConfig& config, SampleHistoryBase<S>& samples, FixHistoryBase<S>& fixes,
+            AttitudeHistoryBase<S>* device_attitudes = nullptr);
 
   /// Records the sample and propagates the real-time state. kInvalidSample / kTimeNotIncreasing: ignored
   /// and counted.
   hal::Status onImu(const hal::ImuSample& sample);
+  /// Records the device's own attitude (DriftMode::kDevice). Non-finite, |q| off by more than 1e-2, or not
+  /// after the previous one: kInvalidSample / kTimeNotIncreasing, counted. kUnsupported without a history.
+  hal::Status onDeviceAttitude(const hal::AttitudeSample& sample);
   /// Applies a validated fix (see FixQueue) with rewind and replay.
   FixOutcome onFix(const hal::AbsoluteFix& fix);
 
@@ -119,6 +129,7 @@ class Navigator {
   NavigatorConfig config_;
   SampleHistoryBase<S>& samples_;
   FixHistoryBase<S>& fixes_;
+  AttitudeHistoryBase<S>* device_;
   Strapdown<S> live_;
   bool live_started_ = false;
   NavOutput<S> output_{};

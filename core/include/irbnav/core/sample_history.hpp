@@ -15,6 +15,7 @@
 #include <cstdint>
 
 #include "irbnav/core/fixed_storage.hpp"
+#include "irbnav/core/timed_ring.hpp"
 #include "irbnav/hal/imu_sample.hpp"
 #include "irbnav/hal/time.hpp"
 
@@ -61,64 +62,16 @@ struct ImuRecord {
   }
 };
 
+/// The capacity-erased history of IMU records (see timed_ring.hpp).
 template <typename S>
-class SampleHistoryBase {
- public:
-  std::size_t size() const { return size_; }
-  std::size_t capacity() const { return capacity_; }
-  bool empty() const { return size_ == 0; }
-  /// i = 0 is the oldest record. Precondition: i < size().
-  const ImuRecord<S>& at(std::size_t i) const { return storage_[(head_ + i) % capacity_]; }
-  const ImuRecord<S>& newest() const { return at(size_ - 1); }
-  hal::TimeUs oldestTimeUs() const { return empty() ? hal::kTimeUnknownUs : at(0).t_meas_us; }
-  hal::TimeUs newestTimeUs() const { return empty() ? hal::kTimeUnknownUs : newest().t_meas_us; }
-
-  /// Appends (times must increase; the caller checks). Overwrites the oldest record when full.
-  void push(const ImuRecord<S>& r) {
-    if (size_ == capacity_) {
-      storage_[head_] = r;
-      head_ = (head_ + 1) % capacity_;
-      ++overwritten_;
-      return;
-    }
-    storage_[(head_ + size_) % capacity_] = r;
-    ++size_;
-  }
-
-  /// Index of the first record with t_meas_us > t (size() if none). Binary search.
-  std::size_t upperBound(hal::TimeUs t) const {
-    std::size_t lo = 0;
-    std::size_t hi = size_;
-    while (lo < hi) {
-      const std::size_t mid = lo + (hi - lo) / 2;
-      if (at(mid).t_meas_us <= t) lo = mid + 1; else hi = mid;
-    }
-    return lo;
-  }
-
-  std::uint64_t overwritten() const { return overwritten_; }
-  void clear() { head_ = size_ = 0; }
-
- protected:
-  SampleHistoryBase(ImuRecord<S>* storage, std::size_t capacity) : storage_(storage), capacity_(capacity) {}
-  ~SampleHistoryBase() = default;
-  SampleHistoryBase(const SampleHistoryBase&) = delete;
-  SampleHistoryBase& operator=(const SampleHistoryBase&) = delete;
-
- private:
-  ImuRecord<S>* storage_;
-  std::size_t capacity_;
-  std::size_t head_ = 0;
-  std::size_t size_ = 0;
-  std::uint64_t overwritten_ = 0;
-};
+using SampleHistoryBase = TimedRingBase<ImuRecord<S>>;
 
 template <typename S, std::size_t N>
-class SampleHistory final : private FixedStorage<ImuRecord<S>, N>, public SampleHistoryBase<S> {
+class SampleHistory final : private FixedStorage<ImuRecord<S>, N>, public TimedRingBase<ImuRecord<S>> {
   static_assert(N >= 16, "a history shorter than 16 samples cannot hold a fix window");
 
  public:
-  SampleHistory() : FixedStorage<ImuRecord<S>, N>(), SampleHistoryBase<S>(this->storage.data(), N) {}
+  SampleHistory() : FixedStorage<ImuRecord<S>, N>(), TimedRingBase<ImuRecord<S>>(this->storage.data(), N) {}
   static constexpr std::size_t kBytes = sizeof(ImuRecord<S>) * N;  ///< Storage of the ring.
 };
 
