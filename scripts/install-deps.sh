@@ -14,7 +14,7 @@ host_pkgs=(cmake ninja-build pkg-config g++ git libeigen3-dev libserialport-dev 
 cross_pkgs=(g++-aarch64-linux-gnu qemu-user gcc-arm-none-eabi libstdc++-arm-none-eabi-newlib
             qemu-system-arm)
 arm64_pkgs=(libcpputest-dev:arm64 libserialport-dev:arm64 libusb-1.0-0-dev:arm64 libbenchmark-dev:arm64
-            libfmt-dev:arm64)
+            libfmt-dev:arm64 libc6:arm64 libstdc++6:arm64)
 
 missing() {
   local out=()

@@ -43,6 +43,9 @@ irbnav_add_test_binary(irbnav_core_tests
           unit/core/navigator_test.cpp unit/core/navigator_heap_test.cpp unit/core/drift_estimator_test.cpp
           unit/core/fix_queue_test.cpp unit/core/sample_history_test.cpp
   LIBS irbnav_core)
+if(CMAKE_BUILD_TYPE STREQUAL "Release" OR CMAKE_BUILD_TYPE STREQUAL "RelWithDebInfo")
+  target_compile_definitions(irbnav_core_tests PRIVATE IRBNAV_FULL_HOUR_TEST=1)
+endif()
 irbnav_add_test_binary(irbnav_drivers_tests
   SOURCES unit/drivers/gx3/tick_unwrapper_test.cpp
   LIBS irbnav_drv_gx3)

@@ -9,4 +9,8 @@ set(CMAKE_LIBRARY_ARCHITECTURE aarch64-linux-gnu)
 set(CMAKE_FIND_ROOT_PATH_MODE_PROGRAM NEVER)
 # Debian 12 ships no aarch64-linux-gnu-pkg-config wrapper: point pkg-config at the multiarch .pc files.
 set(ENV{PKG_CONFIG_LIBDIR} "/usr/lib/aarch64-linux-gnu/pkgconfig:/usr/share/pkgconfig")
-set(CMAKE_CROSSCOMPILING_EMULATOR qemu-aarch64 -L /usr/aarch64-linux-gnu)
+# No `-L /usr/aarch64-linux-gnu`: that sysroot's libc (libc6-arm64-cross 2.36-8cross1) differs from the
+# multiarch libc6:arm64 (2.36-9+deb12u*) the binaries link against, and with it every program that starts a
+# thread hangs before main. Without -L, qemu resolves the multiarch /lib/aarch64-linux-gnu (installed by
+# scripts/install-deps.sh).
+set(CMAKE_CROSSCOMPILING_EMULATOR qemu-aarch64)

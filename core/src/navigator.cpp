@@ -31,7 +31,12 @@ const char* fixOutcomeName(FixOutcome o) {
 template <typename S>
 Navigator<S>::Navigator(const NavigatorConfig& config, SampleHistoryBase<S>& samples, FixHistoryBase<S>& fixes,
                         AttitudeHistoryBase<S>* device_attitudes)
-    : config_(config), samples_(samples), fixes_(fixes), device_(device_attitudes), live_(config.strapdown) {}
+    : config_(config),
+      samples_(samples),
+      fixes_(fixes),
+      device_(device_attitudes),
+      live_(config.strapdown),
+      cursor_(config.strapdown) {}
 
 template <typename S>
 hal::Status Navigator<S>::onDeviceAttitude(const hal::AttitudeSample& sample) {
@@ -98,6 +103,13 @@ FixAnchor<S> Navigator<S>::anchorOf(std::size_t i) const {
 
 template <typename S>
 FixOutcome Navigator<S>::onFix(const hal::AbsoluteFix& fix) {
+  const FixOutcome o = submitFix(fix);
+  if (o == FixOutcome::kApplied) work(UINT64_MAX);
+  return o;
+}
+
+template <typename S>
+FixOutcome Navigator<S>::submitFix(const hal::AbsoluteFix& fix) {
   if (config_.drift == DriftMode::kDevice && device_ == nullptr) return FixOutcome::kUnsupported;
   if (samples_.empty() || fix.t_meas_us > samples_.newestTimeUs()) {
     ++diag_.fixes_not_covered;
@@ -118,33 +130,85 @@ FixOutcome Navigator<S>::onFix(const hal::AbsoluteFix& fix) {
   while (first_in_history < fixes_.size() && fixes_.at(first_in_history).fix.t_meas_us < samples_.oldestTimeUs()) {
     ++first_in_history;
   }
-  if (first_in_history > 2) {
-    fixes_.dropOldest(first_in_history - 2);
-    idx -= first_in_history - 2;
-  }
-  if (fixes_.size() == fixes_.capacity()) {
-    if (idx == 0) {
+  std::size_t dropped = first_in_history > 2 ? first_in_history - 2 : 0;
+  if (fixes_.size() - dropped == fixes_.capacity()) {
+    if (idx == dropped) {
       ++diag_.fixes_too_old;
       return FixOutcome::kTooOld;
     }
-    fixes_.dropOldest(1);
-    --idx;
+    ++dropped;
     ++diag_.fixes_evicted;
   }
+  fixes_.dropOldest(dropped);
+  idx -= dropped;
   if (idx < fixes_.size()) ++diag_.fixes_out_of_order;
   fixes_.insertAt(idx, fix);
-
-  std::uint64_t steps = 0;
-  for (std::size_t m = idx; m < fixes_.size(); ++m) deriveFix(m, &steps);
-  replayToPresent(&steps);
   ++diag_.fixes_applied;
-  const auto refixes = static_cast<std::uint32_t>(fixes_.size() - idx);
-  if (refixes > diag_.refixes_max) diag_.refixes_max = refixes;
-  diag_.replay_steps_last = steps;
-  diag_.replay_steps_total += steps;
-  if (steps > diag_.replay_steps_max) diag_.replay_steps_max = steps;
+
+  if (job_.active) {
+    ++diag_.jobs_restarted;
+    const std::size_t next = job_.next_fix > dropped ? job_.next_fix - dropped : 0;
+    job_.next_fix = job_.replaying ? idx : (idx < next ? idx : next);
+    job_.first_fix = job_.first_fix > dropped ? job_.first_fix - dropped : 0;
+    if (idx < job_.first_fix) job_.first_fix = idx;
+    job_.replaying = false;
+  } else {
+    job_ = Job{};
+    job_.active = true;
+    job_.next_fix = idx;
+    job_.first_fix = idx;
+  }
   updateOutput();
   return FixOutcome::kApplied;
+}
+
+template <typename S>
+std::uint64_t Navigator<S>::work(std::uint64_t max_steps) {
+  if (!job_.active) return 0;
+  ++job_.calls;
+  std::uint64_t spent = 0;
+  while (job_.active && spent < max_steps) {
+    if (!job_.replaying) {
+      if (job_.next_fix < fixes_.size()) {
+        std::uint64_t steps = 0;
+        deriveFix(job_.next_fix++, &steps);  // one derivation is not split
+        spent += steps;
+        continue;
+      }
+      // Derivations done: start the replay cursor at the newest fix, primed as SegmentRunner does.
+      const FixRecord<S>& last = fixes_.at(fixes_.size() - 1);
+      SegmentRunner<S> run(samples_, config_.strapdown);
+      run.start(last.state, last.corrections);
+      cursor_ = run.strapdown();
+      job_.replaying = true;
+      continue;
+    }
+    // Step the records after the cursor (found by time: the ring may have moved between calls).
+    std::size_t i = samples_.upperBound(cursor_.state().t_us);
+    while (i < samples_.size() && spent < max_steps) {
+      cursor_.step(samples_.at(i++).toSample());
+      ++spent;
+    }
+    if (i == samples_.size()) finishJob();
+  }
+  job_.steps += spent;
+  diag_.replay_steps_total += spent;
+  if (!job_.active) {  // finished in this call
+    diag_.replay_steps_last = job_.steps;
+    if (job_.steps > diag_.replay_steps_max) diag_.replay_steps_max = job_.steps;
+  }
+  return spent;
+}
+
+template <typename S>
+void Navigator<S>::finishJob() {
+  live_ = cursor_;
+  live_started_ = true;
+  job_.active = false;
+  if (job_.calls > 1) ++diag_.jobs_split;
+  const auto refixes = static_cast<std::uint32_t>(fixes_.size() - job_.first_fix);
+  if (refixes > diag_.refixes_max) diag_.refixes_max = refixes;
+  updateOutput();
 }
 
 template <typename S>
@@ -268,21 +332,11 @@ void Navigator<S>::deriveFix(std::size_t m, std::uint64_t* steps) {
 }
 
 template <typename S>
-void Navigator<S>::replayToPresent(std::uint64_t* steps) {
-  const FixRecord<S>& last = fixes_.at(fixes_.size() - 1);
-  SegmentRunner<S> run(samples_, config_.strapdown);
-  run.start(last.state, last.corrections);
-  run.advanceTo(samples_.newestTimeUs());
-  *steps += run.steps();
-  live_ = run.strapdown();
-  live_started_ = true;
-}
-
-template <typename S>
 void Navigator<S>::updateOutput() {
   if (!live_started_) {
     output_.status = NavStatus::kInitialising;
     output_.position_valid = false;
+    output_.replay_pending = job_.active;
     return;
   }
   const FixRecord<S>& last = fixes_.at(fixes_.size() - 1);
@@ -297,6 +351,7 @@ void Navigator<S>::updateOutput() {
     output_.status = NavStatus::kTracking;
   }
   output_.position_valid = output_.status != NavStatus::kInitialising;
+  output_.replay_pending = job_.active;
 }
 
 template class Navigator<float>;

@@ -51,7 +51,10 @@ irbnav::core::SampleHistory<float, kHistory> g_samples;
 irbnav::core::FixHistory<float, 16> g_fixes;
 irbnav::core::FixQueue<8> g_fix_queue;  // producer: the fix link's ISR (issue 9); consumer: the loop
 irbnav::core::Navigator<float> g_nav(irbnav::core::NavigatorConfig{}, g_samples, g_fixes);
-irbnav::core::NavLoop<float> g_loop(g_nav, g_fix_queue, irbnav::core::NavLoopConfig{});
+// At ~1.5-4 µs per float step on a Cortex-M4F (docs/navigator.md), 1,000 replay steps per 10 ms loop step
+// leave room for the live step; longer replays are split across loop steps.
+constexpr irbnav::core::NavLoopConfig kLoopConfig{10'000, 10'000, 1'000, 4};
+irbnav::core::NavLoop<float> g_loop(g_nav, g_fix_queue, kLoopConfig);
 volatile std::uint32_t g_samples_in = 0;  // visible to a debugger
 
 }  // namespace

@@ -321,9 +321,9 @@ TEST(Navigator, BiasOffModeUsesTwoFixVelocity) {
 TEST(Navigator, OneSimulatedHourKeepsItsCountersAndTimeBase) {
   // 3600 s at 100 Hz, a fix every 2 s arriving 1.5 s late: counters add up, the output time is exactly the
   // newest sample's (no drift in the time base), and the error stays bounded to the end. The whole hour
-  // runs in the optimised presets (host-release, aarch64-linux); the unoptimised ones (debug, ASan,
-  // no-malloc: ~90 s for the hour) run its first 10 minutes.
-#if defined(NDEBUG)
+  // runs in the optimised presets (host-release 1.3 s, aarch64-linux under qemu); the unoptimised ones
+  // (debug, ASan, no-malloc: ~90 s for the hour) run its first 10 minutes.
+#if defined(IRBNAV_FULL_HOUR_TEST)
   constexpr double kDurationS = 3600.0;
 #else
   constexpr double kDurationS = 600.0;
@@ -423,4 +423,106 @@ TEST(Navigator, DeviceAttitudesAreValidated) {
   CHECK(nav.onDeviceAttitude(a) == irbnav::hal::Status::kInvalidSample);
   CHECK_EQUAL(3u, nav.diagnostics().device_attitudes_rejected);
   CHECK_EQUAL(1u, nav.diagnostics().device_attitudes);
+}
+
+TEST(Navigator, SplitReplaysGiveTheSameBits) {
+  // A budget of 60 strapdown steps per loop step (a fix arrival costs ~1,500): every rewind and replay is
+  // spread over many loop steps, and the trajectory is still the on-time one, bit for bit.
+  ScenarioSpec spec;
+  spec.duration_s = 16.0;
+  Scenario sc(spec);
+  sc.setLatency([](std::size_t) { return DurationUs{0}; });
+  NavRig<double> on_time;
+  on_time.run(sc.samples(), sc.byArrival());
+  sc.setLatency([](std::size_t i) { return i % 2 == 0 ? DurationUs{2'500'000} : DurationUs{700'000}; });
+  irbnav::core::NavLoopConfig tight;
+  tight.budget_replay_steps = 60;
+  NavRig<double> split(irbnav::core::NavigatorConfig{}, tight);
+  split.run(sc.samples(), sc.byArrival());
+  const auto& d = split.nav.diagnostics();
+  const auto& ld = split.loop.diagnostics();
+  if (verbose()) {
+    std::printf("\n  split replays: %u jobs split, %u restarted, %llu loop steps with a pending replay, %llu overruns",
+                d.jobs_split, d.jobs_restarted, static_cast<unsigned long long>(ld.steps_with_pending_replay),
+                static_cast<unsigned long long>(ld.overruns));
+  }
+  CHECK(d.jobs_split > 5u);
+  CHECK(ld.steps_with_pending_replay > 20u);  // one derivation per step, then the replay chases the samples
+  // The fixes captured at 14.5 s and 15.5 s arrive after the end of the data (17.0 s and 16.2 s): the
+  // comparison stops at 14.5 s. The job caught up before the data ended, and no loop step spent more
+  // than one derivation over its budget.
+  CHECK(!split.nav.busy());
+  CHECK(ld.worst_step_replay_steps < 60u + 3000u);
+  std::size_t k = 0;
+  std::size_t compared = 0;
+  bool equal = true;
+  split.nav.replayTrajectory(split.samples.oldestTimeUs(), [&](const irbnav::core::NavState<double>& s, NavStatus) {
+    while (k < on_time.outputs.size() && on_time.outputs[k].state.t_us < s.t_us) ++k;
+    if (k < on_time.outputs.size() && on_time.outputs[k].state.t_us == s.t_us && s.t_us < 14'500'000) {
+      const bool eq = sameState(on_time.outputs[k].state, s);
+      if (!eq && equal && verbose()) {
+        std::printf("\n  split: first mismatch at %lld us, |dp| %.3e", static_cast<long long>(s.t_us),
+                    (on_time.outputs[k].state.p_n_m - s.p_n_m).norm());
+      }
+      equal = equal && eq;
+      ++compared;
+    }
+  });
+  CHECK(equal);
+  CHECK(compared > 500);
+}
+
+TEST(Navigator, WhileAReplayIsPendingTheOutputCoastsOnTheOldEstimates) {
+  // All fixes on time except the one captured at 6.5 s, which arrives at 8.2 s, with a budget of 2 steps
+  // per loop step: the replay of ~70 samples gains one sample per loop step on the live ones, so the
+  // on-time fix at 8.5 s arrives while it still runs, and restarts it. Until its replay catches up, the output is bitwise that of a run that never got it;
+  // once caught up, bitwise that of the run that had it all along (the replay then catches up the
+  // live samples that came meanwhile).
+  ScenarioSpec spec;
+  spec.duration_s = 12.0;
+  Scenario sc(spec);
+  std::vector<AbsoluteFix> all = sc.byArrival();
+  std::vector<AbsoluteFix> without;
+  for (const AbsoluteFix& f : all) {
+    if (f.t_meas_us != 6'500'000) without.push_back(f);
+  }
+  std::vector<AbsoluteFix> late_one = all;
+  for (AbsoluteFix& f : late_one) {
+    if (f.t_meas_us == 6'500'000) f.t_rx_us = 8'200'000;
+  }
+  std::stable_sort(late_one.begin(), late_one.end(),
+                   [](const AbsoluteFix& a, const AbsoluteFix& b) { return a.t_rx_us < b.t_rx_us; });
+  NavRig<double> oracle_without;
+  oracle_without.run(sc.samples(), std::vector<AbsoluteFix>(without.begin(), without.end()), 9'400'000);
+  irbnav::core::NavLoopConfig tight;
+  tight.budget_replay_steps = 2;
+  NavRig<double> rig(irbnav::core::NavigatorConfig{}, tight);
+  rig.run(sc.samples(), late_one, 9'400'000);
+  std::size_t pending = 0;
+  bool coasting_equal = true;
+  for (std::size_t k = 0; k < rig.outputs.size(); ++k) {
+    if (rig.outputs[k].replay_pending && rig.outputs[k].state.t_us >= 8'200'000 &&
+        rig.outputs[k].state.t_us < 8'500'000) {  // the fix at 8.5 s joins the job: the premise ends there
+      ++pending;
+      const bool eq = sameState(rig.outputs[k].state, oracle_without.outputs[k].state);
+      if (!eq && coasting_equal && verbose()) {
+        std::printf("\n  coasting: first mismatch at %lld us (oracle %lld us), |dp| %.3e",
+                    static_cast<long long>(rig.outputs[k].state.t_us),
+                    static_cast<long long>(oracle_without.outputs[k].state.t_us),
+                    (rig.outputs[k].state.p_n_m - oracle_without.outputs[k].state.p_n_m).norm());
+      }
+      coasting_equal = coasting_equal && eq;
+    }
+  }
+  if (verbose()) std::printf("\n  one late fix, budget 2: %zu loop steps coasting on the old estimates", pending);
+  CHECK(pending > 10u);
+  CHECK(coasting_equal);
+  // The on-time fix at 8.5 s arrived while the job ran and restarted it; all caught up by 9.4 s, and then
+  // bitwise the run that had every fix on time.
+  CHECK(rig.nav.diagnostics().jobs_restarted >= 1u);
+  CHECK(!rig.nav.busy());
+  NavRig<double> oracle_all;
+  for (AbsoluteFix& f : all) f.t_rx_us = f.t_meas_us;
+  oracle_all.run(sc.samples(), all, 9'400'000);
+  CHECK(sameState(oracle_all.nav.output().state, rig.nav.output().state));
 }

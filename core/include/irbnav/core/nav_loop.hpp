@@ -2,16 +2,18 @@
 /// @file
 /// NavLoop: the fixed-period step of the navigation loop (docs/navigator.md, "The timed loop").
 ///
-/// Each step(now_us) delivers, in queue order, every queued fix whose arrival time has passed (t_rx_us ≤
-/// now_us) to the navigator. A fix whose capture time the IMU history does not reach yet stays at the head
-/// of the queue and is offered again at the next step. The loop never reads a clock: on the rig the caller
+/// Each step(now_us) submits, in queue order, every queued fix whose arrival time has passed (t_rx_us ≤
+/// now_us) to the navigator, then lets it work on the rewind and replay for at most budget_replay_steps
+/// strapdown steps. A fix whose capture time the IMU history does not reach yet stays at the head of the
+/// queue and is offered again at the next step. The loop never reads a clock: on the rig the caller
 /// passes hal::monotonicNow(), in simulation a virtual clock (the time of the newest sample), so a replayed
 /// fix becomes visible exactly when the rig would have seen it.
 /// Deadline monitoring: the work of a step is measured in strapdown steps (deterministic); the caller,
 /// which owns the clock, may report each step's wall time with recordStepDuration() against the budget.
-/// Replay policy: a fix's replay runs to completion inside the step that delivers it (its cost is
-/// bounded by the history horizon; see docs/navigator.md for the figures); a step whose work exceeds
-/// budget_replay_steps is counted as an overrun. Never allocates.
+/// Replay policy (docs/navigator.md): work beyond the budget is split across steps: the navigator keeps
+/// propagating on the previous estimates until the replay catches up, then switches (the result is
+/// bitwise the same as an unsplit replay). One fix derivation is never split, so a step can exceed the
+/// budget by at most one derivation; such a step is counted as an overrun. Never allocates.
 
 #include <cstdint>
 
@@ -24,7 +26,7 @@ namespace irbnav::core {
 struct NavLoopConfig {
   hal::DurationUs period_us = 10'000;            ///< Nominal step period (100 Hz).
   hal::DurationUs budget_us = 10'000;            ///< Wall-time budget of one step (reported by the caller).
-  std::uint64_t budget_replay_steps = 20'000;    ///< Strapdown steps one loop step may spend.
+  std::uint64_t budget_replay_steps = 20'000;    ///< Strapdown steps one loop step may spend on fixes.
   int max_fixes_per_step = 8;                    ///< Fixes delivered per step at most (the rest wait).
 };
 
@@ -32,6 +34,7 @@ struct NavLoopDiagnostics {
   std::uint64_t steps = 0;
   std::uint64_t fixes_delivered = 0;
   std::uint64_t fixes_waiting_steps = 0;    ///< Steps that ended with a due fix still waiting for samples.
+  std::uint64_t steps_with_pending_replay = 0;  ///< Steps that ended with the replay not caught up yet.
   std::uint64_t overruns = 0;               ///< Steps over budget (work or reported wall time).
   std::uint64_t worst_step_replay_steps = 0;
   hal::DurationUs worst_step_us = 0;        ///< As reported by recordStepDuration().
@@ -68,18 +71,18 @@ std::uint64_t NavLoop<S>::step(hal::TimeUs now_us) {
   }
   diag_.last_now_us = now_us;
   ++diag_.steps;
-  std::uint64_t work = 0;
   hal::AbsoluteFix fix;
   for (int n = 0; n < config_.max_fixes_per_step && queue_.peek(fix) && fix.t_rx_us <= now_us; ++n) {
-    const FixOutcome o = nav_.onFix(fix);
+    const FixOutcome o = nav_.submitFix(fix);
     if (o == FixOutcome::kNotYetCovered) {
       ++diag_.fixes_waiting_steps;
       break;  // stays at the head: offered again next step
     }
     queue_.pop(fix);
     ++diag_.fixes_delivered;
-    if (o == FixOutcome::kApplied) work += nav_.diagnostics().replay_steps_last;
   }
+  const std::uint64_t work = nav_.work(config_.budget_replay_steps);
+  if (nav_.busy()) ++diag_.steps_with_pending_replay;
   if (work > diag_.worst_step_replay_steps) diag_.worst_step_replay_steps = work;
   if (work > config_.budget_replay_steps) ++diag_.overruns;
   return work;

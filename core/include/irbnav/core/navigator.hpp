@@ -2,12 +2,17 @@
 /// @file
 /// Navigator: the paper's method with rewind and replay (docs/navigator.md).
 ///
-/// onImu(sample) records the sample and propagates the real-time state. onFix(fix) takes a fix whose
-/// capture time the history covers, inserts it in capture order, and re-derives every fix from it to the
-/// newest: at each fix the position (and attitude, if the fix has one) is reset to the fix, the gyro drift
+/// onImu(sample) records the sample and propagates the real-time state. submitFix(fix) takes a fix whose
+/// capture time the history covers, inserts it in capture order and schedules the re-derivation of every
+/// fix from it to the newest; work(max_steps) carries that job out within a budget of strapdown steps
+/// (onFix() = submitFix() + all the work at once). The job: at each fix the position (and attitude, if the fix has one) is reset to the fix, the gyro drift
 /// is solved exactly from this fix's and the previous fix's attitudes, the velocity and accelerometer bias
 /// from this fix and the two before it (the 6×6 system), and the state is propagated with those estimates
-/// to the next fix; finally from the newest fix through the recorded samples to the present.
+/// to the next fix; finally from the newest fix through the recorded samples to the present (a cursor that
+/// chases the newest sample across calls). Until the job completes, the real-time state keeps propagating
+/// on the previous estimates (NavOutput::replay_pending); then the replayed state replaces it. A fix that
+/// arrives during a job restarts the derivation from its own place. Split or not, the steps are the same,
+/// in the same order, so the result is the same bits.
 /// Each derivation is a pure function of the fixes and the recorded samples, run through SegmentRunner,
 /// so the result does not depend on when or in which order the fixes arrived: with any latency pattern
 /// the trajectory equals the on-time run's, bit for bit in double (tested).
@@ -81,6 +86,8 @@ struct NavigatorDiagnostics {
   std::uint64_t replay_steps_last = 0;
   std::uint64_t replay_steps_max = 0;     ///< The worst single fix arrival.
   std::uint32_t refixes_max = 0;          ///< Most fixes re-derived by one arrival.
+  std::uint32_t jobs_split = 0;           ///< Jobs that needed more than one work() call to complete.
+  std::uint32_t jobs_restarted = 0;       ///< Jobs restarted by a fix that arrived while they ran.
 };
 
 /// The real-time output: the estimate known now.
@@ -91,6 +98,7 @@ struct NavOutput {
   NavStatus status = NavStatus::kInitialising;
   hal::DurationUs fix_age_us = -1;  ///< State time minus the newest applied fix's capture time; -1 before any fix.
   bool position_valid = false;      ///< False while initialising.
+  bool replay_pending = false;      ///< A fix was accepted but its replay has not caught up yet.
 };
 
 template <typename S>
@@ -106,8 +114,14 @@ class Navigator {
   /// Records the device's own attitude (DriftMode::kDevice). Non-finite, |q| off by more than 1e-2, or not
   /// after the previous one: kInvalidSample / kTimeNotIncreasing, counted. kUnsupported without a history.
   hal::Status onDeviceAttitude(const hal::AttitudeSample& sample);
-  /// Applies a validated fix (see FixQueue) with rewind and replay.
+  /// Applies a validated fix (see FixQueue) with rewind and replay, all at once.
   FixOutcome onFix(const hal::AbsoluteFix& fix);
+  /// Accepts a fix into the fix history and schedules its rewind and replay (kApplied), without doing it.
+  FixOutcome submitFix(const hal::AbsoluteFix& fix);
+  /// Carries the scheduled job forward by about max_steps strapdown steps (at least one fix derivation,
+  /// which is not split). Returns the steps spent; busy() tells whether work remains.
+  std::uint64_t work(std::uint64_t max_steps);
+  bool busy() const { return job_.active; }
 
   const NavOutput<S>& output() const { return output_; }
   const NavigatorDiagnostics& diagnostics() const { return diag_; }
@@ -121,8 +135,17 @@ class Navigator {
   void replayTrajectory(hal::TimeUs t_from_us, Visit&& visit) const;
 
  private:
+  struct Job {
+    bool active = false;
+    bool replaying = false;     // derivations done; the cursor chases the newest sample
+    std::size_t next_fix = 0;   // next fix record to derive
+    std::size_t first_fix = 0;  // where this job started (for refixes_max)
+    std::uint64_t steps = 0;    // spent so far
+    std::uint32_t calls = 0;    // work() calls that advanced it
+  };
+
   void deriveFix(std::size_t m, std::uint64_t* steps);
-  void replayToPresent(std::uint64_t* steps);
+  void finishJob();
   void updateOutput();
   FixAnchor<S> anchorOf(std::size_t i) const;
 
@@ -131,6 +154,8 @@ class Navigator {
   FixHistoryBase<S>& fixes_;
   AttitudeHistoryBase<S>* device_;
   Strapdown<S> live_;
+  Strapdown<S> cursor_;
+  Job job_{};
   bool live_started_ = false;
   NavOutput<S> output_{};
   NavigatorDiagnostics diag_{};
