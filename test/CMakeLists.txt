@@ -41,7 +41,7 @@ irbnav_add_test_binary(irbnav_core_tests
   SOURCES unit/core/so3_test.cpp unit/core/gravity_test.cpp unit/core/synthetic_motion_test.cpp
           unit/core/strapdown_test.cpp unit/core/strapdown_status_test.cpp unit/core/strapdown_heap_test.cpp
           unit/core/navigator_test.cpp unit/core/navigator_heap_test.cpp unit/core/drift_estimator_test.cpp
-          unit/core/fix_queue_test.cpp unit/core/sample_history_test.cpp
+          unit/core/fix_queue_test.cpp unit/core/sample_history_test.cpp unit/core/nav_loop_test.cpp
   LIBS irbnav_core)
 if(CMAKE_BUILD_TYPE STREQUAL "Release" OR CMAKE_BUILD_TYPE STREQUAL "RelWithDebInfo")
   target_compile_definitions(irbnav_core_tests PRIVATE IRBNAV_FULL_HOUR_TEST=1)

@@ -67,6 +67,8 @@ int main() {
     while (g_imu.poll(sample) == Status::kOk) {
       if (g_nav.onImu(sample) == Status::kOk) g_samples_in = g_samples_in + 1;
     }
-    g_loop.step(irbnav::hal::monotonicNow());
+    const irbnav::hal::TimeUs t0 = irbnav::hal::monotonicNow();
+    g_loop.step(t0);
+    g_loop.recordStepDuration(irbnav::hal::monotonicNow() - t0);  // worst step and overruns, in wall time
   }
 }
