@@ -47,8 +47,12 @@ if(CMAKE_BUILD_TYPE STREQUAL "Release" OR CMAKE_BUILD_TYPE STREQUAL "RelWithDebI
   target_compile_definitions(irbnav_core_tests PRIVATE IRBNAV_FULL_HOUR_TEST=1)
 endif()
 irbnav_add_test_binary(irbnav_drivers_tests
-  SOURCES unit/drivers/gx3/tick_unwrapper_test.cpp
+  SOURCES unit/drivers/gx3/tick_unwrapper_test.cpp unit/drivers/gx3/mip_parser_test.cpp
   LIBS irbnav_drv_gx3)
+# Real recordings are read in place from ../shared/data beside the checkout (never copied into the repo);
+# a test that needs one says SKIPPED when the folder is absent.
+target_compile_definitions(irbnav_drivers_tests PRIVATE
+  IRBNAV_SHARED_DATA_DIR="${PROJECT_SOURCE_DIR}/../shared/data")
 irbnav_add_test_binary(irbnav_platform_tests
   SOURCES unit/platform/posix_clock_test.cpp
   LIBS irbnav_plat_posix)
