@@ -1,6 +1,7 @@
 # irbnav_drv_gx3: MicroStrain 3DM-GX3-35 (MIP protocol). Framing, decode and device layers land with
 # issue 4; the time base (tick unwrapping) is here from the foundation.
 add_library(irbnav_drv_gx3 STATIC
+  src/mip_ahrs_decode.cpp
   src/mip_parser.cpp
   src/tick_unwrapper.cpp
 )
