@@ -5,6 +5,8 @@
 #include <cstdio>
 #include <vector>
 
+#include "shared_capture.hpp"
+
 #include "CppUTest/TestHarness.h"
 
 using irbnav::drivers::gx3::AhrsDecodeStatus;
@@ -126,16 +128,8 @@ TEST(MipAhrsDecode, OtherSetsAreNotAhrs) {
 }
 
 TEST(MipAhrsDecode, TheRealCaptureDecodes) {
-  const char* path = IRBNAV_SHARED_DATA_DIR "/microstrain/mip_data.bin";
-  std::FILE* f = std::fopen(path, "rb");
-  if (f == nullptr) {
-    std::printf("\nSKIPPED MipAhrsDecode.TheRealCaptureDecodes: %s not found (../shared/data is absent)\n", path);
-    return;
-  }
   Bytes data;
-  std::uint8_t buf[4096];
-  for (std::size_t n; (n = std::fread(buf, 1, sizeof buf, f)) > 0;) data.insert(data.end(), buf, buf + n);
-  std::fclose(f);
+  if (!irbnav::test::readSharedCapture("microstrain/mip_data.bin", "MipAhrsDecode.TheRealCaptureDecodes", data)) return;
   MipParser parser;
   std::size_t ahrs = 0, with_accel = 0, with_gyro = 0, samples = 0, bad = 0;
   parser.feed(std::span<const std::uint8_t>(data), 0, [&](const MipPacketView& v) {

@@ -6,6 +6,8 @@
 #include <random>
 #include <vector>
 
+#include "shared_capture.hpp"
+
 #include "CppUTest/TestHarness.h"
 
 using irbnav::drivers::gx3::MipField;
@@ -166,16 +168,8 @@ TEST(MipParser, FieldLengthsMustAddUpToThePayloadLength) {
 }
 
 TEST(MipParser, TheRealCaptureParsesCompletely) {
-  const char* path = IRBNAV_SHARED_DATA_DIR "/microstrain/mip_data.bin";
-  std::FILE* f = std::fopen(path, "rb");
-  if (f == nullptr) {
-    std::printf("\nSKIPPED MipParser.TheRealCaptureParsesCompletely: %s not found (../shared/data is absent)\n", path);
-    return;
-  }
   Bytes data;
-  std::uint8_t buf[4096];
-  for (std::size_t n; (n = std::fread(buf, 1, sizeof buf, f)) > 0;) data.insert(data.end(), buf, buf + n);
-  std::fclose(f);
+  if (!irbnav::test::readSharedCapture("microstrain/mip_data.bin", "MipParser.TheRealCaptureParsesCompletely", data)) return;
   CHECK_EQUAL(368'940u, data.size());
   MipParser parser;
   std::size_t packets = 0;

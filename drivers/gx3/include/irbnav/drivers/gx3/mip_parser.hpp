@@ -100,6 +100,9 @@ class MipParser {
   void resync(Sink&& sink);
   template <typename Sink>
   void scan(std::size_t from, Sink&& sink);
+  // Hands the validated candidate to the sink and empties the buffer.
+  template <typename Sink>
+  void deliver(Sink&& sink);
 
   hal::DurationUs timeout_us_;
   std::array<std::uint8_t, kMipMaxPacketSize> buf_{};
@@ -117,15 +120,20 @@ void MipParser::feed(std::span<const std::uint8_t> chunk, hal::TimeUs t_rx_us, S
     }
     if (push(b, t_rx_us)) {
       if (validate()) {
-        ++counters_.packets;
-        sink(MipPacketView{buf_[2], std::span<const std::uint8_t>(buf_.data() + kMipHeaderSize, buf_[3]),
-                           std::span<const std::uint8_t>(buf_.data(), len_), t_rx_[0]});
-        len_ = 0;
+        deliver(sink);
       } else {
         resync(sink);
       }
     }
   }
+}
+
+template <typename Sink>
+void MipParser::deliver(Sink&& sink) {
+  ++counters_.packets;
+  sink(MipPacketView{buf_[2], std::span<const std::uint8_t>(buf_.data() + kMipHeaderSize, buf_[3]),
+                     std::span<const std::uint8_t>(buf_.data(), len_), t_rx_[0]});
+  len_ = 0;
 }
 
 template <typename Sink>
@@ -158,10 +166,7 @@ void MipParser::scan(std::size_t from, Sink&& sink) {
   for (std::size_t i = 0; i < n; ++i) {
     if (push(bytes[i], times[i])) {
       if (validate()) {
-        ++counters_.packets;
-        sink(MipPacketView{buf_[2], std::span<const std::uint8_t>(buf_.data() + kMipHeaderSize, buf_[3]),
-                           std::span<const std::uint8_t>(buf_.data(), len_), t_rx_[0]});
-        len_ = 0;
+        deliver(sink);
       } else {
         // Drop this candidate's sync and rescan what is left of it plus the rest of `bytes`.
         ++counters_.resyncs;
