@@ -5,10 +5,10 @@
 /// onImu(sample) records the sample and propagates the real-time state. submitFix(fix) takes a fix whose
 /// capture time the history covers, inserts it in capture order and schedules the re-derivation of every
 /// fix from it to the newest; work(max_steps) carries that job out within a budget of strapdown steps
-/// (onFix() = submitFix() + all the work at once). The job: at each fix the position (and attitude, if the fix has one) is reset to the fix, the gyro drift
-/// is solved exactly from this fix's and the previous fix's attitudes, the velocity and accelerometer bias
-/// from this fix and the two before it (the 6×6 system), and the state is propagated with those estimates
-/// to the next fix; finally from the newest fix through the recorded samples to the present (a cursor that
+/// (onFix() = submitFix() + all the work at once). The job: at each fix the position (and attitude, if the
+/// fix has one) is reset to the fix, the gyro drift is solved exactly from this fix's and the previous
+/// fix's attitudes, the velocity and accelerometer bias from this fix and the two before it (the 6×6
+/// system), and the state is propagated with those estimates to the next fix; finally from the newest fix through the recorded samples to the present (a cursor that
 /// chases the newest sample across calls). Until the job completes, the real-time state keeps propagating
 /// on the previous estimates (NavOutput::replay_pending); then the replayed state replaces it. A fix that
 /// arrives during a job restarts the derivation from its own place. Split or not, the steps are the same,
@@ -82,9 +82,9 @@ struct NavigatorDiagnostics {
   std::uint64_t device_attitudes = 0;     ///< Device attitudes recorded (DriftMode::kDevice).
   std::uint64_t device_attitudes_rejected = 0;  ///< Non-finite, far from unit norm, or not increasing.
   std::uint32_t device_attitude_missing = 0;    ///< Drift solves skipped: no device attitude at a fix time.
-  std::uint64_t replay_steps_total = 0;   ///< Strapdown steps spent in onFix (estimates and replays).
-  std::uint64_t replay_steps_last = 0;
-  std::uint64_t replay_steps_max = 0;     ///< The worst single fix arrival.
+  std::uint64_t replay_steps_total = 0;   ///< Strapdown steps spent in work() (estimates and replays).
+  std::uint64_t replay_steps_last = 0;    ///< Of the last completed job.
+  std::uint64_t replay_steps_max = 0;     ///< The worst completed job (one or more fix arrivals).
   std::uint32_t refixes_max = 0;          ///< Most fixes re-derived by one arrival.
   std::uint32_t jobs_split = 0;           ///< Jobs that needed more than one work() call to complete.
   std::uint32_t jobs_restarted = 0;       ///< Jobs restarted by a fix that arrived while they ran.
