@@ -29,3 +29,13 @@ if(IRBNAV_BARE_METAL)
   # firmware's symbol check is the proof that none is linked).
   target_compile_definitions(irbnav_core PUBLIC EIGEN_NO_MALLOC=1 EIGEN_NO_IO=1)
 endif()
+if(CMAKE_CXX_COMPILER_ID STREQUAL "GNU" AND CMAKE_CXX_COMPILER_VERSION VERSION_LESS 14
+   AND CMAKE_SYSTEM_PROCESSOR MATCHES "x86_64|AMD64")
+  # GCC 12 on x86-64 vectorises two-float tails (V2SF) with four-lane SSE instructions whose upper lanes
+  # hold whatever the register held: a 6×6 float JacobiSVD's `matrix / scale` divided a stale signalling
+  # NaN there and raised FE_INVALID with every result correct (seen in gdb: divisor {2, 2, 1, 1}, dividend
+  # {-0.82, 0.40, 1.7e-30, sNaN}). The float core must leave the IEEE flags clean (the tests check them),
+  # so the file holding it is built without the SLP vectoriser that makes those tails (the loop
+  # vectoriser stays). Only there: on the strapdown it would cost 30 % of the replay's speed.
+  set_source_files_properties(src/velocity_bias_estimator.cpp PROPERTIES COMPILE_OPTIONS -fno-tree-slp-vectorize)
+endif()

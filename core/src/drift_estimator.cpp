@@ -25,6 +25,7 @@ DriftSolution<S> solveDrift(const SampleHistoryBase<S>& history, const Strapdown
   s0.t_us = t0_us;
   s0.q_nb = q0_nb;
   SegmentRunner<S> run(history, strapdown);
+  run.setOutputs(StrapdownOutputs::kAttitudeOnly);  // the iterations need the attitude alone
   for (int it = 0; it < config.max_iterations; ++it) {
     ImuCorrections<S> c;
     c.gyro_drift_b_radps = out.drift_b_radps;

@@ -26,6 +26,42 @@ bool allFinite(const std::array<double, 3>& a) {
   return std::isfinite(a[0]) && std::isfinite(a[1]) && std::isfinite(a[2]);
 }
 
+/// The attitude update of propagate(), shared with the attitude-only steps so both give the same bits.
+template <typename S>
+Quat<S> rotateBy(const Quat<S>& q_nb, const Vec3<S>& dtheta_b_rad) {
+  return (q_nb * expQuat<S>(dtheta_b_rad)).normalized();
+}
+
+// Bias Jacobians of the increments (the increments are linear in the specific force, so exactly):
+// with the accelerometer bias b subtracted, Δv(f - b) = Δv(f) - J_dv b and Δs(f - b) = Δs(f) - J_ds b.
+// Rates (the terms of incrementFromRates that carry c = f0, since d = f1 - f0 does not see b):
+//   J_dv = Δt I + Δt² ([a]×/2 + [b]×/6) + [ω̄]×² Δt³/6,   J_ds = Δt²/2 I + Δt³ ([a]×/6 + [b]×/24)
+template <typename S>
+void rateBiasJacobians(const Vec3<S>& omega0, const Vec3<S>& omega1, S dt, Mat3<S>* j_dv, Mat3<S>* j_ds) {
+  const Vec3<S> b = omega1 - omega0;
+  const Mat3<S> ha = hat<S>(omega0);
+  const Mat3<S> hb = hat<S>(b);
+  const Mat3<S> hm = hat<S>(omega0 + b / S(2));
+  const S dt2 = dt * dt;
+  const S dt3 = dt2 * dt;
+  *j_dv = Mat3<S>::Identity() * dt + (ha / S(2) + hb / S(6)) * dt2 + hm * hm * (dt3 / S(6));
+  *j_ds = Mat3<S>::Identity() * (dt2 / S(2)) + (ha / S(6) + hb / S(24)) * dt3;
+}
+
+// Increments (Δv = raw·r - b·len, the previous interval's Δv' = raw' - b·len'), from incrementFromDeltas:
+//   J_dv = len (I + [θ]×/2 + [θ]×²/6 + [θ']×/12) - len' [θ]×/12,   J_ds = len (len/2 I + [θ]× len/6)
+// with the [θ']× and len' terms only when the two-sample corrections apply (prev_dtheta given).
+template <typename S>
+void incrementBiasJacobians(const Vec3<S>& dtheta, S len, const Vec3<S>* prev_dtheta, S prev_len, Mat3<S>* j_dv,
+                            Mat3<S>* j_ds) {
+  const Mat3<S> ht = hat<S>(dtheta);
+  Mat3<S> per_dv = Mat3<S>::Identity() + ht / S(2) + ht * ht / S(6);
+  if (prev_dtheta != nullptr) per_dv += hat<S>(*prev_dtheta) / S(12);
+  *j_dv = per_dv * len;
+  if (prev_dtheta != nullptr) *j_dv -= ht * (prev_len / S(12));
+  *j_ds = (Mat3<S>::Identity() * (len / S(2)) + ht * (len / S(6))) * len;
+}
+
 template <typename S>
 Vec3<S> lerp(const Vec3<S>& x0, const Vec3<S>& x1, double r) {
   return x0 + static_cast<S>(r) * (x1 - x0);
@@ -42,6 +78,12 @@ bool isValidSample(const hal::ImuSample& s) {
 }
 
 template <typename S>
+Vec3<S> rotationFromRates(const Vec3<S>& omega0_radps, const Vec3<S>& omega1_radps, S dt_s) {
+  const Vec3<S> omega_mean = omega0_radps + (omega1_radps - omega0_radps) / S(2);
+  return omega_mean * dt_s + omega0_radps.cross(omega1_radps) * (dt_s * dt_s / S(12));
+}
+
+template <typename S>
 BodyIncrement<S> incrementFromRates(const Vec3<S>& omega0_radps, const Vec3<S>& f0_mps2,
                                     const Vec3<S>& omega1_radps, const Vec3<S>& f1_mps2, S dt_s) {
   const Vec3<S>& a = omega0_radps;
@@ -54,7 +96,7 @@ BodyIncrement<S> incrementFromRates(const Vec3<S>& omega0_radps, const Vec3<S>& 
   const Vec3<S> f_mean = c + d / S(2);
   BodyIncrement<S> inc;
   inc.dt_s = dt_s;
-  inc.dtheta_b_rad = omega_mean * dt_s + omega0_radps.cross(omega1_radps) * (dt2 / S(12));
+  inc.dtheta_b_rad = rotationFromRates<S>(omega0_radps, omega1_radps, dt_s);
   inc.dv_b_mps = f_mean * dt_s +
                  (a.cross(c) / S(2) + a.cross(d) / S(3) + b.cross(c) / S(6) + b.cross(d) / S(8)) * dt2 +
                  omega_mean.cross(omega_mean.cross(f_mean)) * (dt3 / S(6));
@@ -86,7 +128,7 @@ NavState<S> propagate(const NavState<S>& s, const BodyIncrement<S>& inc, const V
   const S dt = inc.dt_s;
   NavState<S> out;
   out.t_us = t_end_us;
-  out.q_nb = (s.q_nb * expQuat<S>(inc.dtheta_b_rad)).normalized();
+  out.q_nb = rotateBy<S>(s.q_nb, inc.dtheta_b_rad);
   out.v_n_mps = s.v_n_mps + c_nb * inc.dv_b_mps + g_n_mps2 * dt;
   if (position == PositionIntegration::kPolynomial) {
     out.p_n_m = s.p_n_m + s.v_n_mps * dt + c_nb * inc.ds_b_m + g_n_mps2 * (dt * dt / S(2));
@@ -178,7 +220,20 @@ hal::Status Strapdown<S>::integrateRate(const hal::ImuSample& next, hal::TimeUs 
   const Vec3<S>& bg = corrections_.gyro_drift_b_radps;
   const Vec3<S>& ba = corrections_.accel_bias_b_mps2;
   const S dt_s = static_cast<S>(hal::durationToSeconds(t_end_us - t0));
-  const BodyIncrement<S> inc = incrementFromRates<S>(gyro0 - bg, accel0 - ba, gyro1 - bg, accel1 - ba, dt_s);
+  const Vec3<S> omega0 = gyro0 - bg;
+  const Vec3<S> omega1 = gyro1 - bg;
+  if (outputs_ == StrapdownOutputs::kAttitudeOnly) {
+    state_.q_nb = rotateBy<S>(state_.q_nb, rotationFromRates<S>(omega0, omega1, dt_s));
+    state_.t_us = t_end_us;
+    return hal::Status::kOk;
+  }
+  if (outputs_ == StrapdownOutputs::kBiasSensitivity) {
+    Mat3<S> j_dv;
+    Mat3<S> j_ds;
+    rateBiasJacobians<S>(omega0, omega1, dt_s, &j_dv, &j_ds);
+    advanceSensitivity(j_dv, j_ds, dt_s);
+  }
+  const BodyIncrement<S> inc = incrementFromRates<S>(omega0, accel0 - ba, omega1, accel1 - ba, dt_s);
   state_ = propagate<S>(state_, inc, g_n_mps2_, config_.position, t_end_us);
   return hal::Status::kOk;
 }
@@ -197,10 +252,25 @@ hal::Status Strapdown<S>::integrateIncrement(const hal::ImuSample& next, hal::Ti
   const Vec3<S> dv = toVec3<S>(next.dv_b_mps) * static_cast<S>(r) - corrections_.accel_bias_b_mps2 * len;
   const bool whole = (t0 == t_start && t_end_us == next.t_meas_us);
   const bool adjacent = has_prev_ && prev_kind_ == hal::ImuKind::kIncrement && prev_t_us_ == t_start;
+  const bool two_sample = whole && adjacent;
+  const S prev_len = two_sample ? static_cast<S>(hal::durationToSeconds(prev_dt_us_)) : S(0);
+  const Vec3<S> prev_dtheta = two_sample ? Vec3<S>(prev_gyro_ - corrections_.gyro_drift_b_radps * prev_len)
+                                         : Vec3<S>::Zero();
+  if (outputs_ == StrapdownOutputs::kAttitudeOnly) {
+    Vec3<S> rot = dtheta;  // the Δθ of incrementFromDeltas
+    if (two_sample) rot += prev_dtheta.cross(dtheta) / S(12);
+    state_.q_nb = rotateBy<S>(state_.q_nb, rot);
+    state_.t_us = t_end_us;
+    return hal::Status::kOk;
+  }
+  if (outputs_ == StrapdownOutputs::kBiasSensitivity) {
+    Mat3<S> j_dv;
+    Mat3<S> j_ds;
+    incrementBiasJacobians<S>(dtheta, len, two_sample ? &prev_dtheta : nullptr, prev_len, &j_dv, &j_ds);
+    advanceSensitivity(j_dv, j_ds, len);
+  }
   BodyIncrement<S> inc;
-  if (whole && adjacent) {
-    const S prev_len = static_cast<S>(hal::durationToSeconds(prev_dt_us_));
-    const Vec3<S> prev_dtheta = prev_gyro_ - corrections_.gyro_drift_b_radps * prev_len;
+  if (two_sample) {
     const Vec3<S> prev_dv = prev_accel_ - corrections_.accel_bias_b_mps2 * prev_len;
     inc = incrementFromDeltas<S>(dtheta, dv, len, &prev_dtheta, &prev_dv);
   } else {
@@ -210,7 +280,21 @@ hal::Status Strapdown<S>::integrateIncrement(const hal::ImuSample& next, hal::Ti
   return hal::Status::kOk;
 }
 
+template <typename S>
+void Strapdown<S>::advanceSensitivity(const Mat3<S>& j_dv, const Mat3<S>& j_ds, S dt_s) {
+  // v_k = v + C Δv(f - b) + g Δt and p_k as in propagate(), differentiated in b at the step's start attitude.
+  const Mat3<S> c_nb = state_.q_nb.toRotationMatrix();
+  const Mat3<S> dv_new = sensitivity_.dv_db - c_nb * j_dv;
+  if (config_.position == PositionIntegration::kPolynomial) {
+    sensitivity_.dp_db += sensitivity_.dv_db * dt_s - c_nb * j_ds;
+  } else {
+    sensitivity_.dp_db += (sensitivity_.dv_db + dv_new) * (dt_s / S(2));
+  }
+  sensitivity_.dv_db = dv_new;
+}
+
 #define IRBNAV_INSTANTIATE_STRAPDOWN(S)                                                                   \
+  template Vec3<S> rotationFromRates<S>(const Vec3<S>&, const Vec3<S>&, S);                               \
   template BodyIncrement<S> incrementFromRates<S>(const Vec3<S>&, const Vec3<S>&, const Vec3<S>&,          \
                                                   const Vec3<S>&, S);                                    \
   template BodyIncrement<S> incrementFromDeltas<S>(const Vec3<S>&, const Vec3<S>&, S, const Vec3<S>*,      \

@@ -26,10 +26,14 @@ class SegmentRunner {
   SegmentRunner(const SampleHistoryBase<S>& history, const StrapdownConfig& config)
       : history_(history), sd_(config) {}
 
-  /// Starts at `state` (valid at state.t_us) with the given corrections.
+  /// What each step computes (Strapdown::setOutputs); kept across start().
+  void setOutputs(StrapdownOutputs outputs) { sd_.setOutputs(outputs); }
+
+  /// Starts at `state` (valid at state.t_us) with the given corrections; the bias sensitivity restarts at 0.
   void start(const NavState<S>& state, const ImuCorrections<S>& corrections) {
     next_ = history_.upperBound(state.t_us);
     sd_.forgetSamples();
+    sd_.clearBiasSensitivity();
     if (next_ > 0) {
       const ImuRecord<S>& prev = history_.at(next_ - 1);
       NavState<S> prime;

@@ -48,6 +48,24 @@ struct BodyIncrement {
   S dt_s = S(0);
 };
 
+/// What a step computes. kAttitudeOnly advances the attitude alone (position and velocity are held, stale):
+/// the drift estimator's iterations need nothing else. kBiasSensitivity also carries ∂v/∂b_a and ∂p/∂b_a,
+/// the exact response of velocity and position to the accelerometer bias for the attitude sequence being
+/// integrated (the step is affine in the bias), which the velocity/bias estimator's 6×6 system needs.
+enum class StrapdownOutputs : std::uint8_t { kFull, kAttitudeOnly, kBiasSensitivity };
+
+/// ∂v_n/∂b_a (m/s per m/s²) and ∂p_n/∂b_a (m per m/s²) since the last clearBiasSensitivity(), where b_a
+/// is the body-frame bias subtracted from the accelerometer: v(b) = v(0) + dv_db · b, p likewise.
+template <typename S>
+struct BiasSensitivity {
+  Mat3<S> dv_db = Mat3<S>::Zero();
+  Mat3<S> dp_db = Mat3<S>::Zero();
+};
+
+/// The rotation-vector increment of linear rates over dt_s (Bortz coning term): the Δθ of incrementFromRates.
+template <typename S>
+Vec3<S> rotationFromRates(const Vec3<S>& omega0_radps, const Vec3<S>& omega1_radps, S dt_s);
+
 /// Increment from rates at both ends of an interval, rates linear in between (bias-corrected inputs).
 template <typename S>
 BodyIncrement<S> incrementFromRates(const Vec3<S>& omega0_radps, const Vec3<S>& f0_mps2,
@@ -75,6 +93,12 @@ class Strapdown {
   void setCorrections(const ImuCorrections<S>& corrections) { corrections_ = corrections; }
   /// Drops the remembered sample: the next rate sample primes (or is held constant back to the state time).
   void forgetSamples() { has_prev_ = false; }
+  /// Chooses what each step computes (default kFull; a copy keeps the choice).
+  void setOutputs(StrapdownOutputs outputs) { outputs_ = outputs; }
+  StrapdownOutputs outputs() const { return outputs_; }
+  /// Restarts the bias sensitivity at zero (kBiasSensitivity only advances it; reset() keeps it).
+  void clearBiasSensitivity() { sensitivity_ = BiasSensitivity<S>{}; }
+  const BiasSensitivity<S>& biasSensitivity() const { return sensitivity_; }
 
   /// Propagates to sample.t_meas_us and remembers the sample. Returns kOk; kPrimed when the sample only
   /// seeded the memory (first sample, or one at the state's own time); kTimeNotIncreasing (ignored);
@@ -97,8 +121,11 @@ class Strapdown {
   hal::Status integrateRate(const hal::ImuSample& next, hal::TimeUs t_end_us);
   hal::Status integrateIncrement(const hal::ImuSample& next, hal::TimeUs t_end_us);
   void remember(const hal::ImuSample& sample);
+  void advanceSensitivity(const Mat3<S>& j_dv, const Mat3<S>& j_ds, S dt_s);
 
   StrapdownConfig config_;
+  StrapdownOutputs outputs_ = StrapdownOutputs::kFull;
+  BiasSensitivity<S> sensitivity_{};
   Vec3<S> g_n_mps2_;
   NavState<S> state_{};
   ImuCorrections<S> corrections_{};

@@ -11,8 +11,10 @@
 /// p(t1), p(t2) to the second and third fixes gives
 ///   [T1 I  -B1] [v0]   [p1 - P1]
 ///   [T2 I  -B2] [b ] = [p2 - P2].
-/// B1 and B2 are taken from the integrator itself (the response to a unit bias on each axis), so the
-/// system is exact for the strapdown the navigator runs. Solved by SVD; when σmax/σmin exceeds
+/// B1 and B2 are the integrator's own bias sensitivity, carried in the same pass as P1 and P2
+/// (StrapdownOutputs::kBiasSensitivity: the exact derivative of its steps), so the system is exact for the
+/// strapdown the navigator runs, and one pass over [t0, t2] gives it all; the velocity at the last fix is
+/// then the affine combination v(t2) = V2 + v0 - B2' b rather than another pass. Solved by SVD; when σmax/σmin exceeds
 /// max_condition (standing still, a degenerate geometry, NaN) the bias is kept at `fallback_bias` and the
 /// velocity is the least-squares solution of the same six equations (counted by the caller).
 /// With the bias off, velocity comes from two fixes exactly: v0 = (p1 - P1) / T1.
