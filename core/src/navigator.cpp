@@ -220,18 +220,27 @@ void Navigator<S>::deriveFix(std::size_t m, std::uint64_t* steps) {
   r.flags = 0;
   r.condition = 0.0;
   ImuCorrections<S> c{};
-  NavState<S> predicted{};
   bool prev_attitude_known = false;
   if (m > 0) {
-    const FixRecord<S>& prev = fixes_.at(m - 1);
-    c = prev.corrections;
-    prev_attitude_known = (prev.flags & kFixAttitudeKnown) != 0;
-    SegmentRunner<S> run(samples_, config_.strapdown);
-    run.start(prev.state, prev.corrections);
-    run.advanceTo(f.t_meas_us);
-    predicted = run.state();
-    *steps += run.steps();
+    c = fixes_.at(m - 1).corrections;
+    prev_attitude_known = (fixes_.at(m - 1).flags & kFixAttitudeKnown) != 0;
   }
+  // The previous fix's estimate propagated to this fix: only a position-only fix's attitude and a velocity
+  // without a window in history need it, so it is integrated only then (a pass saved on most fixes).
+  NavState<S> predicted{};
+  bool have_predicted = false;
+  const auto predict = [&]() -> const NavState<S>& {
+    if (!have_predicted) {
+      const FixRecord<S>& prev = fixes_.at(m - 1);
+      SegmentRunner<S> run(samples_, config_.strapdown);
+      run.start(prev.state, prev.corrections);
+      run.advanceTo(f.t_meas_us);
+      *steps += run.steps();
+      predicted = run.state();
+      have_predicted = true;
+    }
+    return predicted;
+  };
   r.state.t_us = f.t_meas_us;
   r.state.p_n_m = toVec3<S>(f.p_n_m);
   // kDevice: learn the device-frame → ENU alignment at fixes with an attitude, carry it otherwise.
@@ -251,7 +260,7 @@ void Navigator<S>::deriveFix(std::size_t m, std::uint64_t* steps) {
     r.state.q_nb = q_fix;
     r.flags |= kFixAttitudeKnown;
   } else if (m > 0) {
-    r.state.q_nb = predicted.q_nb;  // position-only fix: keep the propagated attitude
+    r.state.q_nb = predict().q_nb;  // position-only fix: keep the propagated attitude
     if (prev_attitude_known) r.flags |= kFixAttitudeKnown;
   } else {
     r.state.q_nb = Quat<S>::Identity();
@@ -322,7 +331,7 @@ void Navigator<S>::deriveFix(std::size_t m, std::uint64_t* steps) {
     r.state.v_n_mps = v2.v_last_n_mps;
     r.flags |= kFixVelocityKnown;
   } else if (m >= 1) {
-    r.state.v_n_mps = predicted.v_n_mps;  // no window in history: keep the propagated velocity
+    r.state.v_n_mps = predict().v_n_mps;  // no window in history: keep the propagated velocity
     if (fixes_.at(m - 1).flags & kFixVelocityKnown) r.flags |= kFixVelocityKnown;
   } else {
     r.state.v_n_mps = Vec3<S>::Zero();
