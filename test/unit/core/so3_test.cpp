@@ -56,18 +56,18 @@ TEST(So3, ExpMatchesAngleAxisAcrossScalesFloat) {
 }
 
 TEST(So3, SeriesBranchMatchesTheClosedFormAtItsThreshold) {
-  // Just below ε^(1/4) the series is used, just above the closed form; both must match the closed form
-  // evaluated in long double to the rounding of double.
-  const double th = irbnav::core::smallAngleThreshold<double>();
+  // Just below kExpSeriesAngleRad the series is used, just above the closed form; across the series'
+  // range both must match the closed form evaluated in long double to the rounding of double.
+  const double th = irbnav::core::kExpSeriesAngleRad;
   const Vec3<double> u = Vec3<double>(1.0, 2.0, -2.0).normalized();
-  for (double f : {0.999999, 1.000001}) {
+  for (double f : {1e-9, 1e-4, 0.01, 0.1, 0.3, 0.5, 0.7, 0.9, 0.999999, 1.000001}) {
     const Vec3<double> phi = u * th * f;
     const long double t = static_cast<long double>(phi.norm());
     const long double w = std::cos(t / 2.0L);
     const long double k = std::sin(t / 2.0L) / t;
     const Quat<double> q = expQuat<double>(phi);
-    DOUBLES_EQUAL(static_cast<double>(w), q.w(), 2e-16);
-    DOUBLES_EQUAL(static_cast<double>(k * phi.x()), q.x(), 2e-20);
+    DOUBLES_EQUAL(static_cast<double>(w), q.w(), 2.3e-16);
+    DOUBLES_EQUAL(static_cast<double>(k * phi.x()), q.x(), 1.2e-16 * std::fabs(phi.x()));
   }
 }
 

@@ -5,8 +5,9 @@
 /// composition q_ac = q_ab ⊗ q_bc, so a body-frame rotation increment is applied on the right.
 /// Formulas: J. Solà, "Quaternion kinematics for the error-state Kalman filter" (2017): the exponential
 /// map of a rotation vector φ = θu is q = [cos(θ/2), u sin(θ/2)] and its inverse is
-/// φ = 2 atan2(|q_v|, q_w) q_v / |q_v|. Both are evaluated by their Taylor series below θ < ε^(1/4), where
-/// the series' truncation error is below the scalar's rounding, so they are small-angle safe and exact at 0.
+/// φ = 2 atan2(|q_v|, q_w) q_v / |q_v|. Both are evaluated by Taylor series at small angles (exp below
+/// kExpSeriesAngleRad, log below ε^(1/4)), where the series' truncation error is below the scalar's
+/// rounding, so they are small-angle safe and exact at 0.
 /// Header-only, templated on the scalar; never allocates, never throws.
 
 #include <cmath>
@@ -30,17 +31,24 @@ S smallAngleThreshold() {
   return std::sqrt(std::sqrt(std::numeric_limits<S>::epsilon()));
 }
 
+/// Angle below which exp uses its series to θ⁸: the first omitted terms, (θ/2)¹⁰/10! and (θ/2)¹⁰/(2·11!),
+/// are below 3e-17 there, under double's rounding (1.1e-16), and the per-sample increments of a 100 Hz
+/// IMU (≤ 0.1 rad) take the series path: no sqrt, no sin/cos in the strapdown's inner loop.
+inline constexpr double kExpSeriesAngleRad = 0.2;
+
 /// Exp: rotation vector (rad) → unit quaternion. Exact to rounding for every angle, including 0.
 template <typename S>
 Quat<S> expQuat(const Vec3<S>& phi_rad) {
   const S theta2 = phi_rad.squaredNorm();
-  const S theta = std::sqrt(theta2);
   S w;
   S k;  // sin(θ/2)/θ
-  if (theta < smallAngleThreshold<S>()) {
-    w = S(1) - theta2 / S(8);               // cos(θ/2) = 1 - θ²/8 + O(θ⁴)
-    k = S(0.5) - theta2 / S(48);            // sin(θ/2)/θ = 1/2 - θ²/48 + O(θ⁴)
+  if (theta2 < static_cast<S>(kExpSeriesAngleRad * kExpSeriesAngleRad)) {
+    // cos(θ/2) = 1 - θ²/8 + θ⁴/384 - θ⁶/46080 + θ⁸/10321920, by Horner in θ²
+    w = S(1) + theta2 * (S(-1.0 / 8) + theta2 * (S(1.0 / 384) + theta2 * (S(-1.0 / 46080) + theta2 * S(1.0 / 10321920))));
+    // sin(θ/2)/θ = 1/2 - θ²/48 + θ⁴/3840 - θ⁶/645120 + θ⁸/185794560
+    k = S(0.5) + theta2 * (S(-1.0 / 48) + theta2 * (S(1.0 / 3840) + theta2 * (S(-1.0 / 645120) + theta2 * S(1.0 / 185794560))));
   } else {
+    const S theta = std::sqrt(theta2);
     w = std::cos(theta / S(2));
     k = std::sin(theta / S(2)) / theta;
   }
