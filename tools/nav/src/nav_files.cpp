@@ -2,6 +2,7 @@
 
 #include <array>
 #include <cerrno>
+#include <charconv>
 #include <cmath>
 #include <cstring>
 
@@ -229,11 +230,32 @@ bool writeFixes(const std::string& path, const std::vector<hal::AbsoluteFix>& fi
 }
 
 std::string formatTrajectoryRow(const TrajectoryRow& r) {
-  const std::string age = r.fix_age_s < 0.0 ? std::string() : fmt::format("{:.6f}", r.fix_age_s);
-  if (!r.position_valid) return fmt::format("{},,,,,,,,,,,{},{}", seconds(r.t_us), age, r.status);
-  return fmt::format("{},{:.6f},{:.6f},{:.6f},{:.9f},{:.9f},{:.9f},{:.9f},{:.6f},{:.6f},{:.6f},{},{}", seconds(r.t_us),
-                     r.p_n_m.x(), r.p_n_m.y(), r.p_n_m.z(), r.q_nb.w(), r.q_nb.x(), r.q_nb.y(), r.q_nb.z(),
-                     r.v_n_mps.x(), r.v_n_mps.y(), r.v_n_mps.z(), age, r.status);
+  // std::to_chars (correctly rounded, twice as fast as fmt here): one row per IMU sample is the replay's
+  // heaviest output.
+  std::string out = seconds(r.t_us);
+  out.reserve(176);
+  char buf[64];
+  const auto fixed = [&](double v, int precision) {
+    out += ',';
+    const std::to_chars_result res = std::to_chars(buf, buf + sizeof buf, v, std::chars_format::fixed, precision);
+    out.append(buf, res.ptr);
+  };
+  if (r.position_valid) {
+    for (int i = 0; i < 3; ++i) fixed(r.p_n_m(i), 6);
+    fixed(r.q_nb.w(), 9);
+    for (int i = 0; i < 3; ++i) fixed(r.q_nb.vec()(i), 9);
+    for (int i = 0; i < 3; ++i) fixed(r.v_n_mps(i), 6);
+  } else {
+    out += ",,,,,,,,,,";
+  }
+  if (r.fix_age_s < 0.0) {
+    out += ',';
+  } else {
+    fixed(r.fix_age_s, 6);
+  }
+  out += ',';
+  out += r.status;
+  return out;
 }
 
 std::string formatImuRow(const hal::ImuSample& s) {
