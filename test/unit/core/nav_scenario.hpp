@@ -1,18 +1,21 @@
 #pragma once
 // A navigation scenario for the navigator tests: a synthetic IMU with a known accelerometer bias and gyro
 // drift added, fixes sampled from the truth at a fixed interval, and an arrival time for each fix from a
-// latency pattern. run() drives a Navigator through a NavLoop on a virtual clock (the newest sample's time),
+// latency pattern. run() drives a Navigator (or the FilterNavigator) through a NavLoop on a virtual clock (the newest sample's time),
 // recording the real-time output at every sample. Test code: it allocates freely.
 #include <algorithm>
 #include <cstdint>
 #include <functional>
 #include <vector>
 
+#include "irbnav/core/filter_navigator.hpp"
 #include "irbnav/core/fix_history.hpp"
 #include "irbnav/core/fix_queue.hpp"
 #include "irbnav/core/nav_loop.hpp"
 #include "irbnav/core/navigator.hpp"
 #include "irbnav/core/sample_history.hpp"
+#include "irbnav/core/sensor_error_model.hpp"
+#include "irbnav/core/so3.hpp"
 #include "irbnav/core/synthetic_motion.hpp"
 
 namespace irbnav::test {
@@ -27,6 +30,9 @@ struct ScenarioSpec {
   Eigen::Vector3d accel_bias_b_mps2{0.05, -0.03, 0.08};
   Eigen::Vector3d gyro_drift_b_radps{0.01, -0.02, 0.015};
   bool fix_attitude = true;
+  double fix_sigma_pos_m = 0.0;    ///< Gaussian noise added to each fix (and stated in it), per axis.
+  double fix_sigma_att_rad = 0.0;
+  std::uint64_t noise_seed = 7;
 };
 
 struct ScenarioFix {
@@ -52,6 +58,7 @@ class Scenario {
       samples_.push_back(s);
     }
     std::uint32_t seq = 0;
+    core::Pcg32 rng(spec.noise_seed);
     for (double t = spec.first_fix_s; t < spec.duration_s - 1e-9; t += spec.fix_interval_s) {
       const hal::TimeUs tc = hal::secondsToDuration(t);
       const core::MotionTruth tr = spec.motion.at(hal::durationToSeconds(tc), core::kStandardGravityMps2);
@@ -61,6 +68,16 @@ class Scenario {
       f.p_n_m = {tr.p_n_m.x(), tr.p_n_m.y(), tr.p_n_m.z()};
       f.has_attitude = spec.fix_attitude;
       f.q_nb = {tr.q_nb.w(), tr.q_nb.x(), tr.q_nb.y(), tr.q_nb.z()};
+      if (spec.fix_sigma_pos_m > 0.0) {
+        for (double& x : f.p_n_m) x += spec.fix_sigma_pos_m * rng.gaussian();
+        f.sigma_pos_m = spec.fix_sigma_pos_m;
+      }
+      if (spec.fix_sigma_att_rad > 0.0) {
+        const Eigen::Vector3d e(rng.gaussian(), rng.gaussian(), rng.gaussian());
+        const Eigen::Quaterniond q = core::expQuat<double>(e * spec.fix_sigma_att_rad) * tr.q_nb;
+        f.q_nb = {q.w(), q.x(), q.y(), q.z()};
+        f.sigma_att_rad = spec.fix_sigma_att_rad;
+      }
       f.sequence = seq++;
       fixes_.push_back(f);
     }
@@ -93,6 +110,23 @@ class Scenario {
   std::vector<hal::AbsoluteFix> fixes_;
 };
 
+/// Feeds every sample to rig.nav; after each, pushes the fixes that have arrived by then into rig.queue and
+/// runs one loop step at the sample's time (the virtual clock). `until_us` stops early; a later call goes on.
+template <typename Rig>
+void runRig(Rig& rig, const std::vector<hal::ImuSample>& imu, const std::vector<hal::AbsoluteFix>& by_arrival,
+            hal::TimeUs until_us, bool record) {
+  for (std::size_t k = rig.next_sample; k < imu.size() && imu[k].t_meas_us <= until_us; ++k) {
+    rig.nav.onImu(imu[k]);
+    const hal::TimeUs now = imu[k].t_meas_us;
+    while (rig.next_fix < by_arrival.size() && by_arrival[rig.next_fix].t_rx_us <= now) {
+      rig.queue.push(by_arrival[rig.next_fix++]);
+    }
+    rig.loop.step(now);
+    if (record) rig.outputs.push_back(rig.nav.output());
+    rig.next_sample = k + 1;
+  }
+}
+
 /// One navigator with its histories and queue, sized for the tests (100 Hz, up to 5 s latency).
 template <typename S, std::size_t NSamples = 2048, std::size_t NFixes = 32, std::size_t NQueue = 16>
 struct NavRig {
@@ -102,6 +136,8 @@ struct NavRig {
   core::Navigator<S> nav;
   core::NavLoop<S> loop;
   std::vector<core::NavOutput<S>> outputs;  // the real-time output after each sample
+  std::size_t next_sample = 0;
+  std::size_t next_fix = 0;
 
   explicit NavRig(const core::NavigatorConfig& cfg = core::NavigatorConfig{},
                   const core::NavLoopConfig& loop_cfg = core::NavLoopConfig{})
@@ -109,25 +145,35 @@ struct NavRig {
     queue.setHorizon(hal::DurationUs{8} * hal::kUsPerS);
   }
 
-  /// Feeds every sample; after each, pushes the fixes that have arrived by then into the queue and runs
-  /// one loop step at the sample's time (the virtual clock). `until_us` stops early.
   void run(const std::vector<hal::ImuSample>& imu, const std::vector<hal::AbsoluteFix>& by_arrival,
            hal::TimeUs until_us = INT64_MAX, bool record = true) {
-    std::size_t next_fix = next_fix_;
-    for (std::size_t k = next_sample_; k < imu.size() && imu[k].t_meas_us <= until_us; ++k) {
-      nav.onImu(imu[k]);
-      const hal::TimeUs now = imu[k].t_meas_us;
-      while (next_fix < by_arrival.size() && by_arrival[next_fix].t_rx_us <= now) queue.push(by_arrival[next_fix++]);
-      loop.step(now);
-      if (record) outputs.push_back(nav.output());
-      next_sample_ = k + 1;
-    }
-    next_fix_ = next_fix;
+    runRig(*this, imu, by_arrival, until_us, record);
+  }
+};
+
+/// The error-state filter's navigator in the same loop, with its checkpoints.
+template <typename S, std::size_t NSamples = 2048, std::size_t NFixes = 32, std::size_t NCheckpoints = 32>
+struct FilterRig {
+  core::SampleHistory<S, NSamples> samples;
+  core::FixHistory<S, NFixes> fixes;
+  core::CheckpointHistory<S, NCheckpoints> checkpoints;
+  core::FixQueue<16> queue;
+  core::FilterNavigator<S> nav;
+  core::NavLoop<S, core::FilterNavigator<S>> loop;
+  std::vector<core::NavOutput<S>> outputs;
+  std::size_t next_sample = 0;
+  std::size_t next_fix = 0;
+
+  explicit FilterRig(const core::FilterNavigatorConfig& cfg = core::FilterNavigatorConfig{},
+                     const core::NavLoopConfig& loop_cfg = core::NavLoopConfig{})
+      : nav(cfg, samples, fixes, checkpoints), loop(nav, queue, loop_cfg) {
+    queue.setHorizon(hal::DurationUs{8} * hal::kUsPerS);
   }
 
- private:
-  std::size_t next_sample_ = 0;
-  std::size_t next_fix_ = 0;
+  void run(const std::vector<hal::ImuSample>& imu, const std::vector<hal::AbsoluteFix>& by_arrival,
+           hal::TimeUs until_us = INT64_MAX, bool record = true) {
+    runRig(*this, imu, by_arrival, until_us, record);
+  }
 };
 
 }  // namespace irbnav::test

@@ -42,10 +42,11 @@ struct NavLoopDiagnostics {
   std::uint64_t clock_backwards = 0;        ///< Steps whose now_us went backwards (ignored).
 };
 
-template <typename S>
+/// `Nav` is the paper's Navigator<S> or the FilterNavigator<S>: anything with submitFix(), work(), busy().
+template <typename S, typename Nav = Navigator<S>>
 class NavLoop {
  public:
-  NavLoop(Navigator<S>& navigator, FixQueueBase& queue, const NavLoopConfig& config)
+  NavLoop(Nav& navigator, FixQueueBase& queue, const NavLoopConfig& config)
       : nav_(navigator), queue_(queue), config_(config) {}
 
   /// One loop step at time now_us. Returns the strapdown steps spent on fixes in this step.
@@ -54,17 +55,17 @@ class NavLoop {
   void recordStepDuration(hal::DurationUs elapsed_us);
 
   const NavLoopDiagnostics& diagnostics() const { return diag_; }
-  const Navigator<S>& navigator() const { return nav_; }
+  const Nav& navigator() const { return nav_; }
 
  private:
-  Navigator<S>& nav_;
+  Nav& nav_;
   FixQueueBase& queue_;
   NavLoopConfig config_;
   NavLoopDiagnostics diag_{};
 };
 
-template <typename S>
-std::uint64_t NavLoop<S>::step(hal::TimeUs now_us) {
+template <typename S, typename Nav>
+std::uint64_t NavLoop<S, Nav>::step(hal::TimeUs now_us) {
   if (diag_.last_now_us != hal::kTimeUnknownUs && now_us < diag_.last_now_us) {
     ++diag_.clock_backwards;
     return 0;
@@ -88,8 +89,8 @@ std::uint64_t NavLoop<S>::step(hal::TimeUs now_us) {
   return work;
 }
 
-template <typename S>
-void NavLoop<S>::recordStepDuration(hal::DurationUs elapsed_us) {
+template <typename S, typename Nav>
+void NavLoop<S, Nav>::recordStepDuration(hal::DurationUs elapsed_us) {
   if (elapsed_us > diag_.worst_step_us) diag_.worst_step_us = elapsed_us;
   if (elapsed_us > config_.budget_us) ++diag_.overruns;
 }

@@ -47,6 +47,9 @@ class TimedRingBase {
     return lo;
   }
 
+  /// Drops the newest records with t_meas_us ≥ t (rewinding: what was derived after t is void).
+  void dropFrom(hal::TimeUs t) { size_ = t == INT64_MIN ? 0 : upperBound(t - 1); }
+
   std::uint64_t overwritten() const { return overwritten_; }
   void clear() { head_ = size_ = 0; }
 

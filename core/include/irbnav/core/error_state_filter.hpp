@@ -1,0 +1,137 @@
+#pragma once
+/// @file
+/// ErrorStateFilter: a 15-state error-state Kalman filter around the strapdown's nominal state (issue 8),
+/// after J. Solà, "Quaternion kinematics for the error-state Kalman filter" (2017), §5-§7, with the
+/// attitude error in the navigation frame (global, §7.2): q_true = Exp(δθ) ⊗ q_nb.
+///
+/// Error state δx = [δp_n (m), δv_n (m/s), δθ_n (rad), δb_a (m/s², body), δb_g (rad/s, body)]; the biases
+/// are the strapdown's corrections (subtracted from every sample), so b_true = b + δb.
+/// Nominal state: Strapdown<S> (strapdown.hpp), stepped sample by sample. Covariance: propagated over
+/// blocks of `covariance_period_us` with the block's sums (first order in the block, Solà §7.2.3):
+///   Φ_pv = I T,  Φ_vθ = -[Δv_n]×,  Φ_va = -Σ C_nb Δt,  Φ_θg = -Σ C_nb Δt,
+///   Φ_pθ = -[Δv_n]× T/2,  Φ_pa = -Σ C_nb Δt · T/2
+/// where T is the block length and Δv_n = Σ C_nb f Δt the specific force's velocity change in ENU;
+/// Q = diag(0, σ_vrw² T, σ_arw² T, σ_ab² T, σ_gb² T) from the sensor's noise densities (ProcessNoise).
+/// Updates: a position fix (H = [I 0 0 0 0]) and an attitude fix (innovation Log(q_fix ⊗ q_nb⁻¹),
+/// H = [0 0 I 0 0]), each 3-dimensional, with R = σ² I from the fix (floored); Joseph form
+/// P = (I-KH) P (I-KH)ᵀ + K R Kᵀ, then symmetrised; the innovation is gated by its Mahalanobis distance
+/// rᵀ (S + floor² I)⁻¹ r against `gate_chi2` (χ²(3) = 100 by default) and a rejected fix changes nothing,
+/// unless it is the (gate_lockout + 1)-th of its kind in a row, which is fused (kForced).
+/// After each update δx is injected into the nominal state and P is reset with G = I - [δθ/2]× on the
+/// attitude block (Solà §7.2.5).
+/// Value type: a copy is a checkpoint (state, covariance, the block being accumulated, the strapdown's
+/// sample memory), which is what rewind and replay restore (filter_navigator.hpp).
+/// Never allocates, never throws, never reads a clock. Float and double are instantiated.
+
+#include <cstdint>
+
+#include "irbnav/core/nav_state.hpp"
+#include "irbnav/core/sensor_error_model.hpp"
+#include "irbnav/core/strapdown.hpp"
+#include "irbnav/core/types.hpp"
+#include "irbnav/hal/absolute_fix.hpp"
+#include "irbnav/hal/imu_sample.hpp"
+#include "irbnav/hal/status.hpp"
+
+namespace irbnav::core {
+
+template <typename S>
+using Mat15 = Eigen::Matrix<S, 15, 15>;
+template <typename S>
+using Vec15 = Eigen::Matrix<S, 15, 1>;
+
+/// Continuous-time noise of the IMU, per axis (the filter uses one value for the three axes). The
+/// defaults are a handheld phone's, tuned on one Tyrex walk (iPhone 5, texting; docs/eskf.md): they sit
+/// well above the sensor's white noise because they also carry what the model leaves out (stream time
+/// lags, the lever arm, scale factors).
+struct ProcessNoise {
+  double accel_white_mps2_per_sqrt_hz = 0.03;    ///< Velocity random walk density (m/s/√s).
+  double gyro_white_radps_per_sqrt_hz = 6e-4;    ///< Angle random walk density (rad/√s).
+  double accel_bias_walk_mps2_per_sqrt_s = 1e-4; ///< Accelerometer bias random walk.
+  double gyro_bias_walk_radps_per_sqrt_s = 1e-5; ///< Gyro bias random walk.
+};
+
+/// The densities of a sensor grade: white σ at the reference rate / √rate (the mean of the three axes'
+/// squares), and a bias walk 2σ_b²/τ per second from its Gauss-Markov instability (sensor_error_model.hpp).
+/// `inflation` multiplies every density (unmodelled errors: vibration, scale factor, time lags).
+ProcessNoise processNoiseFromGrade(const SensorGrade& grade, double inflation = 1.0);
+
+struct FilterConfig {
+  StrapdownConfig strapdown{};
+  ProcessNoise noise{};
+  hal::DurationUs covariance_period_us = 50'000;  ///< Covariance propagation block (20 Hz).
+  double init_sigma_vel_mps = 1.5;                ///< Velocity at the first fix: 0 ± this (walking).
+  double init_sigma_accel_bias_mps2 = 0.2;
+  double init_sigma_gyro_bias_radps = 0.01;
+  double init_sigma_att_rad = 0.05;               ///< When the first fix gives no attitude σ.
+  double min_sigma_pos_m = 0.01;                  ///< Floor of a fix's σ (an "exact" fix has σ = 0).
+  /// Floor of a fix attitude's σ, 1°: the fix frame is never exactly the IMU's (on the Tyrex walks 0.6–2.3°
+  /// of misalignment and tens of ms of clock offset; on the rig the camera-to-IMU calibration).
+  double min_sigma_att_rad = 0.0174533;
+  /// χ²(3) = 100, a 10σ gate: it rejects gross mismatches (a wrong scene: metres off) and leaves the
+  /// tuned filter's ordinary innovations alone (99.9 %, 16.27, rejected 10–50 % of the real walks' fixes:
+  /// docs/eskf.md). ≤ 0 turns the gate off.
+  double gate_chi2 = 100.0;
+  /// The gate's distance is taken against S + floor² I: a filter that is optimistic about its own error
+  /// (the 5 s predictions on a phone) must not reject an exact fix 2 m away. With χ² = 100 a position is
+  /// rejected beyond about 10 √(σ² + 1 m²), an attitude beyond about 10 √(σ² + (0.1 rad)²).
+  double gate_floor_pos_m = 1.0;
+  double gate_floor_att_rad = 0.1;
+  /// After this many consecutive gated updates of one kind the next is fused regardless (counted as
+  /// kForced): a filter whose own error grew past the gate would otherwise reject every fix from then on.
+  int gate_lockout = 3;
+};
+
+/// kForced: beyond the gate, fused anyway after FilterConfig::gate_lockout rejections in a row.
+enum class UpdateOutcome : std::uint8_t { kApplied, kGated, kForced, kInvalid };
+
+struct UpdateResult {
+  UpdateOutcome outcome = UpdateOutcome::kInvalid;
+  double mahalanobis2 = 0.0;  ///< rᵀ (S + floor² I)⁻¹ r, the gate's distance
+};
+
+template <typename S>
+class ErrorStateFilter {
+ public:
+  explicit ErrorStateFilter(const FilterConfig& config = FilterConfig{});
+
+  /// Starts at a fix (position, attitude; velocity 0 ± init_sigma_vel_mps), keeping the sample memory, so
+  /// a start between two samples interpolates. kInvalidSample for a fix without an attitude.
+  hal::Status initialise(const hal::AbsoluteFix& fix);
+  bool initialised() const { return initialised_; }
+
+  /// Propagates to the sample's time (Strapdown::step) and accumulates the covariance block.
+  hal::Status predict(const hal::ImuSample& sample);
+  /// Propagates to t_us ≤ next.t_meas_us without consuming `next` (Strapdown::stepTo).
+  hal::Status predictTo(const hal::ImuSample& next, hal::TimeUs t_us);
+  /// Remembers a sample without integrating (before initialise(): the interpolation's left end).
+  void primeSample(const hal::ImuSample& sample);
+
+  /// Fuses a fix taken at the current state time: position, then attitude if it has one.
+  UpdateResult updatePosition(const Vec3<S>& p_n_m, double sigma_m);
+  UpdateResult updateAttitude(const Quat<S>& q_nb, double sigma_rad);
+
+  const NavState<S>& state() const { return sd_.state(); }
+  const ImuCorrections<S>& corrections() const { return sd_.corrections(); }
+  /// The covariance with the pending block propagated (a copy: the filter's own is advanced lazily).
+  Mat15<S> covariance() const;
+  const FilterConfig& config() const { return config_; }
+
+ private:
+  void flushBlock();
+  void accumulate(const NavState<S>& before, hal::Status st);
+  UpdateResult update3(int block, const Vec3<S>& r, S sigma, S gate_floor);
+  static Mat15<S> blockTransition(const Mat3<S>& sum_c_dt, const Vec3<S>& dv_n, S t);
+
+  FilterConfig config_;
+  Strapdown<S> sd_;
+  Mat15<S> p_ = Mat15<S>::Zero();
+  bool initialised_ = false;
+  // The covariance block being accumulated.
+  Mat3<S> block_c_dt_ = Mat3<S>::Zero();
+  Vec3<S> block_dv_n_ = Vec3<S>::Zero();
+  hal::DurationUs block_us_ = 0;
+  int gated_in_a_row_[2] = {0, 0};  // position, attitude
+};
+
+}  // namespace irbnav::core

@@ -1,0 +1,197 @@
+// The error-state filter alone (issue 8 §1): covariance symmetric and positive through every step and
+// update, biases recovered from fixes, an outlier gated (and nothing changed by it), noisy fixes smoothed
+// below their noise, the state inside its own 3σ, float following double.
+#include "irbnav/core/error_state_filter.hpp"
+
+#include <Eigen/Eigenvalues>
+#include <cmath>
+
+#include "irbnav/core/so3.hpp"
+
+#include "nav_scenario.hpp"
+
+#include "CppUTest/TestHarness.h"
+
+using irbnav::core::ErrorStateFilter;
+using irbnav::core::FilterConfig;
+using irbnav::core::Mat15;
+using irbnav::core::UpdateOutcome;
+using irbnav::hal::AbsoluteFix;
+using irbnav::test::Scenario;
+using irbnav::test::ScenarioSpec;
+
+namespace {
+
+bool verbose() { return std::getenv("IRBNAV_TEST_VERBOSE") != nullptr; }
+
+struct RunStats {
+  double min_eigen = INFINITY;     // smallest eigenvalue of P over the run, relative to its largest
+  double max_asymmetry = 0.0;      // max |P - Pᵀ| / max |P|
+  double rms_pos_at_fixes_m = 0.0; // after each update
+  double outside_3sigma = 0.0;     // fraction of fix epochs with |δp_axis| > 3σ before the update
+  int updates = 0;
+  int gated = 0;
+  int applied = 0;  // position and attitude updates fused
+};
+
+template <typename S>
+void checkCovariance(const ErrorStateFilter<S>& f, RunStats& st) {
+  const Eigen::Matrix<double, 15, 15> p = f.covariance().template cast<double>();
+  const double scale = p.cwiseAbs().maxCoeff();
+  st.max_asymmetry = std::fmax(st.max_asymmetry, (p - p.transpose()).cwiseAbs().maxCoeff() / scale);
+  const Eigen::SelfAdjointEigenSolver<Eigen::Matrix<double, 15, 15>> es(p);
+  st.min_eigen = std::fmin(st.min_eigen, es.eigenvalues().minCoeff() / scale);
+}
+
+/// Runs the filter over the scenario with every fix on time; `last` is the filter at the end.
+template <typename S>
+RunStats runFilter(Scenario& sc, const FilterConfig& cfg, ErrorStateFilter<S>* last = nullptr) {
+  ErrorStateFilter<S> f(cfg);
+  RunStats st;
+  std::size_t next_fix = 0;
+  double sum2 = 0.0;
+  int outside = 0;
+  const std::vector<irbnav::hal::ImuSample>& imu = sc.samples();
+  const auto apply = [&](const AbsoluteFix& fx) {
+    if (!f.initialised()) {
+      CHECK(f.initialise(fx) == irbnav::hal::Status::kOk);
+      return;
+    }
+    const irbnav::core::MotionTruth tr = sc.truthAt(fx.t_meas_us);
+    const Mat15<S> p = f.covariance();
+    for (int a = 0; a < 3; ++a) {
+      const double e = static_cast<double>(f.state().p_n_m(a)) - tr.p_n_m(a);
+      if (std::fabs(e) > 3.0 * std::sqrt(static_cast<double>(p(a, a)))) ++outside;
+    }
+    const auto pos = f.updatePosition(irbnav::core::toVec3<S>(fx.p_n_m), fx.sigma_pos_m);
+    const auto att = f.updateAttitude(
+        irbnav::core::Quat<S>(static_cast<S>(fx.q_nb[0]), static_cast<S>(fx.q_nb[1]), static_cast<S>(fx.q_nb[2]),
+                              static_cast<S>(fx.q_nb[3])),
+        fx.sigma_att_rad);
+    st.gated += (pos.outcome == UpdateOutcome::kGated) + (att.outcome == UpdateOutcome::kGated);
+    st.applied += (pos.outcome == UpdateOutcome::kApplied) + (att.outcome == UpdateOutcome::kApplied);
+    ++st.updates;
+    sum2 += (f.state().p_n_m.template cast<double>() - tr.p_n_m).squaredNorm();
+    checkCovariance(f, st);
+  };
+  f.primeSample(imu[0]);
+  for (std::size_t k = 1; k < imu.size(); ++k) {
+    // A fix between two samples: stop at its capture time; one at a sample's time: after that sample.
+    while (next_fix < sc.fixes().size() && sc.fixes()[next_fix].t_meas_us < imu[k].t_meas_us) {
+      const AbsoluteFix& fx = sc.fixes()[next_fix++];
+      f.predictTo(imu[k], fx.t_meas_us);
+      apply(fx);
+    }
+    f.predict(imu[k]);
+    while (next_fix < sc.fixes().size() && sc.fixes()[next_fix].t_meas_us == imu[k].t_meas_us) {
+      apply(sc.fixes()[next_fix++]);
+    }
+  }
+  st.rms_pos_at_fixes_m = std::sqrt(sum2 / st.updates);
+  st.outside_3sigma = static_cast<double>(outside) / (3.0 * st.updates);
+  if (last != nullptr) *last = f;
+  return st;
+}
+
+FilterConfig biasedWalkConfig() {
+  FilterConfig cfg;
+  cfg.init_sigma_gyro_bias_radps = 0.05;  // the scenario's drift is 0.027 rad/s
+  return cfg;
+}
+
+}  // namespace
+
+TEST_GROUP(ErrorStateFilter){};
+
+TEST(ErrorStateFilter, ExactFixesRecoverBothBiasesAndKeepTheCovarianceValid) {
+  ScenarioSpec spec;
+  spec.duration_s = 60.0;
+  Scenario sc(spec);
+  ErrorStateFilter<double> f;
+  const RunStats st = runFilter<double>(sc, biasedWalkConfig(), &f);
+  const Eigen::Vector3d ba_err = f.corrections().accel_bias_b_mps2 - spec.accel_bias_b_mps2;
+  const Eigen::Vector3d bg_err = f.corrections().gyro_drift_b_radps - spec.gyro_drift_b_radps;
+  if (verbose()) {
+    std::printf("\n  exact fixes, 60 s: accel bias err %.2e m/s2, gyro err %.2e rad/s, rms pos %.2e m, "
+                "min eig %.1e, asym %.1e, outside 3sigma %.3f",
+                ba_err.norm(), bg_err.norm(), st.rms_pos_at_fixes_m, st.min_eigen, st.max_asymmetry,
+                st.outside_3sigma);
+  }
+  CHECK(st.updates >= 58);
+  CHECK_EQUAL(2 * st.updates, st.applied);
+  CHECK(st.min_eigen > 0.0);
+  CHECK(st.max_asymmetry < 1e-12);
+  CHECK(ba_err.norm() < 0.01);   // truth 0.10 m/s²
+  CHECK(bg_err.norm() < 1e-3);   // truth 0.027 rad/s
+  CHECK(st.rms_pos_at_fixes_m < 0.02);
+  CHECK_EQUAL(0, st.gated);
+}
+
+TEST(ErrorStateFilter, NoisyFixesAreSmoothedBelowTheirNoiseAndTheStateStaysInsideItsCovariance) {
+  ScenarioSpec spec;
+  spec.duration_s = 120.0;
+  spec.fix_sigma_pos_m = 0.3;
+  spec.fix_sigma_att_rad = 1.0 * M_PI / 180.0;
+  Scenario sc(spec);
+  FilterConfig cfg = biasedWalkConfig();
+  // The scenario's IMU has its constant biases and no noise: tell the filter so.
+  cfg.noise.accel_white_mps2_per_sqrt_hz = 1e-4;
+  cfg.noise.gyro_white_radps_per_sqrt_hz = 1e-5;
+  const RunStats st = runFilter<double>(sc, cfg);
+  if (verbose()) {
+    std::printf("\n  0.3 m / 1 deg fixes: rms pos after update %.3f m, outside 3 sigma %.3f, gated %d",
+                st.rms_pos_at_fixes_m, st.outside_3sigma, st.gated);
+  }
+  // 3D: a reset to the fix would give 0.3·√3 = 0.52 m; measured 0.29 m (the tilt, observed through the
+  // positions and the 1° attitudes, limits the velocity and so the smoothing: docs/eskf.md).
+  CHECK(st.rms_pos_at_fixes_m < 0.35);
+  CHECK(st.outside_3sigma < 0.05);
+  CHECK(st.min_eigen > 0.0);
+  CHECK(st.gated <= 2);  // χ²(3) at 99.9 %: about 0.1 % of the 238 updates
+}
+
+TEST(ErrorStateFilter, AnOutlierIsGatedAndChangesNothing) {
+  ScenarioSpec spec;
+  spec.duration_s = 20.0;
+  Scenario sc(spec);
+  ErrorStateFilter<double> f;
+  runFilter<double>(sc, biasedWalkConfig(), &f);
+  const Eigen::Vector3d p_before = f.state().p_n_m;
+  const Mat15<double> cov_before = f.covariance();
+  const auto r = f.updatePosition(p_before + Eigen::Vector3d(20.0, 0.0, 0.0), 0.3);
+  CHECK(r.outcome == UpdateOutcome::kGated);
+  CHECK(r.mahalanobis2 > 300.0);  // 20² / (σ² + 1 m² gate floor)
+  CHECK(f.state().p_n_m == p_before);
+  CHECK(f.covariance() == cov_before);
+  const auto ok = f.updatePosition(p_before + Eigen::Vector3d(0.1, 0.0, 0.0), 0.3);
+  CHECK(ok.outcome == UpdateOutcome::kApplied);
+  CHECK(f.updatePosition(Eigen::Vector3d(NAN, 0, 0), 0.3).outcome == UpdateOutcome::kInvalid);
+}
+
+TEST(ErrorStateFilter, FloatFollowsDouble) {
+  ScenarioSpec spec;
+  spec.duration_s = 60.0;
+  spec.fix_sigma_pos_m = 0.3;
+  spec.fix_sigma_att_rad = 0.017;
+  Scenario sc(spec);
+  ErrorStateFilter<double> d;
+  ErrorStateFilter<float> s;
+  runFilter<double>(sc, biasedWalkConfig(), &d);
+  const RunStats st = runFilter<float>(sc, biasedWalkConfig(), &s);
+  const double dp = (d.state().p_n_m - s.state().p_n_m.cast<double>()).norm();
+  if (verbose()) std::printf("\n  float vs double after 60 s: %.2e m, min eig %.1e", dp, st.min_eigen);
+  CHECK(dp < 0.01);
+  CHECK(st.min_eigen > 0.0);
+  CHECK_EQUAL(2 * st.updates, st.applied);  // float S is tiny (det ≈ 1e-18): still fused
+}
+
+TEST(ErrorStateFilter, ProcessNoiseFromAGradeUsesItsDensities) {
+  const irbnav::core::SensorGrade* g = irbnav::core::findSensorGrade("gx3-35");
+  CHECK(g != nullptr);
+  const irbnav::core::ProcessNoise n = irbnav::core::processNoiseFromGrade(*g);
+  // The datasheet's 80 µg/√Hz and 0.03 °/s/√Hz (sensor_error_model.hpp).
+  DOUBLES_EQUAL(80e-6 * 9.80665, n.accel_white_mps2_per_sqrt_hz, 2e-6);
+  DOUBLES_EQUAL(0.03 * M_PI / 180.0, n.gyro_white_radps_per_sqrt_hz, 2e-6);
+  const irbnav::core::ProcessNoise n2 = irbnav::core::processNoiseFromGrade(*g, 3.0);
+  DOUBLES_EQUAL(3.0 * n.gyro_bias_walk_radps_per_sqrt_s, n2.gyro_bias_walk_radps_per_sqrt_s, 1e-15);
+}

@@ -1,0 +1,179 @@
+// The error-state filter's rewind and replay (issue 8 §1): late, jittered and out-of-order fixes give the
+// on-time run's estimates bit for bit (double and float), split replays the same bits, rejections are
+// counted, position-only fixes before the first attitude wait, and whole runs never touch the heap.
+#include "irbnav/core/filter_navigator.hpp"
+
+#include "nav_scenario.hpp"
+
+#include "heap_guard.hpp"
+
+#include "CppUTest/TestHarness.h"
+
+using irbnav::core::FixOutcome;
+using irbnav::core::NavStatus;
+using irbnav::hal::AbsoluteFix;
+using irbnav::hal::DurationUs;
+using irbnav::hal::kUsPerS;
+using irbnav::test::FilterRig;
+using irbnav::test::HeapGuard;
+using irbnav::test::Scenario;
+using irbnav::test::ScenarioSpec;
+
+namespace {
+
+template <typename S>
+bool sameState(const irbnav::core::NavState<S>& a, const irbnav::core::NavState<S>& b) {
+  return a.t_us == b.t_us && a.p_n_m == b.p_n_m && a.v_n_mps == b.v_n_mps && a.q_nb.coeffs() == b.q_nb.coeffs();
+}
+
+ScenarioSpec noisySpec() {
+  ScenarioSpec spec;
+  spec.duration_s = 20.0;
+  spec.fix_sigma_pos_m = 0.3;
+  spec.fix_sigma_att_rad = 0.017;
+  return spec;
+}
+
+irbnav::core::FilterNavigatorConfig walkConfig() {
+  irbnav::core::FilterNavigatorConfig cfg;
+  cfg.filter.init_sigma_gyro_bias_radps = 0.05;
+  return cfg;
+}
+
+/// Runs on time and with `latency`; every fix the late run fused has the on-time run's state and
+/// corrections at it, bitwise, and when every fix arrived so has the final estimate and covariance.
+template <typename S>
+void checkLateEqualsOnTime(Scenario& sc, const std::function<DurationUs(std::size_t)>& latency,
+                           const irbnav::core::NavLoopConfig& loop = irbnav::core::NavLoopConfig{}) {
+  sc.setLatency([](std::size_t) { return DurationUs{0}; });
+  auto on_time = std::make_unique<FilterRig<S>>(walkConfig());
+  on_time->run(sc.samples(), sc.byArrival());
+  sc.setLatency(latency);
+  auto late = std::make_unique<FilterRig<S>>(walkConfig(), loop);
+  late->run(sc.samples(), sc.byArrival());
+  CHECK(late->fixes.size() >= 10);
+  CHECK(late->fixes.size() <= on_time->fixes.size());
+  bool all_equal = true;
+  for (std::size_t i = 0; i < late->fixes.size(); ++i) {
+    // The late run's fixes are a prefix (by capture time) of the on-time run's, except the newest may
+    // still be missing a predecessor in flight: compare the ones whose predecessors all arrived.
+    const auto& a = late->fixes.at(i);
+    const auto& b = on_time->fixes.at(i);
+    if (a.fix.t_meas_us != b.fix.t_meas_us) break;
+    all_equal = all_equal && sameState(a.state, b.state) &&
+                a.corrections.accel_bias_b_mps2 == b.corrections.accel_bias_b_mps2 &&
+                a.corrections.gyro_drift_b_radps == b.corrections.gyro_drift_b_radps && a.flags == b.flags;
+  }
+  CHECK(all_equal);
+  if (late->fixes.size() == on_time->fixes.size() && !late->nav.busy()) {
+    CHECK(sameState(on_time->nav.output().state, late->nav.output().state));
+    CHECK(on_time->nav.filter().covariance() == late->nav.filter().covariance());
+  }
+}
+
+}  // namespace
+
+TEST_GROUP(FilterNavigator){};
+
+TEST(FilterNavigator, OnTimeNoisyFixesTrackTheWalk) {
+  ScenarioSpec spec = noisySpec();
+  spec.duration_s = 40.0;
+  Scenario sc(spec);
+  auto rig = std::make_unique<FilterRig<double>>(walkConfig());
+  rig->run(sc.samples(), sc.byArrival());
+  const auto& out = rig->nav.output();
+  CHECK(out.status == NavStatus::kTracking);
+  CHECK_EQUAL(sc.fixes().size(), rig->nav.diagnostics().fixes_applied);
+  double sum2 = 0.0;
+  int n = 0;
+  for (const auto& o : rig->outputs) {
+    if (o.state.t_us < 20 * kUsPerS || !o.position_valid) continue;  // after the biases converged
+    sum2 += (o.state.p_n_m - sc.truthAt(o.state.t_us).p_n_m).head<2>().squaredNorm();
+    ++n;
+  }
+  const double rms_2d = std::sqrt(sum2 / n);
+  if (std::getenv("IRBNAV_TEST_VERBOSE") != nullptr) std::printf("\n  real-time 2D rms after 20 s: %.3f m", rms_2d);
+  CHECK(rms_2d < 0.4);  // measured 0.31 m; the fixes' own 2D error is 0.42 m rms
+  CHECK(rig->nav.diagnostics().checkpoints_written >= 39u);
+}
+
+TEST(FilterNavigator, LateFixesGiveTheOnTimeEstimatesBitForBit) {
+  Scenario sc(noisySpec());
+  for (double latency_s : {0.3, 1.0, 2.0, 5.0}) {
+    const DurationUs l = irbnav::hal::secondsToDuration(latency_s);
+    checkLateEqualsOnTime<double>(sc, [l](std::size_t) { return l; });
+  }
+}
+
+TEST(FilterNavigator, OutOfOrderFixesGiveTheOnTimeEstimatesBitForBit) {
+  Scenario sc(noisySpec());
+  // Alternating 2.5 s and 0.7 s: every other fix overtakes its predecessor.
+  checkLateEqualsOnTime<double>(sc, [](std::size_t i) { return i % 2 == 0 ? DurationUs{2'500'000} : DurationUs{700'000}; });
+  irbnav::core::Pcg32 rng(3);
+  std::vector<DurationUs> jitter;
+  for (std::size_t i = 0; i < sc.fixes().size(); ++i) jitter.push_back(static_cast<DurationUs>(500'000 + 3e6 * rng.uniform()));
+  checkLateEqualsOnTime<double>(sc, [&](std::size_t i) { return jitter[i]; });
+}
+
+TEST(FilterNavigator, FloatIsBitIdenticalAcrossLatenciesToo) {
+  Scenario sc(noisySpec());
+  checkLateEqualsOnTime<float>(sc, [](std::size_t i) { return i % 2 == 0 ? DurationUs{2'500'000} : DurationUs{700'000}; });
+}
+
+TEST(FilterNavigator, SplitReplaysGiveTheSameBits) {
+  Scenario sc(noisySpec());
+  irbnav::core::NavLoopConfig tight;
+  tight.budget_replay_steps = 37;  // a 2 s replay takes six loop steps
+  checkLateEqualsOnTime<double>(sc, [](std::size_t) { return DurationUs{2'000'000}; }, tight);
+}
+
+TEST(FilterNavigator, RejectionsAreCounted) {
+  Scenario sc(noisySpec());
+  auto rig = std::make_unique<FilterRig<double>>(walkConfig());
+  rig->run(sc.samples(), sc.byArrival(), 10 * kUsPerS);
+  AbsoluteFix f = sc.fixes()[3];
+  CHECK(rig->nav.onFix(f) == FixOutcome::kDuplicate);
+  f.t_meas_us = 11 * kUsPerS;
+  CHECK(rig->nav.onFix(f) == FixOutcome::kNotYetCovered);
+  f.t_meas_us = -5 * kUsPerS;
+  CHECK(rig->nav.onFix(f) == FixOutcome::kTooOld);
+  const auto& d = rig->nav.diagnostics();
+  CHECK_EQUAL(1u, d.fixes_duplicate);
+  CHECK_EQUAL(1u, d.fixes_not_covered);
+  CHECK_EQUAL(1u, d.fixes_too_old);
+  // A fix 30 m off is gated, and counted as such.
+  f = sc.fixes()[9];
+  f.t_meas_us += 200'000;
+  f.p_n_m[0] += 30.0;
+  CHECK(rig->nav.onFix(f) == FixOutcome::kApplied);
+  CHECK_EQUAL(1u, rig->nav.diagnostics().position_gated);
+}
+
+TEST(FilterNavigator, PositionOnlyFixesBeforeTheFirstAttitudeWait) {
+  ScenarioSpec spec = noisySpec();
+  Scenario sc(spec);
+  for (std::size_t i = 0; i < 3; ++i) sc.fixes()[i].has_attitude = false;
+  auto rig = std::make_unique<FilterRig<double>>(walkConfig());
+  rig->run(sc.samples(), sc.byArrival());
+  CHECK_EQUAL(3u, rig->nav.diagnostics().fixes_waiting);
+  CHECK(rig->fixes.at(3).flags & irbnav::core::kFilterFixStartedFilter);
+  CHECK(rig->nav.output().status == NavStatus::kTracking);
+}
+
+namespace {
+template <typename S>
+void runWithoutHeap() {
+  Scenario sc(noisySpec());
+  sc.setLatency([](std::size_t i) { return i % 2 == 0 ? DurationUs{2'500'000} : DurationUs{700'000}; });
+  const std::vector<AbsoluteFix> arrivals = sc.byArrival();
+  auto rig = std::make_unique<FilterRig<S>>(walkConfig());
+  HeapGuard guard;
+  rig->run(sc.samples(), arrivals, INT64_MAX, /*record=*/false);
+  guard.disarm();
+  CHECK_EQUAL(0u, guard.allocations());
+  CHECK(rig->nav.diagnostics().fixes_out_of_order > 0u);
+}
+}  // namespace
+
+IRBNAV_HEAP_TEST(FilterNavigator, WholeRunWithReplaysNeverAllocatesDouble) { runWithoutHeap<double>(); }
+IRBNAV_HEAP_TEST(FilterNavigator, WholeRunWithReplaysNeverAllocatesFloat) { runWithoutHeap<float>(); }
