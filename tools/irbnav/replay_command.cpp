@@ -8,6 +8,7 @@
 #include <fmt/format.h>
 
 #include "commands.hpp"
+#include "filter_options.hpp"
 #include "progress.hpp"
 #include "irbnav/platform/posix/process_stats.hpp"
 #include "irbnav/tools/imu_denoise.hpp"
@@ -24,13 +25,14 @@ struct ReplayOptions {
   std::string bias = "on";
   std::string drift = "fixes";
   std::string denoise = "none";
-  std::string method = "imu";
+  std::string method = "dabove";
   std::string scalar = "double";
   std::string out;
   double horizon_s = 30.0;
   std::uint64_t budget_steps = 20'000;
   bool increments = false;
   bool quiet = false;
+  FilterOptions filter;
 };
 
 int run(const ReplayOptions& o) {
@@ -60,6 +62,7 @@ int run(const ReplayOptions& o) {
   cfg.loop.budget_replay_steps = o.budget_steps;
   cfg.horizon_us = hal::secondsToDuration(o.horizon_s);
   cfg.use_float = o.scalar == "float";
+  cfg.filter = filterConfig(o.filter);
   ReplayRunner runner(cfg, fixes);
   TextWriter out;
   if (!o.out.empty()) {
@@ -140,9 +143,10 @@ CommandAction addReplayCommand(CLI::App& app) {
       ->check(CLI::IsMember(inputFormatNames()))
       ->capture_default_str();
   cmd->add_option("--fixes", o->fixes, "Fixes CSV (docs/formats.md)")->required();
-  cmd->add_option("--method", o->method, "imu: the navigator; hold, constant-velocity: baselines without the IMU")
-      ->check(CLI::IsMember({"imu", "hold", "constant-velocity"}))
+  cmd->add_option("--method", o->method, "dabove (or imu): the paper's method; eskf: the error-state filter; hold, constant-velocity: baselines without the IMU")
+      ->check(CLI::IsMember({"dabove", "imu", "eskf", "hold", "constant-velocity"}))
       ->capture_default_str();
+  addFilterOptions(cmd, o->filter);
   cmd->add_option("--bias", o->bias, "Estimate the accelerometer bias from the last three fixes")
       ->check(CLI::IsMember({"on", "off"}))
       ->capture_default_str();

@@ -6,6 +6,7 @@
 #include <fmt/core.h>
 
 #include "commands.hpp"
+#include "filter_options.hpp"
 #include "fix_options.hpp"
 #include "progress.hpp"
 #include "irbnav/tools/paper_tables.hpp"
@@ -19,11 +20,13 @@ struct TableOptions {
   FixNoiseOptions noise;
   std::string markdown, csv;
   std::string scalar = "double";
+  FilterOptions filter;
 };
 
 int run(TableOptions o) {
   applyFixNoiseOptions(o.noise, o.spec.fixes);
   o.spec.use_float = o.scalar == "float";
+  o.spec.filter = filterConfig(o.filter);
   TableResult r;
   std::string err;
   Progress bar("table");
@@ -55,6 +58,10 @@ CommandAction addTableCommand(CLI::App& app) {
       ->check(CLI::IsMember(inputFormatNames()))
       ->capture_default_str();
   cmd->add_option("--truth", o->spec.truth_path, "Reference trajectory CSV (fixes are sampled from it)")->required();
+  cmd->add_option("--methods", o->spec.case_ids,
+                  "Cases to run, in order (default all): table-3 ... table-7, eskf, hold, constant-velocity")
+      ->delimiter(',');
+  addFilterOptions(cmd, o->filter);
   cmd->add_option("--intervals", o->spec.intervals_s, "Fix intervals, s")
       ->delimiter(',')
       ->check(CLI::Range(0.01, 3600.0))

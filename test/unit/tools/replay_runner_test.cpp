@@ -5,6 +5,7 @@
 #include <cmath>
 #include <memory>
 
+#include "irbnav/tools/fix_generator.hpp"
 #include "irbnav/tools/paper_tables.hpp"
 #include "irbnav/tools/simulated_imu_source.hpp"
 #include "irbnav/tools/walk_simulator.hpp"
@@ -152,6 +153,38 @@ TEST(ReplayRunner, TheFloatCoreFollowsTheDoubleOne) {
   DOUBLES_EQUAL(d, s, 0.01);
 }
 
+TEST(ReplayRunner, TheFilterBeatsThePapersMethodAndHoldingOnNoisyLateFixes) {
+  // IRB-like fixes (0.3 m, 1°) every second, 2 s late: the paper's method resets to each noisy fix and
+  // differences them; the error-state filter weighs them (issue 8).
+  std::vector<tools::ReferencePose> truth;
+  std::string err;
+  CHECK_TRUE(tools::readReference(walk().truth_csv, truth, err));
+  tools::FixPlan plan;
+  plan.latency_s = 2.0;
+  plan.sigma_pos_m = 0.3;
+  plan.sigma_att_rad = M_PI / 180.0;
+  const std::vector<hal::AbsoluteFix> noisy = tools::generateFixes(truth, plan);
+  tools::ReplayConfig eskf;
+  eskf.method = tools::ReplayMethod::kEskf;
+  tools::ReplayConfig hold;
+  hold.method = tools::ReplayMethod::kHold;
+  tools::ReplaySummary s;
+  const double e_eskf = measure(replay(walk().imu_csv, "csv", eskf, &s, &noisy)).horizontal.p67_m;
+  const double e_paper = measure(replay(walk().imu_csv, "csv", tools::ReplayConfig{}, nullptr, &noisy)).horizontal.p67_m;
+  const double e_hold = measure(replay(walk().imu_csv, "csv", hold, nullptr, &noisy)).horizontal.p67_m;
+  eskf.use_float = true;
+  const double e_float = measure(replay(walk().imu_csv, "csv", eskf, nullptr, &noisy)).horizontal.p67_m;
+  if (std::getenv("IRBNAV_TEST_VERBOSE") != nullptr) {
+    std::printf("\n  2D 67 %%: eskf %.3f m (float %.3f), paper %.3f m, hold %.3f m", e_eskf, e_float, e_paper, e_hold);
+  }
+  CHECK(e_eskf < 0.7 * e_paper);
+  CHECK(e_eskf < 0.7 * e_hold);
+  DOUBLES_EQUAL(e_eskf, e_float, 0.05);
+  LONGS_EQUAL(29, s.applied);
+  CHECK(s.checkpoints > 29u);
+  CHECK(s.jobs >= 29u);
+}
+
 TEST(ReplayRunner, FixesTheQueueRejectsAreCountedByReason) {
   std::vector<hal::AbsoluteFix> fixes(3);
   fixes[0].t_meas_us = 1'000'000;
@@ -179,7 +212,7 @@ TEST(ReplayRunner, TheTablesRankTheConfigurationsAndSayWhatCouldNotRun) {
   tools::TableResult r;
   std::string err;
   CHECK_TRUE_TEXT(tools::runTables(spec, r, nullptr, err), err.c_str());
-  const auto& cases = tools::paperCases();
+  const auto& cases = r.cases;
   auto mean = [&](const char* id, std::size_t j) {
     for (std::size_t c = 0; c < cases.size(); ++c) {
       if (std::string(cases[c].id) == id) return r.cells[c][j].ran ? r.cells[c][j].eval.horizontal.mean_m : -1.0;
@@ -195,6 +228,7 @@ TEST(ReplayRunner, TheTablesRankTheConfigurationsAndSayWhatCouldNotRun) {
     CHECK(mean("constant-velocity", j) < mean("hold", j));
   }
   CHECK(mean("table-4", 0) < mean("table-4", 1));  // fixes every second beat fixes every five
+  CHECK(mean("eskf", 0) > 0.0);
   const std::string md = tools::tablesMarkdown(spec, r);
   STRCMP_CONTAINS("### table-3: without bias estimation, with wavelet denoising", md.c_str());
   CHECK(tools::tablesCsv(spec, r).find("table-3,1,2D,0.") != std::string::npos);
@@ -204,6 +238,16 @@ TEST(ReplayRunner, TheTablesRankTheConfigurationsAndSayWhatCouldNotRun) {
   CHECK_TRUE(tools::runTables(spec, r, nullptr, err));
   STRCMP_CONTAINS("needs the device's attitude (a GX3-35 capture); this input has none",
                   tools::tablesMarkdown(spec, r).c_str());
+  // --methods picks and orders the cases; the summary puts them side by side; an unknown one is an error.
+  spec.case_ids = {"eskf", "hold"};
+  CHECK_TRUE(tools::runTables(spec, r, nullptr, err));
+  LONGS_EQUAL(2, r.cases.size());
+  STRCMP_EQUAL("eskf", r.cases[0].id);
+  STRCMP_CONTAINS("| eskf | the error-state filter", tools::tablesMarkdown(spec, r).c_str());
+  CHECK(tools::tablesMarkdown(spec, r).find("### table-4") == std::string::npos);
+  spec.case_ids = {"table-9"};
+  CHECK_FALSE(tools::runTables(spec, r, nullptr, err));
+  STRCMP_CONTAINS("unknown method 'table-9'", err.c_str());
 }
 
 TEST(ReplayRunner, TheSimulatedSensorAddsItsGradesErrorsToTheIdealSamples) {

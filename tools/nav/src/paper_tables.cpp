@@ -18,6 +18,8 @@ std::span<const TableCase> paperCases() {
       {"table-6", "without bias estimation or denoising", ReplayMethod::kImu, BiasMode::kOff, DriftMode::kFixes, false},
       {"table-7", "without drift estimation, bias estimated", ReplayMethod::kImu, BiasMode::kOn, DriftMode::kOff,
        false},
+      {"eskf", "the error-state filter: every fix weighed by its sigma (beyond the paper)", ReplayMethod::kEskf,
+       BiasMode::kOn, DriftMode::kFixes, false},
       {"hold", "baseline: hold the last fix (no IMU)", ReplayMethod::kHold, BiasMode::kOff, DriftMode::kOff, false},
       {"constant-velocity", "baseline: constant velocity from the last two fixes (no IMU)",
        ReplayMethod::kConstantVelocity, BiasMode::kOff, DriftMode::kOff, false},
@@ -25,13 +27,33 @@ std::span<const TableCase> paperCases() {
   return kCases;
 }
 
+const TableCase* findTableCase(const std::string& id) {
+  for (const TableCase& c : paperCases()) {
+    if (id == c.id) return &c;
+  }
+  return nullptr;
+}
+
 bool runTables(const TableSpec& spec, TableResult& out, const std::function<void(int, int)>& progress,
                std::string& error) {
+  std::vector<TableCase> cases;
+  for (const std::string& id : spec.case_ids) {
+    const TableCase* c = findTableCase(id);
+    if (c == nullptr) {
+      std::string known;
+      for (const TableCase& k : paperCases()) known += std::string(known.empty() ? "" : ", ") + k.id;
+      error = fmt::format("unknown method '{}' (expected one of: {})", id, known);
+      return false;
+    }
+    cases.push_back(*c);
+  }
+  if (cases.empty()) cases.assign(paperCases().begin(), paperCases().end());
   std::vector<ReferencePose> truth;
   if (!readReference(spec.truth_path, truth, error)) return false;
   std::unique_ptr<ImuInput> in = openImuInput(spec.input, error);
   if (!in) return false;
   out = TableResult{};
+  out.cases = cases;
   out.input_format = in->formatName();
   std::vector<InputEvent> events;
   std::size_t attitudes = 0;
@@ -60,7 +82,6 @@ bool runTables(const TableSpec& spec, TableResult& out, const std::function<void
   std::vector<InputEvent> denoised = events;
   std::string denoise_error;
   if (!denoiseEvents(denoised, spec.denoise, denoise_error)) denoised.clear();
-  const std::span<const TableCase> cases = paperCases();
   const int total = static_cast<int>(cases.size() * spec.intervals_s.size());
   int done = 0;
   out.cells.assign(cases.size(), std::vector<TableCell>(spec.intervals_s.size()));
@@ -80,6 +101,7 @@ bool runTables(const TableSpec& spec, TableResult& out, const std::function<void
         cfg.method = tc.method;
         cfg.nav.bias = tc.bias;
         cfg.nav.drift = tc.drift;
+        cfg.filter = spec.filter;
         cfg.use_float = spec.use_float;
         ReplayRunner runner(cfg, fixes);
         MemoryImuInput mem(denoised.empty() || !tc.needs_denoise ? events : denoised);
@@ -102,13 +124,28 @@ bool runTables(const TableSpec& spec, TableResult& out, const std::function<void
 
 std::string tablesMarkdown(const TableSpec& spec, const TableResult& r) {
   std::string s;
-  const std::span<const TableCase> cases = paperCases();
+  const std::vector<TableCase>& cases = r.cases;
   s += fmt::format("Input: {} ({}), {} samples over {:.1f} s; reference {}.\n", fmt::join(spec.input.files, " "),
                    r.input_format, r.samples, r.span_s, spec.truth_path);
   s += fmt::format("Fixes: latency {} s (jitter ±{} s), noise {} m / {:.2f}° per axis, {}; measured after {} s.\n\n",
                    spec.fixes.latency_s, spec.fixes.jitter_s, spec.fixes.sigma_pos_m,
                    spec.fixes.sigma_att_rad * 180.0 / 3.14159265358979323846,
                    spec.fixes.attitude ? "with attitude" : "position only", spec.after_s);
+  // Side by side: the 2D 67 % error of every case at every interval.
+  s += "| method | what |";
+  for (double iv : spec.intervals_s) s += fmt::format(" {} s, 2D 67 % |", iv);
+  s += "\n|---|---|";
+  for (std::size_t j = 0; j < spec.intervals_s.size(); ++j) s += "---:|";
+  s += "\n";
+  for (std::size_t c = 0; c < cases.size(); ++c) {
+    s += fmt::format("| {} | {} |", cases[c].id, cases[c].title);
+    for (std::size_t j = 0; j < spec.intervals_s.size(); ++j) {
+      const TableCell& cell = r.cells[c][j];
+      s += cell.ran ? fmt::format(" {:.3f} |", cell.eval.horizontal.p67_m) : std::string(" – |");
+    }
+    s += "\n";
+  }
+  s += "\n";
   for (std::size_t c = 0; c < cases.size(); ++c) {
     s += fmt::format("### {}: {}\n\n| error |", cases[c].id, cases[c].title);
     for (double iv : spec.intervals_s) s += fmt::format(" {0} s mean | {0} s 67 % | {0} s 95 % |", iv);
@@ -147,7 +184,7 @@ std::string tablesMarkdown(const TableSpec& spec, const TableResult& r) {
 
 std::string tablesCsv(const TableSpec& spec, const TableResult& r) {
   std::string s = "case,interval_s,error,mean_m,p67_m,p95_m,rows,status\n";
-  const std::span<const TableCase> cases = paperCases();
+  const std::vector<TableCase>& cases = r.cases;
   for (std::size_t c = 0; c < cases.size(); ++c) {
     for (std::size_t j = 0; j < spec.intervals_s.size(); ++j) {
       const TableCell& cell = r.cells[c][j];

@@ -10,7 +10,8 @@ namespace irbnav::tools {
 
 const char* replayMethodName(ReplayMethod m) {
   switch (m) {
-    case ReplayMethod::kImu: return "imu";
+    case ReplayMethod::kImu: return "dabove";
+    case ReplayMethod::kEskf: return "eskf";
     case ReplayMethod::kHold: return "hold";
     case ReplayMethod::kConstantVelocity: return "constant-velocity";
   }
@@ -18,7 +19,11 @@ const char* replayMethodName(ReplayMethod m) {
 }
 
 bool replayMethodFromName(const std::string& name, ReplayMethod& out) {
-  for (ReplayMethod m : {ReplayMethod::kImu, ReplayMethod::kHold, ReplayMethod::kConstantVelocity}) {
+  if (name == "imu") {  // the name before the filter existed
+    out = ReplayMethod::kImu;
+    return true;
+  }
+  for (ReplayMethod m : {ReplayMethod::kImu, ReplayMethod::kEskf, ReplayMethod::kHold, ReplayMethod::kConstantVelocity}) {
     if (name == replayMethodName(m)) {
       out = m;
       return true;
@@ -35,6 +40,17 @@ struct ReplayRunner::Engine {
 };
 
 namespace {
+
+template <typename S>
+void fillRow(const core::NavOutput<S>& o, hal::TimeUs t_us, TrajectoryRow& row) {
+  row.t_us = t_us;
+  row.position_valid = o.position_valid;
+  row.p_n_m = o.state.p_n_m.template cast<double>();
+  row.v_n_mps = o.state.v_n_mps.template cast<double>();
+  row.q_nb = o.state.q_nb.template cast<double>();
+  row.fix_age_s = o.fix_age_us < 0 ? -1.0 : hal::durationToSeconds(o.fix_age_us);
+  row.status = core::navStatusName(o.status);
+}
 
 template <typename S>
 struct NavEngine final : ReplayRunner::Engine {
@@ -57,14 +73,7 @@ struct NavEngine final : ReplayRunner::Engine {
       if (!nav.busy()) ++jobs;
     }
     was_busy = nav.busy();
-    const core::NavOutput<S>& o = nav.output();
-    row.t_us = s.t_meas_us;
-    row.position_valid = o.position_valid;
-    row.p_n_m = o.state.p_n_m.template cast<double>();
-    row.v_n_mps = o.state.v_n_mps.template cast<double>();
-    row.q_nb = o.state.q_nb.template cast<double>();
-    row.fix_age_s = o.fix_age_us < 0 ? -1.0 : hal::durationToSeconds(o.fix_age_us);
-    row.status = core::navStatusName(o.status);
+    fillRow(nav.output(), s.t_meas_us, row);
   }
   void onAttitude(const hal::AttitudeSample& a) override { nav.onDeviceAttitude(a); }
   void fill(ReplaySummary& sum) const override {
@@ -84,6 +93,50 @@ struct NavEngine final : ReplayRunner::Engine {
     sum.imu_gaps = d.imu_gaps;
     sum.ill_conditioned = d.ill_conditioned;
     sum.windows_truncated = d.windows_truncated;
+  }
+};
+
+// The error-state filter in the same loop.
+template <typename S>
+struct FilterEngine final : ReplayRunner::Engine {
+  core::SampleHistory<S, kHistorySamples> samples;
+  core::FixHistory<S, kHistoryFixes> fixes;
+  core::CheckpointHistory<S, kHistoryCheckpoints> checkpoints;
+  core::FilterNavigator<S> nav;
+  core::NavLoop<S, core::FilterNavigator<S>> loop;
+
+  std::uint64_t jobs = 0;
+  bool was_busy = false;
+
+  FilterEngine(const ReplayConfig& c, core::FixQueueBase& q)
+      : nav(c.filter, samples, fixes, checkpoints), loop(nav, q, c.loop) {}
+
+  void onImu(const hal::ImuSample& s, TrajectoryRow& row) override {
+    nav.onImu(s);
+    const std::uint32_t applied_before = nav.diagnostics().fixes_applied;
+    loop.step(s.t_meas_us);
+    if ((nav.diagnostics().fixes_applied != applied_before || was_busy) && !nav.busy()) ++jobs;
+    was_busy = nav.busy();
+    fillRow(nav.output(), s.t_meas_us, row);
+  }
+  void fill(ReplaySummary& sum) const override {
+    const core::FilterNavigatorDiagnostics& d = nav.diagnostics();
+    sum.applied = d.fixes_applied;
+    sum.nav_too_old = d.fixes_too_old;
+    sum.nav_duplicate = d.fixes_duplicate;
+    sum.replay_steps_total = d.replay_steps_total;
+    sum.replay_steps_max = d.replay_steps_max;
+    sum.refixes_max = d.refixes_max;
+    sum.jobs_split = d.jobs_split;
+    sum.loop_overruns = loop.diagnostics().overruns;
+    sum.imu_rejected = d.imu_rejected;
+    sum.imu_gaps = d.imu_gaps;
+    sum.position_gated = d.position_gated;
+    sum.attitude_gated = d.attitude_gated;
+    sum.fixes_waiting = d.fixes_waiting;
+    sum.forced = d.forced;
+    sum.checkpoints = d.checkpoints_written;
+    sum.jobs = jobs;
   }
 };
 
@@ -147,7 +200,13 @@ ReplayRunner::ReplayRunner(const ReplayConfig& config, std::vector<hal::Absolute
   });
   queue_->setHorizon(config.horizon_us);
   sum_.fixes_in_file = by_arrival_.size();
-  if (config.method != ReplayMethod::kImu) {
+  if (config.method == ReplayMethod::kEskf) {
+    if (config.use_float) {
+      engine_ = std::make_unique<FilterEngine<float>>(config, *queue_);
+    } else {
+      engine_ = std::make_unique<FilterEngine<double>>(config, *queue_);
+    }
+  } else if (config.method != ReplayMethod::kImu) {
     engine_ = std::make_unique<BaselineEngine>(config.method, *queue_);
   } else if (config.use_float) {
     engine_ = std::make_unique<NavEngine<float>>(config, *queue_);
@@ -244,6 +303,12 @@ std::vector<std::string> summaryLines(const ReplaySummary& s, double wall_s) {
     out.push_back(fmt::format("estimation: {} ill-conditioned bias solves (bias kept), {} windows truncated by the "
                               "history, {} drift solves without a device attitude",
                               s.ill_conditioned, s.windows_truncated, s.device_attitude_missing));
+  }
+  if (s.checkpoints != 0 || s.position_gated != 0 || s.attitude_gated != 0 || s.fixes_waiting != 0) {
+    out.push_back(fmt::format("filter: {} positions and {} attitudes rejected by the innovation gate, {} fixes fused "
+                              "past it after its lock-out, {} fixes before the first attitude (unused), {} "
+                              "checkpoints written",
+                              s.position_gated, s.attitude_gated, s.forced, s.fixes_waiting, s.checkpoints));
   }
   if (wall_s > 0.0) {
     out.push_back(fmt::format("wall time {:.3f} s, {:.0f} samples/s, real-time factor {:.0f}", wall_s,

@@ -10,7 +10,10 @@
 ///   table-5  drift from the device's own attitude (GX3-35 AHRS), bias estimated (needs a MIP input)
 ///   table-6  without bias estimation or denoising, drift from the fixes
 ///   table-7  without drift estimation, bias estimated
+///   eskf     the error-state filter (core/error_state_filter.hpp, issue 8): each fix weighed by its sigma.
 ///   hold, constant-velocity: the two baselines that use no IMU.
+/// TableSpec::case_ids picks and orders them (`irbnav table --methods`); the Markdown opens with the 2D
+/// 67 % error of every chosen case side by side.
 /// A configuration that cannot run on this input is reported with the reason, never silently left out.
 /// The input is read once into memory. Tools layer: allocates, never throws.
 
@@ -36,6 +39,8 @@ struct TableCase {
   bool needs_denoise;
 };
 std::span<const TableCase> paperCases();
+/// The case with this id, or nullptr.
+const TableCase* findTableCase(const std::string& id);
 
 struct TableSpec {
   InputOptions input;
@@ -45,6 +50,8 @@ struct TableSpec {
   double after_s = 0.0;     ///< Rows before reference start + after_s are not measured.
   bool use_float = false;
   core::dsp::DenoiseConfig denoise{};  ///< table-3's denoiser (db4, level 7, wden's sqtwolog/soft/sln).
+  std::vector<std::string> case_ids;   ///< Empty: every case, in paperCases() order.
+  core::FilterNavigatorConfig filter{};  ///< The eskf case's.
 };
 
 struct TableCell {
@@ -58,10 +65,11 @@ struct TableResult {
   std::string input_format;
   std::size_t samples = 0;
   double span_s = 0.0;
+  std::vector<TableCase> cases;               ///< The cases run, in order.
   std::vector<std::vector<TableCell>> cells;  ///< [case][interval]
 };
 
-/// `progress(done, total)` after each replay. False with error on unreadable input.
+/// `progress(done, total)` after each replay. False with error on unreadable input or an unknown case id.
 bool runTables(const TableSpec& spec, TableResult& out, const std::function<void(int, int)>& progress,
                std::string& error);
 

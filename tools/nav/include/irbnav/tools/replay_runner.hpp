@@ -6,7 +6,8 @@
 /// and counts it) and the timed loop steps (core/nav_loop.hpp), so a fix becomes visible at its t_arrival
 /// exactly, and its rewind and replay are split over steps within the loop's budget. The row written per
 /// sample is the real-time output: the estimate known at t_s.
-/// Methods: `imu` (the navigator: the paper's method), and two baselines that use no IMU, for comparison:
+/// Methods: `dabove` (alias `imu`: the Navigator, the paper's method), `eskf` (the FilterNavigator: the
+/// error-state filter with the same rewind and replay), and two baselines that use no IMU, for comparison:
 /// `hold` (the newest arrived fix's position and attitude) and `constant-velocity` (extrapolated from the
 /// two newest arrived fixes by capture time). Both baselines see the same validated fixes at the same
 /// times. Scalar: double or float (the firmware's), the same code.
@@ -20,6 +21,7 @@
 #include <string>
 #include <vector>
 
+#include "irbnav/core/filter_navigator.hpp"
 #include "irbnav/core/fix_queue.hpp"
 #include "irbnav/core/navigator.hpp"
 #include "irbnav/core/nav_loop.hpp"
@@ -28,16 +30,18 @@
 
 namespace irbnav::tools {
 
-enum class ReplayMethod : std::uint8_t { kImu, kHold, kConstantVelocity };
+enum class ReplayMethod : std::uint8_t { kImu, kEskf, kHold, kConstantVelocity };
 const char* replayMethodName(ReplayMethod m);
 bool replayMethodFromName(const std::string& name, ReplayMethod& out);
 
 inline constexpr std::size_t kHistorySamples = 131'072;
 inline constexpr std::size_t kHistoryFixes = 256;
+inline constexpr std::size_t kHistoryCheckpoints = 64;  ///< The filter's: 64 s at one a second.
 
 struct ReplayConfig {
   ReplayMethod method = ReplayMethod::kImu;
   core::NavigatorConfig nav{};
+  core::FilterNavigatorConfig filter{};  ///< For kEskf.
   core::NavLoopConfig loop{};
   hal::DurationUs horizon_us = 30 * hal::kUsPerS;  ///< Longest fix latency accepted by the queue.
   bool use_float = false;
@@ -56,6 +60,8 @@ struct ReplaySummary {
   std::uint32_t refixes_max = 0, jobs_split = 0;
   std::uint64_t loop_overruns = 0, imu_rejected = 0, imu_gaps = 0, ill_conditioned = 0, windows_truncated = 0;
   std::uint32_t device_attitude_missing = 0;
+  std::uint32_t position_gated = 0, attitude_gated = 0, forced = 0, fixes_waiting = 0;  ///< kEskf
+  std::uint64_t checkpoints = 0;                                             ///< kEskf
   hal::TimeUs t_first_us = hal::kTimeUnknownUs, t_last_us = hal::kTimeUnknownUs;
 };
 

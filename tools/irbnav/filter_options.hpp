@@ -1,0 +1,66 @@
+#pragma once
+// The error-state filter's options, shared by `replay` and `table` (core/error_state_filter.hpp,
+// docs/eskf.md): the sensor model behind the process noise, its inflation, and the innovation gate.
+#include <cmath>
+#include <string>
+
+#include <CLI/CLI.hpp>
+
+#include "irbnav/core/filter_navigator.hpp"
+#include "irbnav/core/sensor_error_model.hpp"
+
+namespace irbnav::tools {
+
+struct FilterOptions {
+  std::string noise = "phone";  ///< phone (the filter's defaults) or a simulated sensor grade
+  double noise_scale = 1.0;
+  double gate_chi2 = 100.0;
+  double attitude_floor_deg = 1.0;
+  double accel_noise = 0.0;  ///< > 0: overrides the model's velocity random walk, m/s/√s
+  double gyro_noise = 0.0;   ///< > 0: overrides the model's angle random walk, rad/√s
+};
+
+inline void addFilterOptions(CLI::App* cmd, FilterOptions& o) {
+  cmd->add_option("--noise", o.noise,
+                  "eskf: the IMU noise model: phone (docs/eskf.md) or a simulated sensor's: gx3-35, galaxy-s5, "
+                  "iphone-4")
+      ->check(CLI::IsMember({"phone", "gx3-35", "galaxy-s5", "iphone-4"}))
+      ->capture_default_str();
+  cmd->add_option("--noise-scale", o.noise_scale, "eskf: multiplies every noise density (unmodelled errors)")
+      ->check(CLI::Range(0.01, 1000.0))
+      ->capture_default_str();
+  cmd->add_option("--gate", o.gate_chi2, "eskf: innovation gate, chi-square of 3 degrees of freedom (0: off)")
+      ->check(CLI::Range(0.0, 1e6))
+      ->capture_default_str();
+  cmd->add_option("--attitude-floor-deg", o.attitude_floor_deg,
+                  "eskf: least attitude sigma a fix is trusted with, deg (the fix frame's misalignment and time offset)")
+      ->check(CLI::Range(0.0, 90.0))
+      ->capture_default_str();
+  cmd->add_option("--accel-noise", o.accel_noise,
+                  "eskf: velocity random walk, m/s/sqrt(s) (irbnav noise's VRW), instead of the model's")
+      ->check(CLI::Range(0.0, 100.0));
+  cmd->add_option("--gyro-noise", o.gyro_noise,
+                  "eskf: angle random walk, rad/sqrt(s) (irbnav noise's ARW), instead of the model's")
+      ->check(CLI::Range(0.0, 10.0));
+}
+
+inline core::FilterNavigatorConfig filterConfig(const FilterOptions& o) {
+  core::FilterNavigatorConfig c;
+  const core::SensorGrade* grade = core::findSensorGrade(o.noise.c_str());
+  if (grade != nullptr) {
+    c.filter.noise = core::processNoiseFromGrade(*grade, o.noise_scale);
+  } else {
+    core::ProcessNoise& n = c.filter.noise;
+    n.accel_white_mps2_per_sqrt_hz *= o.noise_scale;
+    n.gyro_white_radps_per_sqrt_hz *= o.noise_scale;
+    n.accel_bias_walk_mps2_per_sqrt_s *= o.noise_scale;
+    n.gyro_bias_walk_radps_per_sqrt_s *= o.noise_scale;
+  }
+  if (o.accel_noise > 0.0) c.filter.noise.accel_white_mps2_per_sqrt_hz = o.accel_noise;
+  if (o.gyro_noise > 0.0) c.filter.noise.gyro_white_radps_per_sqrt_hz = o.gyro_noise;
+  c.filter.gate_chi2 = o.gate_chi2;
+  c.filter.min_sigma_att_rad = o.attitude_floor_deg * M_PI / 180.0;
+  return c;
+}
+
+}  // namespace irbnav::tools
