@@ -70,6 +70,10 @@ hal::Status ErrorStateFilter<S>::initialise(const hal::AbsoluteFix& fix) {
   block_c_dt_.setZero();
   block_dv_n_.setZero();
   block_us_ = 0;
+  since_pedestrian_us_ = 0;
+  walking_speed_mps_ = S(0);
+  speed_samples_ = 0;
+  gated_in_a_row_[0] = gated_in_a_row_[1] = 0;
   initialised_ = true;
   return hal::Status::kOk;
 }
@@ -101,6 +105,13 @@ void ErrorStateFilter<S>::accumulate(const NavState<S>& before, hal::Status st) 
   if (st == hal::Status::kOk) block_dv_n_ += sd_.state().v_n_mps - before.v_n_mps - sd_.gravityN() * dt;
   block_us_ += dt_us;
   if (block_us_ >= config_.covariance_period_us) flushBlock();
+  since_pedestrian_us_ += dt_us;
+  if (since_pedestrian_us_ >= config_.pedestrian.period_us &&
+      (config_.pedestrian.level_walking || config_.pedestrian.walking_speed)) {
+    since_pedestrian_us_ = 0;
+    flushBlock();
+    applyPedestrian();
+  }
 }
 
 template <typename S>
@@ -189,6 +200,21 @@ UpdateResult ErrorStateFilter<S>::update3(int k, const Vec3<S>& r, S sigma, S ga
   p_.noalias() += (gain * gain.transpose()) * r2;
   p_ = ((p_ + p_.transpose()) / S(2)).eval();
 
+  inject(dx);
+  const S sigma_vh = std::sqrt(std::fmax(p_(kV, kV), p_(kV + 1, kV + 1)));
+  if (k == kP && config_.pedestrian.walking_speed &&
+      sigma_vh < static_cast<S>(config_.pedestrian.speed_learning_max_sigma_mps)) {
+    // Learn the walking speed from the filter's own horizontal speed just after the fix, when it knows it.
+    const S v = sd_.state().v_n_mps.template head<2>().norm();
+    const S rate = static_cast<S>(config_.pedestrian.speed_learning_rate);
+    walking_speed_mps_ = speed_samples_ == 0 ? v : walking_speed_mps_ + rate * (v - walking_speed_mps_);
+    ++speed_samples_;
+  }
+  return out;
+}
+
+template <typename S>
+void ErrorStateFilter<S>::inject(const Vec15<S>& dx) {
   // Inject the error into the nominal state, then reset the attitude block (Solà §7.2.5).
   NavState<S> st = sd_.state();
   st.p_n_m += dx.template segment<3>(kP);
@@ -203,7 +229,42 @@ UpdateResult ErrorStateFilter<S>::update3(int k, const Vec3<S>& r, S sigma, S ga
   const Mat3<S> g = Mat3<S>::Identity() - hat<S>(dth) / S(2);
   p_.template middleRows<3>(kTh) = (g * p_.template middleRows<3>(kTh)).eval();
   p_.template middleCols<3>(kTh) = (p_.template middleCols<3>(kTh) * g.transpose()).eval();
-  return out;
+}
+
+template <typename S>
+void ErrorStateFilter<S>::updateScalar(const Eigen::Matrix<S, 1, 15>& h, S r, S sigma) {
+  const S r2 = sigma * sigma;
+  const Vec15<S> ph = p_ * h.transpose();
+  const S s = h.dot(ph) + r2;
+  if (!(s > S(0))) return;
+  const Vec15<S> gain = ph / s;
+  Mat15<S> ikh = Mat15<S>::Identity();
+  ikh.noalias() -= gain * h;
+  const Mat15<S> a = ikh * p_;
+  p_.noalias() = a * ikh.transpose();
+  p_.noalias() += (gain * gain.transpose()) * r2;
+  p_ = ((p_ + p_.transpose()) / S(2)).eval();
+  inject(gain * r);
+}
+
+template <typename S>
+void ErrorStateFilter<S>::applyPedestrian() {
+  const PedestrianConfig& pc = config_.pedestrian;
+  if (pc.level_walking) {
+    Eigen::Matrix<S, 1, 15> h = Eigen::Matrix<S, 1, 15>::Zero();
+    h(kV + 2) = S(1);
+    updateScalar(h, -sd_.state().v_n_mps.z(), static_cast<S>(pc.vertical_sigma_mps));
+  }
+  if (pc.walking_speed && speed_samples_ >= 3) {
+    const Vec3<S>& v = sd_.state().v_n_mps;
+    const S speed = v.template head<2>().norm();
+    if (speed > S(0.2)) {
+      Eigen::Matrix<S, 1, 15> h = Eigen::Matrix<S, 1, 15>::Zero();
+      h(kV) = v.x() / speed;
+      h(kV + 1) = v.y() / speed;
+      updateScalar(h, walking_speed_mps_ - speed, static_cast<S>(pc.speed_sigma_mps));
+    }
+  }
 }
 
 template class ErrorStateFilter<float>;

@@ -185,6 +185,73 @@ TEST(ErrorStateFilter, FloatFollowsDouble) {
   CHECK_EQUAL(2 * st.updates, st.applied);  // float S is tiny (det ≈ 1e-18): still fused
 }
 
+namespace {
+// A walk on a level floor: the handheld walk's path and attitude without its vertical bounce.
+irbnav::core::SyntheticMotion levelWalk() {
+  const irbnav::core::Harmonic p[3] = {{0.0, 0.0, 0.0, 5.0, 0.2, 0.0}, {0.0, 0.0, 0.0, 3.0, 0.3, 0.4}, {1.2}};
+  const irbnav::core::Harmonic e[3] = {{0.2, 0.05, 0.0, 0.6, 0.25, 0.0}, {0.05, 0.0, 0.0, 0.15, 1.1, 0.3},
+                                       {-0.03, 0.0, 0.0, 0.25, 0.7, 0.5}};
+  return irbnav::core::SyntheticMotion(p, e);
+}
+
+double verticalVelocityRms(Scenario& sc, const FilterConfig& cfg) {
+  ErrorStateFilter<double> f(cfg);
+  const std::vector<irbnav::hal::ImuSample>& imu = sc.samples();
+  std::size_t next_fix = 0;
+  double sum2 = 0.0;
+  int n = 0;
+  f.primeSample(imu[0]);
+  for (std::size_t k = 1; k < imu.size(); ++k) {
+    f.predict(imu[k]);
+    while (next_fix < sc.fixes().size() && sc.fixes()[next_fix].t_meas_us == imu[k].t_meas_us) {
+      const AbsoluteFix& fx = sc.fixes()[next_fix++];
+      if (!f.initialised()) {
+        f.initialise(fx);
+      } else {
+        f.updatePosition(irbnav::core::toVec3<double>(fx.p_n_m), fx.sigma_pos_m);
+      }
+    }
+    if (f.initialised() && imu[k].t_meas_us > 10 * irbnav::hal::kUsPerS) {
+      const double e = f.state().v_n_mps.z() - sc.truthAt(imu[k].t_meas_us).v_n_mps.z();
+      sum2 += e * e;
+      ++n;
+    }
+  }
+  return std::sqrt(sum2 / n);
+}
+}  // namespace
+
+TEST(ErrorStateFilter, LevelWalkingBoundsTheVerticalVelocityBetweenSparseFixes) {
+  ScenarioSpec spec;
+  spec.motion = levelWalk();
+  spec.duration_s = 60.0;
+  spec.fix_interval_s = 5.0;
+  spec.fix_sigma_pos_m = 0.3;
+  Scenario sc(spec);
+  FilterConfig plain = biasedWalkConfig();
+  FilterConfig level = plain;
+  level.pedestrian.level_walking = true;
+  const double e_plain = verticalVelocityRms(sc, plain);
+  const double e_level = verticalVelocityRms(sc, level);
+  if (verbose()) std::printf("\n  vertical velocity rms: plain %.3f m/s, level walking %.3f m/s", e_plain, e_level);
+  CHECK(e_level < 0.5 * e_plain);
+}
+
+TEST(ErrorStateFilter, TheWalkingSpeedIsLearntAtTheFixes) {
+  ScenarioSpec spec;
+  spec.motion = irbnav::core::SyntheticMotion::courtyardWalk();  // 1.2 m/s on average
+  spec.duration_s = 40.0;
+  spec.accel_bias_b_mps2.setZero();
+  spec.gyro_drift_b_radps.setZero();
+  Scenario sc(spec);
+  FilterConfig cfg;
+  cfg.pedestrian.walking_speed = true;
+  ErrorStateFilter<double> f;
+  runFilter<double>(sc, cfg, &f);
+  if (verbose()) std::printf("\n  learnt walking speed %.3f m/s", f.walkingSpeedMps());
+  DOUBLES_EQUAL(1.2, f.walkingSpeedMps(), 0.25);
+}
+
 TEST(ErrorStateFilter, ProcessNoiseFromAGradeUsesItsDensities) {
   const irbnav::core::SensorGrade* g = irbnav::core::findSensorGrade("gx3-35");
   CHECK(g != nullptr);

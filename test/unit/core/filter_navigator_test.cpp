@@ -44,12 +44,13 @@ irbnav::core::FilterNavigatorConfig walkConfig() {
 /// corrections at it, bitwise, and when every fix arrived so has the final estimate and covariance.
 template <typename S>
 void checkLateEqualsOnTime(Scenario& sc, const std::function<DurationUs(std::size_t)>& latency,
-                           const irbnav::core::NavLoopConfig& loop = irbnav::core::NavLoopConfig{}) {
+                           const irbnav::core::NavLoopConfig& loop = irbnav::core::NavLoopConfig{},
+                           const irbnav::core::FilterNavigatorConfig& cfg = walkConfig()) {
   sc.setLatency([](std::size_t) { return DurationUs{0}; });
-  auto on_time = std::make_unique<FilterRig<S>>(walkConfig());
+  auto on_time = std::make_unique<FilterRig<S>>(cfg);
   on_time->run(sc.samples(), sc.byArrival());
   sc.setLatency(latency);
-  auto late = std::make_unique<FilterRig<S>>(walkConfig(), loop);
+  auto late = std::make_unique<FilterRig<S>>(cfg, loop);
   late->run(sc.samples(), sc.byArrival());
   CHECK(late->fixes.size() >= 10);
   CHECK(late->fixes.size() <= on_time->fixes.size());
@@ -125,6 +126,18 @@ TEST(FilterNavigator, SplitReplaysGiveTheSameBits) {
   irbnav::core::NavLoopConfig tight;
   tight.budget_replay_steps = 37;  // a 2 s replay takes six loop steps
   checkLateEqualsOnTime<double>(sc, [](std::size_t) { return DurationUs{2'000'000}; }, tight);
+}
+
+TEST(FilterNavigator, PedestrianConstraintsReplayBitForBitToo) {
+  // The constraints' state (the learnt speed, the time since the last) lives in the filter, so in every
+  // checkpoint.
+  Scenario sc(noisySpec());
+  irbnav::core::FilterNavigatorConfig cfg = walkConfig();
+  cfg.filter.pedestrian.level_walking = true;
+  cfg.filter.pedestrian.walking_speed = true;
+  checkLateEqualsOnTime<double>(
+      sc, [](std::size_t i) { return i % 2 == 0 ? DurationUs{2'500'000} : DurationUs{700'000}; },
+      irbnav::core::NavLoopConfig{}, cfg);
 }
 
 TEST(FilterNavigator, RejectionsAreCounted) {

@@ -56,6 +56,26 @@ struct ProcessNoise {
 /// `inflation` multiplies every density (unmodelled errors: vibration, scale factor, time lags).
 ProcessNoise processNoiseFromGrade(const SensorGrade& grade, double inflation = 1.0);
 
+/// Pedestrian pseudo-measurements (issue 8 §2; docs/eskf.md has what each does on the real walks), fused
+/// every period_us of prediction, each a scalar update without gate:
+///   level walking: v_u = 0 ± vertical_sigma_mps (a floor, no stairs);
+///   walking speed: |v_h| = s ± speed_sigma_mps, s learnt at the position fixes as an exponential mean of
+///     the filter's own horizontal speed just after each (rate speed_learning_rate; only when its velocity
+///     σ is below speed_learning_max_sigma_mps), used once 3 are in and
+///     only while |v_h| > 0.2 m/s (a direction to constrain along).
+struct PedestrianConfig {
+  bool level_walking = false;
+  double vertical_sigma_mps = 0.1;
+  bool walking_speed = false;
+  double speed_sigma_mps = 0.3;
+  double speed_learning_rate = 0.2;
+  /// A fix teaches the speed only when the filter's horizontal velocity σ after it is below this: with
+  /// sparse fixes its velocity is too poor a teacher (at 5 s intervals the constraint then drove the
+  /// estimate tens of metres off: docs/eskf.md).
+  double speed_learning_max_sigma_mps = 0.15;
+  hal::DurationUs period_us = 250'000;
+};
+
 struct FilterConfig {
   StrapdownConfig strapdown{};
   ProcessNoise noise{};
@@ -80,6 +100,7 @@ struct FilterConfig {
   /// After this many consecutive gated updates of one kind the next is fused regardless (counted as
   /// kForced): a filter whose own error grew past the gate would otherwise reject every fix from then on.
   int gate_lockout = 3;
+  PedestrianConfig pedestrian{};
 };
 
 /// kForced: beyond the gate, fused anyway after FilterConfig::gate_lockout rejections in a row.
@@ -116,11 +137,16 @@ class ErrorStateFilter {
   /// The covariance with the pending block propagated (a copy: the filter's own is advanced lazily).
   Mat15<S> covariance() const;
   const FilterConfig& config() const { return config_; }
+  /// The walking speed learnt at the fixes (PedestrianConfig::walking_speed), m/s; 0 before any.
+  S walkingSpeedMps() const { return walking_speed_mps_; }
 
  private:
   void flushBlock();
   void accumulate(const NavState<S>& before, hal::Status st);
   UpdateResult update3(int block, const Vec3<S>& r, S sigma, S gate_floor);
+  void updateScalar(const Eigen::Matrix<S, 1, 15>& h, S r, S sigma);
+  void inject(const Vec15<S>& dx);
+  void applyPedestrian();
   static Mat15<S> blockTransition(const Mat3<S>& sum_c_dt, const Vec3<S>& dv_n, S t);
 
   FilterConfig config_;
@@ -132,6 +158,9 @@ class ErrorStateFilter {
   Vec3<S> block_dv_n_ = Vec3<S>::Zero();
   hal::DurationUs block_us_ = 0;
   int gated_in_a_row_[2] = {0, 0};  // position, attitude
+  hal::DurationUs since_pedestrian_us_ = 0;
+  S walking_speed_mps_ = S(0);
+  int speed_samples_ = 0;
 };
 
 }  // namespace irbnav::core
