@@ -33,13 +33,15 @@ constexpr Bounds kWalks[] = {
 };
 
 double replayWalk(const tools::TyrexImport& w, tools::ReplayMethod method, double interval_s, double latency_s,
-           tools::EvalResult& ev) {
+                  tools::EvalResult& ev, double sigma_pos_m = 0.0, double sigma_att_rad = 0.0) {
   std::vector<tools::ReferencePose> truth;
   std::string err;
   CHECK_TRUE_TEXT(tools::readReference(w.truth_csv, truth, err), err.c_str());
   tools::FixPlan plan;
   plan.interval_s = interval_s;
   plan.latency_s = latency_s;
+  plan.sigma_pos_m = sigma_pos_m;
+  plan.sigma_att_rad = sigma_att_rad;
   tools::ReplayConfig cfg;
   cfg.method = method;
   tools::ReplayRunner runner(cfg, tools::generateFixes(truth, plan));
@@ -51,9 +53,74 @@ double replayWalk(const tools::TyrexImport& w, tools::ReplayMethod method, doubl
   return ev.horizontal.mean_m;
 }
 
+std::string scratchFor(const char* walk) {
+  return std::filesystem::temp_directory_path().string() + "/irbnav-accuracy-" + walk;
+}
+
+bool importWalk(const std::string& root, const char* platform, const char* walk, tools::TyrexImport& w) {
+  std::string err;
+  const std::string out = scratchFor(walk);
+  const bool ok = tools::importTyrex(root + platform + "/" + walk, root + "qualisys/" + walk + ".mat", out,
+                                     platform::phone::TyrexGyro::kRaw, w, err);
+  CHECK_TRUE_TEXT(ok, err.c_str());
+  return ok;
+}
+
+// The error-state filter's 2D 67 % figures of docs/accuracy.md (its defaults, tuned on the iPhone texting
+// walk), × ~1.4: IRB-like fixes (0.3 m, 1°) 2 s late at 1 and 2 s, exact on-time fixes at 1 and 2 s; and
+// eskf-ped's with IRB-like fixes at 1 and 5 s.
+struct FilterBounds {
+  const char* walk;
+  const char* platform;
+  double irb_1s, irb_2s, exact_1s, exact_2s;
+  double ped_irb_1s, ped_irb_5s;  // eskf-ped, IRB-like fixes 2 s late
+};
+constexpr FilterBounds kFilterWalks[] = {
+    {"Thibaud_iPhone5_NoDist_Texting", "ios", 1.3, 1.6, 0.05, 0.15, 1.05, 1.7},
+    {"Thibaud_iPhone5_NoDist_Swinging", "ios", 2.2, 2.8, 0.09, 0.18, 4.6, 7.6},
+    {"Thibaud_Nexus5_NoDist_Texting", "android", 0.92, 1.13, 0.027, 0.07, 0.73, 1.05},
+};
+
 }  // namespace
 
 TEST_GROUP(TyrexAccuracy){};
+
+TEST(TyrexAccuracy, TheErrorStateFilterOnTheRealWalksMeetsItsDocumentedFigures) {
+  const std::string root = std::string(IRBNAV_SHARED_DATA_DIR) + "/tyrex/";
+  if (!std::filesystem::exists(root)) {
+    std::printf("\nSKIPPED TyrexAccuracy: %s not found (../shared/data is absent)\n", root.c_str());
+    return;
+  }
+  const double att = 3.14159265358979323846 / 180.0;
+  for (const FilterBounds& b : kFilterWalks) {
+    tools::TyrexImport w;
+    if (!importWalk(root, b.platform, b.walk, w)) continue;
+    tools::EvalResult i1, i2, x1, x2, paper, hold, ped1, ped5;
+    replayWalk(w, tools::ReplayMethod::kEskfPed, 1.0, 2.0, ped1, 0.3, att);
+    replayWalk(w, tools::ReplayMethod::kEskfPed, 5.0, 2.0, ped5, 0.3, att);
+    replayWalk(w, tools::ReplayMethod::kEskf, 1.0, 2.0, i1, 0.3, att);
+    replayWalk(w, tools::ReplayMethod::kEskf, 2.0, 2.0, i2, 0.3, att);
+    replayWalk(w, tools::ReplayMethod::kEskf, 1.0, 0.0, x1);
+    replayWalk(w, tools::ReplayMethod::kEskf, 2.0, 0.0, x2);
+    replayWalk(w, tools::ReplayMethod::kImu, 1.0, 2.0, paper, 0.3, att);
+    replayWalk(w, tools::ReplayMethod::kHold, 1.0, 2.0, hold, 0.3, att);
+    std::printf("\n%s, eskf 2D 67 %%: IRB-like 2 s late %.3f m (1 s), %.3f m (2 s); exact on time %.3f m (1 s), "
+                "%.3f m (2 s); at IRB 1 s the paper's method %.3f m, hold %.3f m\n",
+                b.walk, i1.horizontal.p67_m, i2.horizontal.p67_m, x1.horizontal.p67_m, x2.horizontal.p67_m,
+                paper.horizontal.p67_m, hold.horizontal.p67_m);
+    std::printf("  eskf-ped, IRB-like 2 s late: %.3f m (1 s), %.3f m (5 s)\n", ped1.horizontal.p67_m,
+                ped5.horizontal.p67_m);
+    CHECK(ped1.horizontal.p67_m < b.ped_irb_1s);
+    CHECK(ped5.horizontal.p67_m < b.ped_irb_5s);
+    CHECK(i1.horizontal.p67_m < b.irb_1s);
+    CHECK(i2.horizontal.p67_m < b.irb_2s);
+    CHECK(x1.horizontal.p67_m < b.exact_1s);
+    CHECK(x2.horizontal.p67_m < b.exact_2s);
+    CHECK(i1.horizontal.p67_m < hold.horizontal.p67_m);    // the filter beats holding the last fix
+    CHECK(i1.horizontal.p67_m < 0.5 * paper.horizontal.p67_m);  // and halves the paper's method at least
+    std::filesystem::remove_all(scratchFor(b.walk));
+  }
+}
 
 TEST(TyrexAccuracy, ThePapersMethodOnTheThreeRealWalksMeetsTheDocumentedFigures) {
   const std::string root = std::string(IRBNAV_SHARED_DATA_DIR) + "/tyrex/";

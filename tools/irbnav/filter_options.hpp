@@ -18,6 +18,8 @@ struct FilterOptions {
   double attitude_floor_deg = 1.0;
   double accel_noise = 0.0;  ///< > 0: overrides the model's velocity random walk, m/s/√s
   double gyro_noise = 0.0;   ///< > 0: overrides the model's angle random walk, rad/√s
+  double ped_vertical_sigma = 0.1;
+  double ped_speed_sigma = 0.3;
 };
 
 inline void addFilterOptions(CLI::App* cmd, FilterOptions& o) {
@@ -42,6 +44,13 @@ inline void addFilterOptions(CLI::App* cmd, FilterOptions& o) {
   cmd->add_option("--gyro-noise", o.gyro_noise,
                   "eskf: angle random walk, rad/sqrt(s) (irbnav noise's ARW), instead of the model's")
       ->check(CLI::Range(0.0, 10.0));
+  cmd->add_option("--ped-vertical-sigma", o.ped_vertical_sigma, "eskf-ped: level walking, sigma of v_up = 0, m/s")
+      ->check(CLI::Range(0.001, 10.0))
+      ->capture_default_str();
+  cmd->add_option("--ped-speed-sigma", o.ped_speed_sigma,
+                  "eskf-ped: sigma of the horizontal speed against the walking speed learnt at the fixes, m/s")
+      ->check(CLI::Range(0.001, 10.0))
+      ->capture_default_str();
 }
 
 inline core::FilterNavigatorConfig filterConfig(const FilterOptions& o) {
@@ -59,6 +68,8 @@ inline core::FilterNavigatorConfig filterConfig(const FilterOptions& o) {
   if (o.accel_noise > 0.0) c.filter.noise.accel_white_mps2_per_sqrt_hz = o.accel_noise;
   if (o.gyro_noise > 0.0) c.filter.noise.gyro_white_radps_per_sqrt_hz = o.gyro_noise;
   c.filter.gate_chi2 = o.gate_chi2;
+  c.filter.pedestrian.vertical_sigma_mps = o.ped_vertical_sigma;
+  c.filter.pedestrian.speed_sigma_mps = o.ped_speed_sigma;
   c.filter.min_sigma_att_rad = o.attitude_floor_deg * M_PI / 180.0;
   return c;
 }

@@ -143,8 +143,8 @@ CommandAction addReplayCommand(CLI::App& app) {
       ->check(CLI::IsMember(inputFormatNames()))
       ->capture_default_str();
   cmd->add_option("--fixes", o->fixes, "Fixes CSV (docs/formats.md)")->required();
-  cmd->add_option("--method", o->method, "dabove (or imu): the paper's method; eskf: the error-state filter; hold, constant-velocity: baselines without the IMU")
-      ->check(CLI::IsMember({"dabove", "imu", "eskf", "hold", "constant-velocity"}))
+  cmd->add_option("--method", o->method, "dabove (or imu): the paper's method; eskf: the error-state filter; eskf-ped: with pedestrian constraints; hold, constant-velocity: baselines without the IMU")
+      ->check(CLI::IsMember({"dabove", "imu", "eskf", "eskf-ped", "hold", "constant-velocity"}))
       ->capture_default_str();
   addFilterOptions(cmd, o->filter);
   cmd->add_option("--bias", o->bias, "Estimate the accelerometer bias from the last three fixes")

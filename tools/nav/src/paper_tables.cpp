@@ -20,6 +20,8 @@ std::span<const TableCase> paperCases() {
        false},
       {"eskf", "the error-state filter: every fix weighed by its sigma (beyond the paper)", ReplayMethod::kEskf,
        BiasMode::kOn, DriftMode::kFixes, false},
+      {"eskf-ped", "the error-state filter with pedestrian constraints (level walking, walking speed)",
+       ReplayMethod::kEskfPed, BiasMode::kOn, DriftMode::kFixes, false},
       {"hold", "baseline: hold the last fix (no IMU)", ReplayMethod::kHold, BiasMode::kOff, DriftMode::kOff, false},
       {"constant-velocity", "baseline: constant velocity from the last two fixes (no IMU)",
        ReplayMethod::kConstantVelocity, BiasMode::kOff, DriftMode::kOff, false},

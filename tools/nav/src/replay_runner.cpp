@@ -12,6 +12,7 @@ const char* replayMethodName(ReplayMethod m) {
   switch (m) {
     case ReplayMethod::kImu: return "dabove";
     case ReplayMethod::kEskf: return "eskf";
+    case ReplayMethod::kEskfPed: return "eskf-ped";
     case ReplayMethod::kHold: return "hold";
     case ReplayMethod::kConstantVelocity: return "constant-velocity";
   }
@@ -23,7 +24,8 @@ bool replayMethodFromName(const std::string& name, ReplayMethod& out) {
     out = ReplayMethod::kImu;
     return true;
   }
-  for (ReplayMethod m : {ReplayMethod::kImu, ReplayMethod::kEskf, ReplayMethod::kHold, ReplayMethod::kConstantVelocity}) {
+  for (ReplayMethod m : {ReplayMethod::kImu, ReplayMethod::kEskf, ReplayMethod::kEskfPed, ReplayMethod::kHold,
+                         ReplayMethod::kConstantVelocity}) {
     if (name == replayMethodName(m)) {
       out = m;
       return true;
@@ -109,7 +111,16 @@ struct FilterEngine final : ReplayRunner::Engine {
   bool was_busy = false;
 
   FilterEngine(const ReplayConfig& c, core::FixQueueBase& q)
-      : nav(c.filter, samples, fixes, checkpoints), loop(nav, q, c.loop) {}
+      : nav(withPedestrian(c), samples, fixes, checkpoints), loop(nav, q, c.loop) {}
+
+  static core::FilterNavigatorConfig withPedestrian(const ReplayConfig& c) {
+    core::FilterNavigatorConfig f = c.filter;
+    if (c.method == ReplayMethod::kEskfPed) {
+      f.filter.pedestrian.level_walking = true;
+      f.filter.pedestrian.walking_speed = true;
+    }
+    return f;
+  }
 
   void onImu(const hal::ImuSample& s, TrajectoryRow& row) override {
     nav.onImu(s);
@@ -200,7 +211,7 @@ ReplayRunner::ReplayRunner(const ReplayConfig& config, std::vector<hal::Absolute
   });
   queue_->setHorizon(config.horizon_us);
   sum_.fixes_in_file = by_arrival_.size();
-  if (config.method == ReplayMethod::kEskf) {
+  if (config.method == ReplayMethod::kEskf || config.method == ReplayMethod::kEskfPed) {
     if (config.use_float) {
       engine_ = std::make_unique<FilterEngine<float>>(config, *queue_);
     } else {

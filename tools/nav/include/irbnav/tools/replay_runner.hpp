@@ -7,7 +7,8 @@
 /// exactly, and its rewind and replay are split over steps within the loop's budget. The row written per
 /// sample is the real-time output: the estimate known at t_s.
 /// Methods: `dabove` (alias `imu`: the Navigator, the paper's method), `eskf` (the FilterNavigator: the
-/// error-state filter with the same rewind and replay), and two baselines that use no IMU, for comparison:
+/// error-state filter with the same rewind and replay), `eskf-ped` (the filter with the pedestrian
+/// pseudo-measurements of FilterConfig::pedestrian switched on), and two baselines that use no IMU, for comparison:
 /// `hold` (the newest arrived fix's position and attitude) and `constant-velocity` (extrapolated from the
 /// two newest arrived fixes by capture time). Both baselines see the same validated fixes at the same
 /// times. Scalar: double or float (the firmware's), the same code.
@@ -30,7 +31,7 @@
 
 namespace irbnav::tools {
 
-enum class ReplayMethod : std::uint8_t { kImu, kEskf, kHold, kConstantVelocity };
+enum class ReplayMethod : std::uint8_t { kImu, kEskf, kEskfPed, kHold, kConstantVelocity };
 const char* replayMethodName(ReplayMethod m);
 bool replayMethodFromName(const std::string& name, ReplayMethod& out);
 
