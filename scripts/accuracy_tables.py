@@ -10,6 +10,7 @@ CASES = [("table-3", "without bias estimation, wavelet-denoised (db4, level 7, o
          ("table-6", "without bias estimation"),
          ("table-7", "without drift estimation"),
          ("eskf", "the error-state filter (beyond the paper; tuned on iPhone5 texting)"),
+         ("eskf-ped", "the filter with level walking and the walking speed (instantaneous)"),
          ("hold", "hold the last fix (no IMU)"),
          ("constant-velocity", "constant velocity from the last two fixes (no IMU)")]
 INTERVALS = ["1", "2", "5"]
@@ -58,7 +59,7 @@ def main():
                 print(f"| {w} | {case}: {name} | " + " | ".join(cell(rows.get((case, i, "2D"))) for i in INTERVALS) + " |")
         print()
     print("### The error-state filter against issue 8's targets (2D 67 %, median of the walks)\n")
-    print("| setting | " + " | ".join(f"{i} s: eskf | {i} s: target | {i} s: paper's method | {i} s: hold" for i in INTERVALS)
+    print("| setting | " + " | ".join(f"{i} s: eskf (eskf-ped) | {i} s: target | {i} s: paper's method | {i} s: hold" for i in INTERVALS)
           + " |")
     print("|---|" + "---:|---:|---:|---:|" * len(INTERVALS))
     for kind, lat, title, target in TARGETS:
@@ -68,7 +69,7 @@ def main():
             return f"{v[len(v) // 2]:.2f}" if v else "–"
         cells = []
         for i, t in zip(INTERVALS, target):
-            cells += [median("eskf", i), t, median("table-4", i), median("hold", i)]
+            cells += [median("eskf", i) + " (ped " + median("eskf-ped", i) + ")", t, median("table-4", i), median("hold", i)]
         print(f"| {title} | " + " | ".join(cells) + " |")
     print()
     print("Metres. Mean, 67th and 95th percentile of the error of every output row (the real-time estimate at "
