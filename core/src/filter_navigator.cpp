@@ -3,6 +3,8 @@
 
 #include <cmath>
 
+#include "irbnav/core/segment_runner.hpp"
+
 namespace irbnav::core {
 
 template <typename S>
@@ -15,17 +17,9 @@ FilterNavigator<S>::FilterNavigator(const FilterNavigatorConfig& config, SampleH
 
 template <typename S>
 hal::Status FilterNavigator<S>::onImu(const hal::ImuSample& sample) {
-  if (!isValidSample(sample)) {
-    ++diag_.imu_rejected;
-    return hal::Status::kInvalidSample;
-  }
-  if (!samples_.empty() && sample.t_meas_us <= samples_.newestTimeUs()) {
-    ++diag_.imu_rejected;
-    return hal::Status::kTimeNotIncreasing;
-  }
-  const ImuRecord<S> rec = ImuRecord<S>::fromSample(sample);
-  samples_.push(rec);
-  ++diag_.imu_samples;
+  ImuRecord<S> rec;
+  const hal::Status recorded = recordImuSample<S>(samples_, sample, diag_, rec);
+  if (recorded != hal::Status::kOk) return recorded;
   hal::Status st = hal::Status::kOk;
   if (live_.filter.initialised()) {
     st = live_.filter.predict(rec.toSample());  // from the record, as every replay does
@@ -51,20 +45,9 @@ FixOutcome FilterNavigator<S>::onFix(const hal::AbsoluteFix& fix) {
 
 template <typename S>
 FixOutcome FilterNavigator<S>::submitFix(const hal::AbsoluteFix& fix) {
-  if (samples_.empty() || fix.t_meas_us > samples_.newestTimeUs()) {
-    ++diag_.fixes_not_covered;
-    return FixOutcome::kNotYetCovered;
-  }
-  if (fix.t_meas_us < samples_.oldestTimeUs()) {
-    ++diag_.fixes_too_old;
-    return FixOutcome::kTooOld;
-  }
-  bool duplicate = false;
-  std::size_t idx = fixes_.insertionIndex(fix.t_meas_us, &duplicate);
-  if (duplicate) {
-    ++diag_.fixes_duplicate;
-    return FixOutcome::kDuplicate;
-  }
+  std::size_t idx = 0;
+  const FixOutcome admitted = admitFix<S>(samples_, fixes_, fix.t_meas_us, diag_, &idx);
+  if (admitted != FixOutcome::kApplied) return admitted;
   if (fixes_.size() == fixes_.capacity()) {
     if (idx == 0) {
       ++diag_.fixes_too_old;

@@ -67,17 +67,9 @@ hal::Status Navigator<S>::onDeviceAttitude(const hal::AttitudeSample& sample) {
 
 template <typename S>
 hal::Status Navigator<S>::onImu(const hal::ImuSample& sample) {
-  if (!isValidSample(sample)) {
-    ++diag_.imu_rejected;
-    return hal::Status::kInvalidSample;
-  }
-  if (!samples_.empty() && sample.t_meas_us <= samples_.newestTimeUs()) {
-    ++diag_.imu_rejected;
-    return hal::Status::kTimeNotIncreasing;
-  }
-  const ImuRecord<S> rec = ImuRecord<S>::fromSample(sample);
-  samples_.push(rec);
-  ++diag_.imu_samples;
+  ImuRecord<S> rec;
+  const hal::Status recorded = recordImuSample<S>(samples_, sample, diag_, rec);
+  if (recorded != hal::Status::kOk) return recorded;
   hal::Status st = hal::Status::kOk;
   if (live_started_) {
     // Integrate from the record, as every replay does: the double→S conversion happens once either way.
@@ -111,20 +103,9 @@ FixOutcome Navigator<S>::onFix(const hal::AbsoluteFix& fix) {
 template <typename S>
 FixOutcome Navigator<S>::submitFix(const hal::AbsoluteFix& fix) {
   if (config_.drift == DriftMode::kDevice && device_ == nullptr) return FixOutcome::kUnsupported;
-  if (samples_.empty() || fix.t_meas_us > samples_.newestTimeUs()) {
-    ++diag_.fixes_not_covered;
-    return FixOutcome::kNotYetCovered;
-  }
-  if (fix.t_meas_us < samples_.oldestTimeUs()) {
-    ++diag_.fixes_too_old;
-    return FixOutcome::kTooOld;
-  }
-  bool duplicate = false;
-  std::size_t idx = fixes_.insertionIndex(fix.t_meas_us, &duplicate);
-  if (duplicate) {
-    ++diag_.fixes_duplicate;
-    return FixOutcome::kDuplicate;
-  }
+  std::size_t idx = 0;
+  const FixOutcome admitted = admitFix<S>(samples_, fixes_, fix.t_meas_us, diag_, &idx);
+  if (admitted != FixOutcome::kApplied) return admitted;
   // Records older than the history are kept only as the two predecessors a window may need.
   std::size_t first_in_history = 0;
   while (first_in_history < fixes_.size() && fixes_.at(first_in_history).fix.t_meas_us < samples_.oldestTimeUs()) {

@@ -54,6 +54,32 @@ void fillRow(const core::NavOutput<S>& o, hal::TimeUs t_us, TrajectoryRow& row) 
   row.status = core::navStatusName(o.status);
 }
 
+// Completed rewind-and-replay jobs, seen from outside: one ends when the navigator stops being busy after
+// a fix was accepted or while it was busy.
+struct JobCounter {
+  std::uint64_t completed = 0;
+  bool was_busy = false;
+  template <typename Nav>
+  void afterStep(const Nav& nav, std::uint32_t applied_before) {
+    if ((nav.diagnostics().fixes_applied != applied_before || was_busy) && !nav.busy()) ++completed;
+    was_busy = nav.busy();
+  }
+};
+
+// The counters both navigators keep under the same names.
+template <typename Diagnostics>
+void fillCommon(const Diagnostics& d, ReplaySummary& sum) {
+  sum.applied = d.fixes_applied;
+  sum.nav_too_old = d.fixes_too_old;
+  sum.nav_duplicate = d.fixes_duplicate;
+  sum.replay_steps_total = d.replay_steps_total;
+  sum.replay_steps_max = d.replay_steps_max;
+  sum.refixes_max = d.refixes_max;
+  sum.jobs_split = d.jobs_split;
+  sum.imu_rejected = d.imu_rejected;
+  sum.imu_gaps = d.imu_gaps;
+}
+
 template <typename S>
 struct NavEngine final : ReplayRunner::Engine {
   core::SampleHistory<S, kHistorySamples> samples;
@@ -61,8 +87,7 @@ struct NavEngine final : ReplayRunner::Engine {
   core::AttitudeHistory<S, kHistorySamples> attitudes;
   core::Navigator<S> nav;
   core::NavLoop<S> loop;
-  std::uint64_t jobs = 0;
-  bool was_busy = false;
+  JobCounter jobs;
 
   NavEngine(const ReplayConfig& c, core::FixQueueBase& q)
       : nav(c.nav, samples, fixes, &attitudes), loop(nav, q, c.loop) {}
@@ -71,28 +96,17 @@ struct NavEngine final : ReplayRunner::Engine {
     nav.onImu(s);
     const std::uint32_t applied_before = nav.diagnostics().fixes_applied;
     loop.step(s.t_meas_us);
-    if (nav.diagnostics().fixes_applied != applied_before || (was_busy && !nav.busy())) {
-      if (!nav.busy()) ++jobs;
-    }
-    was_busy = nav.busy();
+    jobs.afterStep(nav, applied_before);
     fillRow(nav.output(), s.t_meas_us, row);
   }
   void onAttitude(const hal::AttitudeSample& a) override { nav.onDeviceAttitude(a); }
   void fill(ReplaySummary& sum) const override {
     const core::NavigatorDiagnostics& d = nav.diagnostics();
-    sum.applied = d.fixes_applied;
-    sum.nav_too_old = d.fixes_too_old;
-    sum.nav_duplicate = d.fixes_duplicate;
+    fillCommon(d, sum);
     sum.device_attitudes = d.device_attitudes;
     sum.device_attitude_missing = d.device_attitude_missing;
-    sum.jobs = jobs;
-    sum.replay_steps_total = d.replay_steps_total;
-    sum.replay_steps_max = d.replay_steps_max;
-    sum.refixes_max = d.refixes_max;
-    sum.jobs_split = d.jobs_split;
+    sum.jobs = jobs.completed;
     sum.loop_overruns = loop.diagnostics().overruns;
-    sum.imu_rejected = d.imu_rejected;
-    sum.imu_gaps = d.imu_gaps;
     sum.ill_conditioned = d.ill_conditioned;
     sum.windows_truncated = d.windows_truncated;
   }
@@ -107,8 +121,7 @@ struct FilterEngine final : ReplayRunner::Engine {
   core::FilterNavigator<S> nav;
   core::NavLoop<S, core::FilterNavigator<S>> loop;
 
-  std::uint64_t jobs = 0;
-  bool was_busy = false;
+  JobCounter jobs;
 
   FilterEngine(const ReplayConfig& c, core::FixQueueBase& q)
       : nav(withPedestrian(c), samples, fixes, checkpoints), loop(nav, q, c.loop) {}
@@ -126,28 +139,19 @@ struct FilterEngine final : ReplayRunner::Engine {
     nav.onImu(s);
     const std::uint32_t applied_before = nav.diagnostics().fixes_applied;
     loop.step(s.t_meas_us);
-    if ((nav.diagnostics().fixes_applied != applied_before || was_busy) && !nav.busy()) ++jobs;
-    was_busy = nav.busy();
+    jobs.afterStep(nav, applied_before);
     fillRow(nav.output(), s.t_meas_us, row);
   }
   void fill(ReplaySummary& sum) const override {
     const core::FilterNavigatorDiagnostics& d = nav.diagnostics();
-    sum.applied = d.fixes_applied;
-    sum.nav_too_old = d.fixes_too_old;
-    sum.nav_duplicate = d.fixes_duplicate;
-    sum.replay_steps_total = d.replay_steps_total;
-    sum.replay_steps_max = d.replay_steps_max;
-    sum.refixes_max = d.refixes_max;
-    sum.jobs_split = d.jobs_split;
+    fillCommon(d, sum);
     sum.loop_overruns = loop.diagnostics().overruns;
-    sum.imu_rejected = d.imu_rejected;
-    sum.imu_gaps = d.imu_gaps;
     sum.position_gated = d.position_gated;
     sum.attitude_gated = d.attitude_gated;
     sum.fixes_waiting = d.fixes_waiting;
     sum.forced = d.forced;
     sum.checkpoints = d.checkpoints_written;
-    sum.jobs = jobs;
+    sum.jobs = jobs.completed;
   }
 };
 

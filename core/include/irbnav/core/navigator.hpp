@@ -19,6 +19,7 @@
 /// Time: int64 µs; t_meas_us of a fix is its capture time. Never allocates, never throws, never reads a
 /// clock (the timed loop passes time in). Templated on the scalar; float and double are instantiated.
 
+#include <cstddef>
 #include <cstdint>
 
 #include "irbnav/core/attitude_history.hpp"
@@ -65,6 +66,30 @@ enum class FixOutcome : std::uint8_t {
   kUnsupported,   ///< DriftMode::kDevice without a device-attitude history.
 };
 const char* fixOutcomeName(FixOutcome o);
+
+/// The checks both navigators make before a fix enters their history: the samples must cover its capture
+/// time (kNotYetCovered, kTooOld) and no fix may have that time already (kDuplicate); each refusal is
+/// counted in `diag` (fixes_not_covered, fixes_too_old, fixes_duplicate). kApplied with *index, the place
+/// it would take in capture order.
+template <typename S, typename Diagnostics>
+FixOutcome admitFix(const SampleHistoryBase<S>& samples, const FixHistoryBase<S>& fixes, hal::TimeUs t_meas_us,
+                    Diagnostics& diag, std::size_t* index) {
+  if (samples.empty() || t_meas_us > samples.newestTimeUs()) {
+    ++diag.fixes_not_covered;
+    return FixOutcome::kNotYetCovered;
+  }
+  if (t_meas_us < samples.oldestTimeUs()) {
+    ++diag.fixes_too_old;
+    return FixOutcome::kTooOld;
+  }
+  bool duplicate = false;
+  *index = fixes.insertionIndex(t_meas_us, &duplicate);
+  if (duplicate) {
+    ++diag.fixes_duplicate;
+    return FixOutcome::kDuplicate;
+  }
+  return FixOutcome::kApplied;
+}
 
 struct NavigatorDiagnostics {
   std::uint64_t imu_samples = 0;

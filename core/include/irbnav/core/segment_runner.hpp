@@ -20,6 +20,29 @@
 
 namespace irbnav::core {
 
+/// The recording side of the same records, shared by both navigators' onImu(): a valid sample
+/// (isValidSample) after the newest recorded one is pushed, returned in `rec` and counted in
+/// diag.imu_samples (kOk); otherwise kInvalidSample or kTimeNotIncreasing, counted in diag.imu_rejected,
+/// and nothing is recorded.
+template <typename S, typename Diagnostics>
+hal::Status recordImuSample(SampleHistoryBase<S>& history, const hal::ImuSample& sample, Diagnostics& diag,
+                            ImuRecord<S>& rec) {
+  hal::Status st = hal::Status::kOk;
+  if (!isValidSample(sample)) {
+    st = hal::Status::kInvalidSample;
+  } else if (!history.empty() && sample.t_meas_us <= history.newestTimeUs()) {
+    st = hal::Status::kTimeNotIncreasing;
+  }
+  if (st != hal::Status::kOk) {
+    ++diag.imu_rejected;
+    return st;
+  }
+  rec = ImuRecord<S>::fromSample(sample);
+  history.push(rec);
+  ++diag.imu_samples;
+  return st;
+}
+
 template <typename S>
 class SegmentRunner {
  public:
