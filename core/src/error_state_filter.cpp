@@ -36,6 +36,20 @@ template <typename S>
 ErrorStateFilter<S>::ErrorStateFilter(const FilterConfig& config) : config_(config), sd_(config.strapdown) {}
 
 template <typename S>
+void ErrorStateFilter<S>::clear() {
+  sd_ = Strapdown<S>(config_.strapdown);
+  p_.setZero();
+  initialised_ = false;
+  block_c_dt_.setZero();
+  block_dv_n_.setZero();
+  block_us_ = 0;
+  gated_in_a_row_[0] = gated_in_a_row_[1] = 0;
+  since_pedestrian_us_ = 0;
+  walking_speed_mps_ = S(0);
+  speed_samples_ = 0;
+}
+
+template <typename S>
 void ErrorStateFilter<S>::primeSample(const hal::ImuSample& sample) {
   sd_.forgetSamples();
   NavState<S> prime;
@@ -115,7 +129,7 @@ void ErrorStateFilter<S>::accumulate(const NavState<S>& before, hal::Status st) 
 }
 
 template <typename S>
-Mat15<S> ErrorStateFilter<S>::blockTransition(const Mat3<S>& sum_c_dt, const Vec3<S>& dv_n, S t) {
+Mat15<S> blockTransition(const Mat3<S>& sum_c_dt, const Vec3<S>& dv_n, S t) {
   Mat15<S> f = Mat15<S>::Identity();
   const Mat3<S> dv_hat = hat<S>(dv_n);
   f.template block<3, 3>(kP, kV) = Mat3<S>::Identity() * t;
@@ -128,18 +142,48 @@ Mat15<S> ErrorStateFilter<S>::blockTransition(const Mat3<S>& sum_c_dt, const Vec
 }
 
 template <typename S>
+void propagateBlock(Mat15<S>& p, const Mat3<S>& sum_c_dt, const Vec3<S>& dv_n, S t) {
+  // Φ = I + N with N nonzero in the rows of δp, δv, δθ only (blockTransition). Rows first (M = Φ P), then
+  // columns (P' = M Φᵀ), each block row updated before the rows it reads change: in place, about a
+  // quarter of the dense product's work, and no 15×15 temporary (the Cortex-M4F's stack).
+  const Mat3<S> a = -hat<S>(dv_n);  // Φ_vθ
+  const Mat3<S> c = -sum_c_dt;      // Φ_va = Φ_θg
+  const Mat3<S> ha = a * (t / S(2));  // Φ_pθ
+  const Mat3<S> hc = c * (t / S(2));  // Φ_pa
+  p.template middleRows<3>(kP) += t * p.template middleRows<3>(kV) +
+                                  ha.lazyProduct(p.template middleRows<3>(kTh)) +
+                                  hc.lazyProduct(p.template middleRows<3>(kBa));
+  p.template middleRows<3>(kV) += a.lazyProduct(p.template middleRows<3>(kTh)) +
+                                  c.lazyProduct(p.template middleRows<3>(kBa));
+  p.template middleRows<3>(kTh) += c.lazyProduct(p.template middleRows<3>(kBg));
+  p.template middleCols<3>(kP) += t * p.template middleCols<3>(kV) +
+                                  p.template middleCols<3>(kTh).lazyProduct(ha.transpose()) +
+                                  p.template middleCols<3>(kBa).lazyProduct(hc.transpose());
+  p.template middleCols<3>(kV) += p.template middleCols<3>(kTh).lazyProduct(a.transpose()) +
+                                  p.template middleCols<3>(kBa).lazyProduct(c.transpose());
+  p.template middleCols<3>(kTh) += p.template middleCols<3>(kBg).lazyProduct(c.transpose());
+}
+
+template Mat15<float> blockTransition(const Mat3<float>&, const Vec3<float>&, float);
+template Mat15<double> blockTransition(const Mat3<double>&, const Vec3<double>&, double);
+template void propagateBlock(Mat15<float>&, const Mat3<float>&, const Vec3<float>&, float);
+template void propagateBlock(Mat15<double>&, const Mat3<double>&, const Vec3<double>&, double);
+
+template <typename S>
 void ErrorStateFilter<S>::flushBlock() {
   if (block_us_ == 0) return;
   const S t = static_cast<S>(hal::durationToSeconds(block_us_));
-  const Mat15<S> f = blockTransition(block_c_dt_, block_dv_n_, t);
-  const Mat15<S> fp = f * p_;
-  p_.noalias() = fp * f.transpose();
+  // Every product in this file is fixed-size and coefficient-based (lazyProduct, or in place): Eigen's
+  // blocked paths need large stack buffers (GEMM) or the heap where alloca is unavailable (the blocked
+  // triangular solve), which the Cortex-M4F image cannot afford (docs/firmware.md).
+  propagateBlock<S>(p_, block_c_dt_, block_dv_n_, t);
   const ProcessNoise& n = config_.noise;
   const auto q = [t](double density) { return static_cast<S>(density * density) * t; };
   p_.diagonal().template segment<3>(kV).array() += q(n.accel_white_mps2_per_sqrt_hz);
   p_.diagonal().template segment<3>(kTh).array() += q(n.gyro_white_radps_per_sqrt_hz);
   p_.diagonal().template segment<3>(kBa).array() += q(n.accel_bias_walk_mps2_per_sqrt_s);
   p_.diagonal().template segment<3>(kBg).array() += q(n.gyro_bias_walk_radps_per_sqrt_s);
+  symmetrise();
   block_c_dt_.setZero();
   block_dv_n_.setZero();
   block_us_ = 0;
@@ -177,7 +221,10 @@ UpdateResult ErrorStateFilter<S>::update3(int k, const Vec3<S>& r, S sigma, S ga
   // 1e-5 in float rejected every attitude update: det S ≈ (1e-3 rad)⁶).
   const Eigen::LLT<Mat3<S>> llt(s);
   if (llt.info() != Eigen::Success) return out;
-  const Mat3<S> s_inv = llt.solve(Mat3<S>::Identity());
+  // Column by column: a matrix right-hand side takes Eigen's blocked triangular solve, whose buffer is on
+  // the heap where alloca is unavailable (the Cortex-M4F image); a vector one solves in place.
+  Mat3<S> s_inv;
+  for (int c = 0; c < 3; ++c) s_inv.col(c) = llt.solve(Vec3<S>::Unit(c));
   const Eigen::LLT<Mat3<S>> gate(s + Mat3<S>::Identity() * (gate_floor * gate_floor));
   out.mahalanobis2 = static_cast<double>(r.dot(gate.solve(r)));
   int& in_a_row = gated_in_a_row_[k == kP ? 0 : 1];
@@ -191,14 +238,16 @@ UpdateResult ErrorStateFilter<S>::update3(int k, const Vec3<S>& r, S sigma, S ga
     out.outcome = UpdateOutcome::kForced;
   }
   in_a_row = 0;
-  const Eigen::Matrix<S, 15, 3> gain = p_.template middleCols<3>(k) * s_inv;  // K = P Hᵀ S⁻¹
+  const Eigen::Matrix<S, 15, 3> gain = p_.template middleCols<3>(k).lazyProduct(s_inv);  // K = P Hᵀ S⁻¹
   const Vec15<S> dx = gain * r;
-  Mat15<S> ikh = Mat15<S>::Identity();
-  ikh.template middleCols<3>(k) -= gain;  // I - K H, H selecting the block k
-  const Mat15<S> a = ikh * p_;
-  p_.noalias() = a * ikh.transpose();
-  p_.noalias() += (gain * gain.transpose()) * r2;
-  p_ = ((p_ + p_.transpose()) / S(2)).eval();
+  // Joseph form with H selecting the block k, in place (no 15×15 temporary: the stack of the Cortex-M4F
+  // image): A = (I - K H) P = P - K P_k (P_k its rows k), then P' = A (I - K H)ᵀ + K R Kᵀ
+  // = A - A_k Kᵀ + K R Kᵀ (A_k its columns k).
+  const Eigen::Matrix<S, 3, 15> p_rows = p_.template middleRows<3>(k);
+  p_.noalias() -= gain.lazyProduct(p_rows);
+  const Eigen::Matrix<S, 15, 3> a_cols = p_.template middleCols<3>(k);
+  p_.noalias() -= a_cols.lazyProduct(gain.transpose());
+  p_.noalias() += (gain * r2).lazyProduct(gain.transpose());  // symmetrised by inject()
 
   inject(dx);
   const S sigma_vh = std::sqrt(std::fmax(p_(kV, kV), p_(kV + 1, kV + 1)));
@@ -227,8 +276,61 @@ void ErrorStateFilter<S>::inject(const Vec15<S>& dx) {
   c.gyro_drift_b_radps += dx.template segment<3>(kBg);
   sd_.setCorrections(c);
   const Mat3<S> g = Mat3<S>::Identity() - hat<S>(dth) / S(2);
-  p_.template middleRows<3>(kTh) = (g * p_.template middleRows<3>(kTh)).eval();
-  p_.template middleCols<3>(kTh) = (p_.template middleCols<3>(kTh) * g.transpose()).eval();
+  p_.template middleRows<3>(kTh) = g.lazyProduct(p_.template middleRows<3>(kTh)).eval();
+  p_.template middleCols<3>(kTh) = p_.template middleCols<3>(kTh).lazyProduct(g.transpose()).eval();
+  symmetrise();
+}
+
+template <typename S>
+void ErrorStateFilter<S>::symmetrise() {
+  // (a + b) / 2 is commutative and exact in the halving: the result is symmetric bit for bit, which is
+  // what lets a snapshot keep the upper triangle only. In place: no 15×15 temporary on the stack.
+  for (int j = 0; j < 15; ++j) {
+    for (int i = 0; i < j; ++i) {
+      const S m = (p_(i, j) + p_(j, i)) / S(2);
+      p_(i, j) = m;
+      p_(j, i) = m;
+    }
+  }
+}
+
+template <typename S>
+void ErrorStateFilter<S>::save(FilterSnapshot<S>& out) const {
+  out.strapdown = sd_;
+  std::size_t n = 0;
+  for (int j = 0; j < 15; ++j) {
+    for (int i = 0; i <= j; ++i) out.p_upper[n++] = p_(i, j);
+  }
+  out.block_c_dt = block_c_dt_;
+  out.block_dv_n = block_dv_n_;
+  out.block_us = block_us_;
+  out.since_pedestrian_us = since_pedestrian_us_;
+  out.walking_speed_mps = walking_speed_mps_;
+  out.speed_samples = speed_samples_;
+  out.gated_in_a_row[0] = static_cast<std::int16_t>(gated_in_a_row_[0]);  // at most gate_lockout
+  out.gated_in_a_row[1] = static_cast<std::int16_t>(gated_in_a_row_[1]);
+  out.initialised = initialised_;
+}
+
+template <typename S>
+void ErrorStateFilter<S>::restore(const FilterSnapshot<S>& in) {
+  sd_ = in.strapdown;
+  std::size_t n = 0;
+  for (int j = 0; j < 15; ++j) {
+    for (int i = 0; i <= j; ++i) {
+      p_(i, j) = in.p_upper[n];
+      p_(j, i) = in.p_upper[n++];
+    }
+  }
+  block_c_dt_ = in.block_c_dt;
+  block_dv_n_ = in.block_dv_n;
+  block_us_ = in.block_us;
+  since_pedestrian_us_ = in.since_pedestrian_us;
+  walking_speed_mps_ = in.walking_speed_mps;
+  speed_samples_ = in.speed_samples;
+  gated_in_a_row_[0] = in.gated_in_a_row[0];
+  gated_in_a_row_[1] = in.gated_in_a_row[1];
+  initialised_ = in.initialised;
 }
 
 template <typename S>
@@ -238,12 +340,12 @@ void ErrorStateFilter<S>::updateScalar(const Eigen::Matrix<S, 1, 15>& h, S r, S 
   const S s = h.dot(ph) + r2;
   if (!(s > S(0))) return;
   const Vec15<S> gain = ph / s;
-  Mat15<S> ikh = Mat15<S>::Identity();
-  ikh.noalias() -= gain * h;
-  const Mat15<S> a = ikh * p_;
-  p_.noalias() = a * ikh.transpose();
-  p_.noalias() += (gain * gain.transpose()) * r2;
-  p_ = ((p_ + p_.transpose()) / S(2)).eval();
+  // Joseph form in place, as in update3: A = P - K (h P) = P - K phᵀ (P symmetric), then
+  // P' = A - (A hᵀ) Kᵀ + K r² Kᵀ.
+  p_.noalias() -= gain * ph.transpose();
+  const Vec15<S> ah = p_ * h.transpose();
+  p_.noalias() -= ah * gain.transpose();
+  p_.noalias() += (gain * r2) * gain.transpose();  // symmetrised by inject()
   inject(gain * r);
 }
 

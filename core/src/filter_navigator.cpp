@@ -20,6 +20,16 @@ hal::Status FilterNavigator<S>::onImu(const hal::ImuSample& sample) {
   ImuRecord<S> rec;
   const hal::Status recorded = recordImuSample<S>(samples_, sample, diag_, rec);
   if (recorded != hal::Status::kOk) return recorded;
+  return onRecordedImu(rec);
+}
+
+template <typename S>
+hal::Status FilterNavigator<S>::onRecordedImu(const ImuRecord<S>& rec) {
+  if (!isNewestRecord<S>(samples_, rec)) {
+    ++diag_.imu_rejected;
+    return hal::Status::kInvalidSample;
+  }
+  ++diag_.imu_samples;
   hal::Status st = hal::Status::kOk;
   if (live_.filter.initialised()) {
     st = live_.filter.predict(rec.toSample());  // from the record, as every replay does
@@ -78,14 +88,21 @@ void FilterNavigator<S>::startJob(hal::TimeUs t_fix_us) {
   // The newest checkpoint strictly before the fix, if the history still reaches it.
   const std::size_t n = checkpoints_.upperBound(t_fix_us - 1);
   if (n > 0 && checkpoints_.at(n - 1).t_meas_us >= samples_.oldestTimeUs()) {
-    cursor_ = checkpoints_.at(n - 1);
+    const FilterCheckpoint<S>& c = checkpoints_.at(n - 1);
+    cursor_.filter.restore(c.filter);
+    cursor_.last_fix_us = c.last_fix_us;
+    cursor_.started_us = c.started_us;
+    cursor_.fixes_fused = c.fixes_fused;
     checkpoints_.dropFrom(t_fix_us);
     return;
   }
   // None: start over at the first fix the history covers.
+  if (live_.filter.initialised() && t_fix_us > live_.started_us) ++diag_.filter_restarts;
   checkpoints_.clear();
-  cursor_ = FilterCheckpoint<S>{};
-  cursor_.filter = ErrorStateFilter<S>(config_.filter);
+  cursor_.filter.clear();  // in place: a whole filter is too large a temporary for the firmware's stack
+  cursor_.last_fix_us = hal::kTimeUnknownUs;
+  cursor_.started_us = hal::kTimeUnknownUs;
+  cursor_.fixes_fused = 0;
   const std::size_t first = firstFixAfter(samples_.oldestTimeUs() - 1);
   if (first >= fixes_.size()) return;  // cannot happen: the fix just inserted is covered
   const hal::TimeUs t0 = fixes_.at(first).fix.t_meas_us;
@@ -111,7 +128,7 @@ std::size_t FilterNavigator<S>::firstFixAfter(hal::TimeUs t_us) const {
 }
 
 template <typename S>
-void FilterNavigator<S>::fuse(FilterCheckpoint<S>& track, std::size_t i) {
+void FilterNavigator<S>::fuse(Track& track, std::size_t i) {
   FixRecord<S>& r = fixes_.at(i);
   const hal::AbsoluteFix& f = r.fix;
   if (r.flags & kFilterFixFused) {  // take the previous verdict back
@@ -125,6 +142,7 @@ void FilterNavigator<S>::fuse(FilterCheckpoint<S>& track, std::size_t i) {
     if (track.filter.initialise(f) == hal::Status::kOk) {
       flags |= kFilterFixStartedFilter;
       track.last_fix_us = f.t_meas_us;
+      track.started_us = f.t_meas_us;
       track.fixes_fused = 1;
     } else {
       flags |= kFilterFixWaiting;
@@ -163,13 +181,16 @@ void FilterNavigator<S>::fuse(FilterCheckpoint<S>& track, std::size_t i) {
 }
 
 template <typename S>
-void FilterNavigator<S>::checkpoint(const FilterCheckpoint<S>& track) {
+void FilterNavigator<S>::checkpoint(const Track& track) {
   if (!track.filter.initialised()) return;
   const hal::TimeUs t = track.filter.state().t_us;
   if (!checkpoints_.empty() && t <= checkpoints_.newestTimeUs()) return;
-  FilterCheckpoint<S> c = track;
+  FilterCheckpoint<S>& c = checkpoints_.pushSlot();  // written in place: no checkpoint on the stack
   c.t_meas_us = t;
-  checkpoints_.push(c);
+  track.filter.save(c.filter);
+  c.last_fix_us = track.last_fix_us;
+  c.started_us = track.started_us;
+  c.fixes_fused = track.fixes_fused;
   ++diag_.checkpoints_written;
 }
 

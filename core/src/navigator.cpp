@@ -70,13 +70,23 @@ hal::Status Navigator<S>::onImu(const hal::ImuSample& sample) {
   ImuRecord<S> rec;
   const hal::Status recorded = recordImuSample<S>(samples_, sample, diag_, rec);
   if (recorded != hal::Status::kOk) return recorded;
+  return onRecordedImu(rec);
+}
+
+template <typename S>
+hal::Status Navigator<S>::onRecordedImu(const ImuRecord<S>& rec) {
+  if (!isNewestRecord<S>(samples_, rec)) {
+    ++diag_.imu_rejected;
+    return hal::Status::kInvalidSample;
+  }
+  ++diag_.imu_samples;
   hal::Status st = hal::Status::kOk;
   if (live_started_) {
     // Integrate from the record, as every replay does: the double→S conversion happens once either way.
     st = live_.step(rec.toSample());
     if (st == hal::Status::kGap) ++diag_.imu_gaps;
   } else {
-    output_.state.t_us = sample.t_meas_us;
+    output_.state.t_us = rec.t_meas_us;
   }
   updateOutput();
   return st == hal::Status::kPrimed ? hal::Status::kOk : st;

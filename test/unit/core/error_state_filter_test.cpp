@@ -120,7 +120,7 @@ TEST(ErrorStateFilter, ExactFixesRecoverBothBiasesAndKeepTheCovarianceValid) {
   CHECK(st.updates >= 58);
   CHECK_EQUAL(2 * st.updates, st.applied);
   CHECK(st.min_eigen > 0.0);
-  CHECK(st.max_asymmetry < 1e-12);
+  CHECK_EQUAL(0.0, st.max_asymmetry);  // symmetric bit for bit: what a snapshot's upper triangle needs
   CHECK(ba_err.norm() < 0.01);   // truth 0.10 m/s²
   CHECK(bg_err.norm() < 1e-3);   // truth 0.027 rad/s
   CHECK(st.rms_pos_at_fixes_m < 0.02);
@@ -250,6 +250,95 @@ TEST(ErrorStateFilter, TheWalkingSpeedIsLearntAtTheFixes) {
   runFilter<double>(sc, cfg, &f);
   if (verbose()) std::printf("\n  learnt walking speed %.3f m/s", f.walkingSpeedMps());
   DOUBLES_EQUAL(1.2, f.walkingSpeedMps(), 0.25);
+}
+
+namespace {
+/// Runs a filter through a noisy walk with the pedestrian constraints on, saves it mid-block at `t_save`
+/// (a covariance block half accumulated, speed learnt), restores the snapshot into a new filter of the same
+/// configuration, and runs both to the end: they must agree bit for bit.
+template <typename S>
+void checkSnapshotContinuesBitForBit() {
+  ScenarioSpec spec;
+  spec.duration_s = 12.0;
+  spec.fix_sigma_pos_m = 0.3;
+  spec.fix_sigma_att_rad = 0.017;
+  Scenario sc(spec);
+  FilterConfig cfg = biasedWalkConfig();
+  cfg.pedestrian.level_walking = true;
+  cfg.pedestrian.walking_speed = true;
+  cfg.pedestrian.speed_learning_max_sigma_mps = 10.0;  // learn from every fix: the speed memory is saved too
+  ErrorStateFilter<S> a(cfg);
+  ErrorStateFilter<S> b(cfg);
+  irbnav::core::FilterSnapshot<S> snap;
+  const irbnav::hal::TimeUs t_save = 7'030'000;  // 30 ms into a 50 ms block
+  bool restored = false;
+  std::size_t next_fix = 0;
+  for (const irbnav::hal::ImuSample& s : sc.samples()) {
+    for (ErrorStateFilter<S>* f : {&a, &b}) {
+      if (f == &b && !restored) continue;
+      f->predict(s);
+    }
+    if (s.t_meas_us == t_save) {
+      a.save(snap);
+      b.restore(snap);
+      restored = true;
+    }
+    while (next_fix < sc.fixes().size() && sc.fixes()[next_fix].t_meas_us == s.t_meas_us) {
+      const AbsoluteFix& fx = sc.fixes()[next_fix++];
+      for (ErrorStateFilter<S>* f : {&a, &b}) {
+        if (f == &b && !restored) continue;
+        if (!f->initialised()) {
+          f->initialise(fx);
+          continue;
+        }
+        f->updatePosition(irbnav::core::toVec3<S>(fx.p_n_m), fx.sigma_pos_m);
+        const irbnav::core::Quat<S> q(static_cast<S>(fx.q_nb[0]), static_cast<S>(fx.q_nb[1]),
+                                      static_cast<S>(fx.q_nb[2]), static_cast<S>(fx.q_nb[3]));
+        f->updateAttitude(q, fx.sigma_att_rad);
+      }
+    }
+  }
+  CHECK(restored);
+  CHECK(a.walkingSpeedMps() > S(0));
+  CHECK(a.state().t_us == b.state().t_us);
+  CHECK(a.state().p_n_m == b.state().p_n_m);
+  CHECK(a.state().v_n_mps == b.state().v_n_mps);
+  CHECK(a.state().q_nb.coeffs() == b.state().q_nb.coeffs());
+  CHECK(a.corrections().accel_bias_b_mps2 == b.corrections().accel_bias_b_mps2);
+  CHECK(a.covariance() == b.covariance());
+  CHECK(a.walkingSpeedMps() == b.walkingSpeedMps());
+  // The snapshot is the smaller record: no configuration, half the covariance.
+  CHECK(sizeof(irbnav::core::FilterSnapshot<S>) * 10 < sizeof(ErrorStateFilter<S>) * 6);
+}
+}  // namespace
+
+TEST(ErrorStateFilter, ASnapshotContinuesBitForBitDouble) { checkSnapshotContinuesBitForBit<double>(); }
+TEST(ErrorStateFilter, ASnapshotContinuesBitForBitFloat) { checkSnapshotContinuesBitForBit<float>(); }
+
+namespace {
+template <typename S>
+double sparsePropagationError() {
+  irbnav::core::Pcg32 rng(5);
+  Eigen::Matrix<double, 15, 15> a;
+  for (int i = 0; i < 15; ++i) {
+    for (int j = 0; j < 15; ++j) a(i, j) = rng.gaussian();
+  }
+  const Mat15<S> p = (a * a.transpose() + Eigen::Matrix<double, 15, 15>::Identity()).cast<S>();
+  const irbnav::core::Mat3<S> c =
+      (Eigen::AngleAxisd(0.7, Eigen::Vector3d(1, 2, 3).normalized()).toRotationMatrix() * 0.05).cast<S>();
+  const irbnav::core::Vec3<S> dv(S(0.3), S(-0.2), S(0.45));
+  const S t = S(0.05);
+  const Mat15<S> f = irbnav::core::blockTransition<S>(c, dv, t);
+  const Mat15<S> dense = f * p * f.transpose();
+  Mat15<S> sparse = p;
+  irbnav::core::propagateBlock<S>(sparse, c, dv, t);
+  return (sparse - dense).template cast<double>().cwiseAbs().maxCoeff() / dense.template cast<double>().cwiseAbs().maxCoeff();
+}
+}  // namespace
+
+TEST(ErrorStateFilter, TheSparsePropagationIsTheDenseOne) {
+  CHECK(sparsePropagationError<double>() < 1e-14);
+  CHECK(sparsePropagationError<float>() < 1e-6);
 }
 
 TEST(ErrorStateFilter, ProcessNoiseFromAGradeUsesItsDensities) {

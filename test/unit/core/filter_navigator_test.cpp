@@ -121,6 +121,19 @@ TEST(FilterNavigator, FloatIsBitIdenticalAcrossLatenciesToo) {
   checkLateEqualsOnTime<float>(sc, [](std::size_t i) { return i % 2 == 0 ? DurationUs{2'500'000} : DurationUs{700'000}; });
 }
 
+TEST(FilterNavigator, TooFewCheckpointsForTheLatencyRestartTheFilterAndSaySo) {
+  Scenario sc(noisySpec());
+  sc.setLatency([](std::size_t) { return DurationUs{3'000'000}; });
+  // Two checkpoints cover about 1 s: a fix 3 s late finds none before it and starts the filter over.
+  auto small = std::make_unique<FilterRig<double, 2048, 32, 2>>(walkConfig());
+  small->run(sc.samples(), sc.byArrival());
+  CHECK(small->nav.diagnostics().filter_restarts > 5u);
+  auto sized = std::make_unique<FilterRig<double>>(walkConfig());
+  sized->run(sc.samples(), sc.byArrival());
+  CHECK_EQUAL(0u, sized->nav.diagnostics().filter_restarts);
+  CHECK_EQUAL(sized->nav.diagnostics().fixes_applied, small->nav.diagnostics().fixes_applied);
+}
+
 TEST(FilterNavigator, SplitReplaysGiveTheSameBits) {
   Scenario sc(noisySpec());
   irbnav::core::NavLoopConfig tight;

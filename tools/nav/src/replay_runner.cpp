@@ -151,6 +151,7 @@ struct FilterEngine final : ReplayRunner::Engine {
     sum.fixes_waiting = d.fixes_waiting;
     sum.forced = d.forced;
     sum.checkpoints = d.checkpoints_written;
+    sum.filter_restarts = d.filter_restarts;
     sum.jobs = jobs.completed;
   }
 };
@@ -324,6 +325,11 @@ std::vector<std::string> summaryLines(const ReplaySummary& s, double wall_s) {
                               "past it after its lock-out, {} fixes before the first attitude (unused), {} "
                               "checkpoints written",
                               s.position_gated, s.attitude_gated, s.forced, s.fixes_waiting, s.checkpoints));
+  }
+  if (s.filter_restarts != 0) {
+    out.push_back(fmt::format("warning: the filter started over {} times: a late fix found no checkpoint before it "
+                              "within the sample history (the history is too short for the latency)",
+                              s.filter_restarts));
   }
   if (wall_s > 0.0) {
     out.push_back(fmt::format("wall time {:.3f} s, {:.0f} samples/s, real-time factor {:.0f}", wall_s,

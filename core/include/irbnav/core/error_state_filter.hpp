@@ -14,15 +14,18 @@
 /// Q = diag(0, σ_vrw² T, σ_arw² T, σ_ab² T, σ_gb² T) from the sensor's noise densities (ProcessNoise).
 /// Updates: a position fix (H = [I 0 0 0 0]) and an attitude fix (innovation Log(q_fix ⊗ q_nb⁻¹),
 /// H = [0 0 I 0 0]), each 3-dimensional, with R = σ² I from the fix (floored); Joseph form
-/// P = (I-KH) P (I-KH)ᵀ + K R Kᵀ, then symmetrised; the innovation is gated by its Mahalanobis distance
+/// P = (I-KH) P (I-KH)ᵀ + K R Kᵀ; the innovation is gated by its Mahalanobis distance
 /// rᵀ (S + floor² I)⁻¹ r against `gate_chi2` (χ²(3) = 100 by default) and a rejected fix changes nothing,
 /// unless it is the (gate_lockout + 1)-th of its kind in a row, which is fused (kForced).
 /// After each update δx is injected into the nominal state and P is reset with G = I - [δθ/2]× on the
-/// attitude block (Solà §7.2.5).
-/// Value type: a copy is a checkpoint (state, covariance, the block being accumulated, the strapdown's
-/// sample memory), which is what rewind and replay restore (filter_navigator.hpp).
+/// attitude block (Solà §7.2.5). P is symmetrised after every propagation and every reset, so it is
+/// symmetric bit for bit.
+/// Checkpoints: save() writes a FilterSnapshot (state, covariance's upper triangle, the block being
+/// accumulated, the strapdown's sample memory, the gate and speed memories; not the configuration),
+/// restore() makes the filter continue exactly as the one saved (filter_navigator.hpp rewinds with it).
 /// Never allocates, never throws, never reads a clock. Float and double are instantiated.
 
+#include <array>
 #include <cstdint>
 
 #include "irbnav/core/nav_state.hpp"
@@ -111,10 +114,36 @@ struct UpdateResult {
   double mahalanobis2 = 0.0;  ///< rᵀ (S + floor² I)⁻¹ r, the gate's distance
 };
 
+/// The covariance block's transition Φ (the formulas above), dense: for tests and documentation.
+template <typename S>
+Mat15<S> blockTransition(const Mat3<S>& sum_c_dt, const Vec3<S>& dv_n, S t);
+/// p ← Φ p Φᵀ for that Φ, exploiting its sparsity, in place (what the filter runs; tested against the
+/// dense product).
+template <typename S>
+void propagateBlock(Mat15<S>& p, const Mat3<S>& sum_c_dt, const Vec3<S>& dv_n, S t);
+
+/// A filter's restore point, without its configuration (restore() keeps the restoring filter's), the
+/// covariance as its upper triangle, column by column: 55 % of the filter's size (docs/eskf.md).
+template <typename S>
+struct FilterSnapshot {
+  Strapdown<S> strapdown{};
+  std::array<S, 120> p_upper{};
+  Mat3<S> block_c_dt = Mat3<S>::Zero();
+  Vec3<S> block_dv_n = Vec3<S>::Zero();
+  hal::DurationUs block_us = 0;
+  hal::DurationUs since_pedestrian_us = 0;
+  S walking_speed_mps = S(0);
+  std::int32_t speed_samples = 0;
+  std::int16_t gated_in_a_row[2] = {0, 0};
+  bool initialised = false;
+};
+
 template <typename S>
 class ErrorStateFilter {
  public:
   explicit ErrorStateFilter(const FilterConfig& config = FilterConfig{});
+  /// Back to the state of construction (keeping the configuration), in place.
+  void clear();
 
   /// Starts at a fix (position, attitude; velocity 0 ± init_sigma_vel_mps), keeping the sample memory, so
   /// a start between two samples interpolates. kInvalidSample for a fix without an attitude.
@@ -140,6 +169,11 @@ class ErrorStateFilter {
   /// The walking speed learnt at the fixes (PedestrianConfig::walking_speed), m/s; 0 before any.
   S walkingSpeedMps() const { return walking_speed_mps_; }
 
+  /// A restore point of everything but the configuration. Restoring it into a filter of the same
+  /// configuration continues bit for bit as this filter would.
+  void save(FilterSnapshot<S>& out) const;
+  void restore(const FilterSnapshot<S>& in);
+
  private:
   void flushBlock();
   void accumulate(const NavState<S>& before, hal::Status st);
@@ -147,7 +181,7 @@ class ErrorStateFilter {
   void updateScalar(const Eigen::Matrix<S, 1, 15>& h, S r, S sigma);
   void inject(const Vec15<S>& dx);
   void applyPedestrian();
-  static Mat15<S> blockTransition(const Mat3<S>& sum_c_dt, const Vec3<S>& dv_n, S t);
+  void symmetrise();
 
   FilterConfig config_;
   Strapdown<S> sd_;

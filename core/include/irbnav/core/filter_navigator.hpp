@@ -10,8 +10,9 @@
 /// at each fix epoch and every checkpoint_interval_us, up to the newest sample; work(max_steps) carries the
 /// job out within a budget of filter steps. Until it completes the real-time filter keeps predicting on
 /// the old estimates (NavOutput::replay_pending); then the replayed filter replaces it.
-/// Checkpoints (anchors.md §4): the whole filter (state, covariance, the covariance block being
-/// accumulated, the strapdown's sample memory), at fix epochs and periodically, never per sample; a
+/// Checkpoints (anchors.md §4): the filter's snapshot (state, covariance, the covariance block being
+/// accumulated, the strapdown's sample memory; FilterSnapshot), at fix epochs and periodically, never per
+/// sample; a
 /// restored checkpoint continues exactly as the run that wrote it, so the result does not depend on the
 /// latency or the arrival order: with any latency pattern the final estimate equals the on-time run's,
 /// bit for bit (tested). Cost and memory: docs/eskf.md.
@@ -30,12 +31,14 @@
 
 namespace irbnav::core {
 
-/// A restore point: the filter as it was at t_meas_us (after fusing the fix there, if any).
+/// A restore point: the filter as it was at t_meas_us (after fusing the fix there, if any), without its
+/// configuration (the navigator's).
 template <typename S>
 struct FilterCheckpoint {
   hal::TimeUs t_meas_us = hal::kTimeUnknownUs;
-  ErrorStateFilter<S> filter{};
+  FilterSnapshot<S> filter{};
   hal::TimeUs last_fix_us = hal::kTimeUnknownUs;  ///< The newest fix fused into `filter`.
+  hal::TimeUs started_us = hal::kTimeUnknownUs;   ///< The fix the filter started at.
   std::uint32_t fixes_fused = 0;                  ///< Fixes fused since the filter started.
 };
 
@@ -86,6 +89,11 @@ struct FilterNavigatorDiagnostics {
   std::uint32_t refixes_max = 0;         ///< Most fixes fused again by one job.
   std::uint32_t jobs_split = 0;
   std::uint32_t jobs_restarted = 0;
+  /// Jobs for a fix after the filter's start that found no checkpoint before it within the sample
+  /// history, and started the filter over from the oldest fix it covers: the estimate lost its past. The
+  /// checkpoint ring or the sample history is too short for the latency (docs/eskf.md, "Sizing"); 0 when
+  /// sized right. (A late fix from before the filter's start starts it over as it should: not counted.)
+  std::uint32_t filter_restarts = 0;
 };
 
 template <typename S>
@@ -95,6 +103,11 @@ class FilterNavigator {
                   CheckpointHistoryBase<S>& checkpoints);
 
   hal::Status onImu(const hal::ImuSample& sample);
+  /// For a sample history shared with other navigators (shared_sample_feed.hpp): propagates from `rec`,
+  /// which the feed has just recorded as the newest record of this navigator's history. A record that is
+  /// not the newest one of this history (the navigator is wired to another history) is refused:
+  /// kInvalidSample, counted in imu_rejected.
+  hal::Status onRecordedImu(const ImuRecord<S>& rec);
   FixOutcome onFix(const hal::AbsoluteFix& fix);
   FixOutcome submitFix(const hal::AbsoluteFix& fix);
   std::uint64_t work(std::uint64_t max_steps);
@@ -107,6 +120,13 @@ class FilterNavigator {
   const ErrorStateFilter<S>& filter() const { return live_.filter; }
 
  private:
+  /// A running filter with what its output needs: the live one, and the replay's cursor.
+  struct Track {
+    ErrorStateFilter<S> filter{};
+    hal::TimeUs last_fix_us = hal::kTimeUnknownUs;
+    hal::TimeUs started_us = hal::kTimeUnknownUs;
+    std::uint32_t fixes_fused = 0;
+  };
   struct Job {
     bool active = false;
     std::uint64_t steps = 0;
@@ -115,8 +135,8 @@ class FilterNavigator {
   };
 
   void startJob(hal::TimeUs t_fix_us);
-  void fuse(FilterCheckpoint<S>& track, std::size_t fix_index);
-  void checkpoint(const FilterCheckpoint<S>& track);
+  void fuse(Track& track, std::size_t fix_index);
+  void checkpoint(const Track& track);
   std::size_t firstFixAfter(hal::TimeUs t_us) const;
   void finishJob();
   void updateOutput();
@@ -125,8 +145,8 @@ class FilterNavigator {
   SampleHistoryBase<S>& samples_;
   FixHistoryBase<S>& fixes_;
   CheckpointHistoryBase<S>& checkpoints_;
-  FilterCheckpoint<S> live_{};
-  FilterCheckpoint<S> cursor_{};
+  Track live_{};
+  Track cursor_{};
   Job job_{};
   NavOutput<S> output_{};
   FilterNavigatorDiagnostics diag_{};

@@ -136,6 +136,11 @@ class Navigator {
   /// Records the sample and propagates the real-time state. kInvalidSample / kTimeNotIncreasing: ignored
   /// and counted.
   hal::Status onImu(const hal::ImuSample& sample);
+  /// For a sample history shared with other navigators (shared_sample_feed.hpp): propagates from `rec`,
+  /// which the feed has just recorded as the newest record of this navigator's history. A record that is
+  /// not the newest one of this history (the navigator is wired to another history) is refused:
+  /// kInvalidSample, counted in imu_rejected.
+  hal::Status onRecordedImu(const ImuRecord<S>& rec);
   /// Records the device's own attitude (DriftMode::kDevice). Non-finite, |q| off by more than 1e-2, or not
   /// after the previous one: kInvalidSample / kTimeNotIncreasing, counted. kUnsupported without a history.
   hal::Status onDeviceAttitude(const hal::AttitudeSample& sample);

@@ -20,10 +20,10 @@
 
 namespace irbnav::core {
 
-/// The recording side of the same records, shared by both navigators' onImu(): a valid sample
-/// (isValidSample) after the newest recorded one is pushed, returned in `rec` and counted in
-/// diag.imu_samples (kOk); otherwise kInvalidSample or kTimeNotIncreasing, counted in diag.imu_rejected,
-/// and nothing is recorded.
+/// The recording side of the same records, shared by both navigators' onImu() and by a history shared
+/// between navigators (shared_sample_feed.hpp): a valid sample (isValidSample) after the newest recorded
+/// one is pushed and returned in `rec` (kOk; the navigator that propagates it counts it); otherwise
+/// kInvalidSample or kTimeNotIncreasing, counted in diag.imu_rejected, and nothing is recorded.
 template <typename S, typename Diagnostics>
 hal::Status recordImuSample(SampleHistoryBase<S>& history, const hal::ImuSample& sample, Diagnostics& diag,
                             ImuRecord<S>& rec) {
@@ -39,8 +39,14 @@ hal::Status recordImuSample(SampleHistoryBase<S>& history, const hal::ImuSample&
   }
   rec = ImuRecord<S>::fromSample(sample);
   history.push(rec);
-  ++diag.imu_samples;
   return st;
+}
+
+/// The check of onRecordedImu(): `rec` must be the newest record of the navigator's own history, i.e. the
+/// navigator and the feed that recorded it share one history (anything else is a wiring error).
+template <typename S>
+bool isNewestRecord(const SampleHistoryBase<S>& history, const ImuRecord<S>& rec) {
+  return !history.empty() && history.newestTimeUs() == rec.t_meas_us;
 }
 
 template <typename S>

@@ -25,15 +25,21 @@ class TimedRingBase {
   hal::TimeUs newestTimeUs() const { return empty() ? hal::kTimeUnknownUs : newest().t_meas_us; }
 
   /// Appends (times must increase; the caller checks). Overwrites the oldest record when full.
-  void push(const Record& r) {
+  void push(const Record& r) { pushSlot() = r; }
+
+  /// Appends a slot and returns it for the caller to fill in place (large records: no copy on the stack);
+  /// it holds whatever was there (the evicted oldest record when full). The caller sets its t_meas_us,
+  /// after the newest's, before anything else reads the ring.
+  Record& pushSlot() {
     if (size_ == capacity_) {
-      storage_[head_] = r;
+      Record& slot = storage_[head_];
       head_ = (head_ + 1) % capacity_;
       ++overwritten_;
-      return;
+      return slot;
     }
-    storage_[(head_ + size_) % capacity_] = r;
+    Record& slot = storage_[(head_ + size_) % capacity_];
     ++size_;
+    return slot;
   }
 
   /// Index of the first record with t_meas_us > t (size() if none). Binary search.
