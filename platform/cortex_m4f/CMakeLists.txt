@@ -3,7 +3,10 @@
 # a planted malloc that proves the heap-symbol check can fail.
 set(IRBNAV_M4_LINKER_SCRIPT ${CMAKE_CURRENT_SOURCE_DIR}/mps2_an386.ld)
 set(IRBNAV_M4_FLASH_BUDGET 131072 CACHE STRING "Flash budget of the firmware image, bytes")
-set(IRBNAV_M4_RAM_BUDGET 65536 CACHE STRING "RAM budget of the firmware image (data + bss), bytes")
+set(IRBNAV_M4_RAM_BUDGET 65536 CACHE STRING "RAM budget of the firmware image (data + bss + stack reserve), bytes")
+# The stack the image reserves (the linker checks RAM holds it; check_image.sh counts it in the budget),
+# and the bound the self-test holds its measured peak to (docs/firmware.md).
+set(IRBNAV_M4_STACK_RESERVE 7680 CACHE STRING "Stack reserve of the firmware image, bytes")
 
 # OBJECT: every board object (vector table, startup) lands in each image exactly once, and the weak
 # hooks of startup.c are overridden by an image's strong definitions.
@@ -21,7 +24,8 @@ function(irbnav_m4_image name)
   add_executable(${name} ${ARG_SOURCES})
   set_target_properties(${name} PROPERTIES SUFFIX ".elf")
   target_link_libraries(${name} PRIVATE irbnav_plat_cortex_m4f irbnav_core irbnav_drv_gx3)
-  target_link_options(${name} PRIVATE -nostartfiles --specs=${ARG_SPECS} -T${IRBNAV_M4_LINKER_SCRIPT}
+  target_link_options(${name} PRIVATE -nostartfiles --specs=${ARG_SPECS}
+                      -Wl,--defsym=__StackSize=${IRBNAV_M4_STACK_RESERVE} -T${IRBNAV_M4_LINKER_SCRIPT}
                       -Wl,-Map=${CMAKE_CURRENT_BINARY_DIR}/${name}.map -Wl,--print-memory-usage)
   set_target_properties(${name} PROPERTIES LINK_DEPENDS ${IRBNAV_M4_LINKER_SCRIPT})
   add_custom_command(TARGET ${name} POST_BUILD COMMAND ${CMAKE_SIZE} $<TARGET_FILE:${name}> VERBATIM)
@@ -34,6 +38,7 @@ find_program(IRBNAV_QEMU_SYSTEM_ARM qemu-system-arm)
 irbnav_m4_image(irbnav_firmware SPECS nosys.specs SOURCES app/firmware_main.cpp)
 irbnav_strict(irbnav_firmware)
 irbnav_m4_image(irbnav_selftest SPECS rdimon.specs SOURCES app/selftest_main.cpp)
+target_compile_definitions(irbnav_selftest PRIVATE IRBNAV_M4_STACK_RESERVE=${IRBNAV_M4_STACK_RESERVE}u)
 irbnav_m4_image(irbnav_planted_heap SPECS nosys.specs SOURCES app/firmware_main.cpp app/planted_heap.cpp)
 # Keep the planted allocation even though nothing calls it.
 target_link_options(irbnav_planted_heap PRIVATE -Wl,--undefined=irbnavPlantedAllocation)
@@ -41,10 +46,12 @@ target_link_options(irbnav_planted_heap PRIVATE -Wl,--undefined=irbnavPlantedAll
 set(check ${CMAKE_CURRENT_SOURCE_DIR}/check_image.sh)
 add_test(NAME firmware_image_no_heap_within_budget
          COMMAND ${CMAKE_COMMAND} -E env NM=${IRBNAV_M4_NM} SIZE=${CMAKE_SIZE}
-                 ${check} $<TARGET_FILE:irbnav_firmware> ${IRBNAV_M4_FLASH_BUDGET} ${IRBNAV_M4_RAM_BUDGET})
+                 ${check} $<TARGET_FILE:irbnav_firmware> ${IRBNAV_M4_FLASH_BUDGET} ${IRBNAV_M4_RAM_BUDGET}
+                 ${IRBNAV_M4_STACK_RESERVE})
 add_test(NAME firmware_image_check_detects_planted_malloc
          COMMAND ${CMAKE_COMMAND} -E env NM=${IRBNAV_M4_NM} SIZE=${CMAKE_SIZE}
-                 ${check} $<TARGET_FILE:irbnav_planted_heap> ${IRBNAV_M4_FLASH_BUDGET} ${IRBNAV_M4_RAM_BUDGET})
+                 ${check} $<TARGET_FILE:irbnav_planted_heap> ${IRBNAV_M4_FLASH_BUDGET} ${IRBNAV_M4_RAM_BUDGET}
+                 ${IRBNAV_M4_STACK_RESERVE})
 set_tests_properties(firmware_image_check_detects_planted_malloc PROPERTIES
                      PASS_REGULAR_EXPRESSION "heap symbols linked into irbnav_planted_heap.elf:.*malloc")
 if(IRBNAV_QEMU_SYSTEM_ARM)
@@ -52,7 +59,7 @@ if(IRBNAV_QEMU_SYSTEM_ARM)
            COMMAND ${IRBNAV_QEMU_SYSTEM_ARM} -M mps2-an386 -cpu cortex-m4 -nographic -monitor none -serial none
                    -semihosting-config enable=on,target=native -kernel $<TARGET_FILE:irbnav_selftest>)
   set_tests_properties(firmware_selftest_qemu_mps2_an386 PROPERTIES TIMEOUT 300
-                       PASS_REGULAR_EXPRESSION "7 passed, 0 failed")
+                       PASS_REGULAR_EXPRESSION "9 passed, 0 failed")
 else()
   message(WARNING "qemu-system-arm not found: the firmware self-test will not run (scripts/install-deps.sh)")
 endif()

@@ -10,7 +10,7 @@ MEMORY
 
 ENTRY(Reset_Handler)
 __StackTop = ORIGIN(RAM) + LENGTH(RAM);
-__StackSize = 16K;
+__StackSize = DEFINED(__StackSize) ? __StackSize : 16K; /* --defsym=__StackSize=... from CMake */
 
 SECTIONS
 {

@@ -106,8 +106,10 @@ int run(const DemoOptions& o) {
       "and gyro drift estimated from the last fixes decide how fast. table-4 is the paper's full method; the\n"
       "hold and constant-velocity rows are what you get with no IMU at all. The paper reports 0.14 m mean 2D\n"
       "error at 1 s, 0.5 m (67 %) at 2 s and 2-4 m at 5 s on real walks; this walk is simulated with the\n"
-      "GX3-35's datasheet errors and exact fixes, so it shows the method's own limit. Real walks:\n"
-      "docs/accuracy.md. Total time {:.1f} s.\n",
+      "GX3-35's datasheet errors and exact fixes, so it shows the method's own limit. The eskf rows are\n"
+      "irbnav's error-state filter (docs/eskf.md): it weighs each fix by its sigma instead of resetting to it,\n"
+      "so with exact fixes the paper's method is ahead, and with noisy ones like image positioning's\n"
+      "(--sigma-pos 0.3) the filter is. Real walks: docs/accuracy.md. Total time {:.1f} s.\n",
       o.latency_s, std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count());
   return 0;
 }

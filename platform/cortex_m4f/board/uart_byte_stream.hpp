@@ -1,7 +1,7 @@
 #pragma once
 /// @file
 /// UartByteStream: hal::ByteStream for the board's UART, a STUB until the GX3-35 UART driver of issue 4:
-/// the receive side is a fixed 512-byte ring (UartRxRing) filled by onRxByte() (what the UART's RX interrupt will call,
+/// the receive side is a fixed 256-byte ring (UartRxRing) filled by onRxByte() (what the UART's RX interrupt will call,
 /// with the arrival time of each byte); the transmit side counts bytes and drops them. Never blocks
 /// (timeouts are ignored: read returns what is buffered), never allocates. Single producer (ISR), single
 /// consumer (main loop); bytes arriving into a full ring are counted in rxOverruns(), never silently lost.
@@ -18,7 +18,8 @@ namespace irbnav::platform::cortex_m4f {
 /// The receive ring, kept apart from the polymorphic stream so that it is zero-initialised (.bss): an
 /// object with a vtable pointer is placed in .data, and would carry the whole ring as a flash image.
 struct UartRxRing {
-  static constexpr std::size_t kCapacity = 512;
+  /// 256 B: about 45 ms of the GX3-35's 100 Hz stream (~5.6 kB/s), polled every loop step (10 ms).
+  static constexpr std::size_t kCapacity = 256;
   std::array<std::uint8_t, kCapacity> bytes{};
   std::array<hal::TimeUs, kCapacity> t_rx_us{};
   volatile std::size_t head = 0;  // written by the producer (ISR)
