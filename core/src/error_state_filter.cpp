@@ -46,6 +46,8 @@ void ErrorStateFilter<S>::clear() {
   gated_in_a_row_[0] = gated_in_a_row_[1] = 0;
   since_pedestrian_us_ = 0;
   walking_speed_mps_ = S(0);
+  gyro_power_radps2_ = S(0);
+  pedestrian_paused_ = 0;
   speed_samples_ = 0;
 }
 
@@ -86,6 +88,8 @@ hal::Status ErrorStateFilter<S>::initialise(const hal::AbsoluteFix& fix) {
   block_us_ = 0;
   since_pedestrian_us_ = 0;
   walking_speed_mps_ = S(0);
+  gyro_power_radps2_ = S(0);
+  pedestrian_paused_ = 0;
   speed_samples_ = 0;
   gated_in_a_row_[0] = gated_in_a_row_[1] = 0;
   initialised_ = true;
@@ -96,7 +100,7 @@ template <typename S>
 hal::Status ErrorStateFilter<S>::predict(const hal::ImuSample& sample) {
   const NavState<S> before = sd_.state();
   const hal::Status st = sd_.step(sample);
-  accumulate(before, st);
+  accumulate(before, st, sample);
   return st;
 }
 
@@ -104,12 +108,12 @@ template <typename S>
 hal::Status ErrorStateFilter<S>::predictTo(const hal::ImuSample& next, hal::TimeUs t_us) {
   const NavState<S> before = sd_.state();
   const hal::Status st = sd_.stepTo(next, t_us);
-  accumulate(before, st);
+  accumulate(before, st, next);
   return st;
 }
 
 template <typename S>
-void ErrorStateFilter<S>::accumulate(const NavState<S>& before, hal::Status st) {
+void ErrorStateFilter<S>::accumulate(const NavState<S>& before, hal::Status st, const hal::ImuSample& sample) {
   if (!initialised_ || before.t_us == hal::kTimeUnknownUs) return;
   const hal::DurationUs dt_us = sd_.state().t_us - before.t_us;
   if (dt_us <= 0 || (st != hal::Status::kOk && st != hal::Status::kGap)) return;
@@ -119,9 +123,22 @@ void ErrorStateFilter<S>::accumulate(const NavState<S>& before, hal::Status st) 
   if (st == hal::Status::kOk) block_dv_n_ += sd_.state().v_n_mps - before.v_n_mps - sd_.gravityN() * dt;
   block_us_ += dt_us;
   if (block_us_ >= config_.covariance_period_us) flushBlock();
+  const PedestrianConfig& pc = config_.pedestrian;
+  if (!(pc.level_walking || pc.walking_speed)) return;
+  if (pc.max_gyro_rms_radps > 0.0) {
+    // The rate of this interval (raw: the bias is far below the threshold), into an exponential mean.
+    double w2 = 0.0;
+    for (std::size_t i = 0; i < 3; ++i) {
+      const double w = sample.kind == hal::ImuKind::kRate
+                           ? sample.omega_b_radps[i]
+                           : sample.dtheta_b_rad[i] / hal::durationToSeconds(sample.dt_us > 0 ? sample.dt_us : dt_us);
+      w2 += w * w;
+    }
+    const S a = static_cast<S>(std::fmin(1.0, static_cast<double>(dt_us) / static_cast<double>(pc.activity_tau_us)));
+    gyro_power_radps2_ += a * (static_cast<S>(w2) - gyro_power_radps2_);
+  }
   since_pedestrian_us_ += dt_us;
-  if (since_pedestrian_us_ >= config_.pedestrian.period_us &&
-      (config_.pedestrian.level_walking || config_.pedestrian.walking_speed)) {
+  if (since_pedestrian_us_ >= pc.period_us) {
     since_pedestrian_us_ = 0;
     flushBlock();
     applyPedestrian();
@@ -178,7 +195,11 @@ void ErrorStateFilter<S>::flushBlock() {
   // triangular solve), which the Cortex-M4F image cannot afford (docs/firmware.md).
   propagateBlock<S>(p_, block_c_dt_, block_dv_n_, t);
   const ProcessNoise& n = config_.noise;
-  const auto q = [t](double density) { return static_cast<S>(density * density) * t; };
+  const PedestrianConfig& pc = config_.pedestrian;
+  const double inflation = pc.level_walking || pc.walking_speed ? pc.noise_inflation : 1.0;
+  const auto q = [t, inflation](double density) {
+    return static_cast<S>(density * density * inflation * inflation) * t;
+  };
   p_.diagonal().template segment<3>(kV).array() += q(n.accel_white_mps2_per_sqrt_hz);
   p_.diagonal().template segment<3>(kTh).array() += q(n.gyro_white_radps_per_sqrt_hz);
   p_.diagonal().template segment<3>(kBa).array() += q(n.accel_bias_walk_mps2_per_sqrt_s);
@@ -306,6 +327,8 @@ void ErrorStateFilter<S>::save(FilterSnapshot<S>& out) const {
   out.block_us = block_us_;
   out.since_pedestrian_us = since_pedestrian_us_;
   out.walking_speed_mps = walking_speed_mps_;
+  out.gyro_power_radps2 = gyro_power_radps2_;
+  out.pedestrian_paused = pedestrian_paused_;
   out.speed_samples = speed_samples_;
   out.gated_in_a_row[0] = static_cast<std::int16_t>(gated_in_a_row_[0]);  // at most gate_lockout
   out.gated_in_a_row[1] = static_cast<std::int16_t>(gated_in_a_row_[1]);
@@ -327,6 +350,8 @@ void ErrorStateFilter<S>::restore(const FilterSnapshot<S>& in) {
   block_us_ = in.block_us;
   since_pedestrian_us_ = in.since_pedestrian_us;
   walking_speed_mps_ = in.walking_speed_mps;
+  gyro_power_radps2_ = in.gyro_power_radps2;
+  pedestrian_paused_ = in.pedestrian_paused;
   speed_samples_ = in.speed_samples;
   gated_in_a_row_[0] = in.gated_in_a_row[0];
   gated_in_a_row_[1] = in.gated_in_a_row[1];
@@ -352,6 +377,11 @@ void ErrorStateFilter<S>::updateScalar(const Eigen::Matrix<S, 1, 15>& h, S r, S 
 template <typename S>
 void ErrorStateFilter<S>::applyPedestrian() {
   const PedestrianConfig& pc = config_.pedestrian;
+  if (pc.max_gyro_rms_radps > 0.0 &&
+      gyro_power_radps2_ > static_cast<S>(pc.max_gyro_rms_radps * pc.max_gyro_rms_radps)) {
+    ++pedestrian_paused_;  // a swinging phone: its velocity is not the walker's
+    return;
+  }
   if (pc.level_walking) {
     Eigen::Matrix<S, 1, 15> h = Eigen::Matrix<S, 1, 15>::Zero();
     h(kV + 2) = S(1);

@@ -76,9 +76,9 @@ struct FilterBounds {
   double ped_irb_1s, ped_irb_5s;  // eskf-ped, IRB-like fixes 2 s late
 };
 constexpr FilterBounds kFilterWalks[] = {
-    {"Thibaud_iPhone5_NoDist_Texting", "ios", 1.3, 1.6, 0.05, 0.15, 1.05, 1.7},
-    {"Thibaud_iPhone5_NoDist_Swinging", "ios", 2.2, 2.8, 0.09, 0.18, 4.6, 7.6},
-    {"Thibaud_Nexus5_NoDist_Texting", "android", 0.92, 1.13, 0.027, 0.07, 0.73, 1.05},
+    {"Thibaud_iPhone5_NoDist_Texting", "ios", 1.3, 1.6, 0.05, 0.15, 1.0, 1.4},
+    {"Thibaud_iPhone5_NoDist_Swinging", "ios", 2.2, 2.8, 0.09, 0.18, 1.9, 5.2},
+    {"Thibaud_Nexus5_NoDist_Texting", "android", 0.92, 1.13, 0.027, 0.07, 0.67, 1.35},
 };
 
 }  // namespace
@@ -112,6 +112,8 @@ TEST(TyrexAccuracy, TheErrorStateFilterOnTheRealWalksMeetsItsDocumentedFigures) 
                 ped5.horizontal.p67_m);
     CHECK(ped1.horizontal.p67_m < b.ped_irb_1s);
     CHECK(ped5.horizontal.p67_m < b.ped_irb_5s);
+    // The constraints help on every walk, the swinging one included (they pause while it swings).
+    CHECK(ped1.horizontal.p67_m < i1.horizontal.p67_m);
     CHECK(i1.horizontal.p67_m < b.irb_1s);
     CHECK(i2.horizontal.p67_m < b.irb_2s);
     CHECK(x1.horizontal.p67_m < b.exact_1s);

@@ -19,7 +19,9 @@ struct FilterOptions {
   double accel_noise = 0.0;  ///< > 0: overrides the model's velocity random walk, m/s/√s
   double gyro_noise = 0.0;   ///< > 0: overrides the model's angle random walk, rad/√s
   double ped_vertical_sigma = 0.1;
-  double ped_speed_sigma = 0.3;
+  double ped_speed_sigma = 0.2;
+  double ped_max_gyro_rms = 1.6;  ///< rad/s; 0 keeps the constraints on whatever the phone does
+  double ped_noise_inflation = 1.4;
 };
 
 inline void addFilterOptions(CLI::App* cmd, FilterOptions& o) {
@@ -51,6 +53,15 @@ inline void addFilterOptions(CLI::App* cmd, FilterOptions& o) {
                   "eskf-ped: sigma of the horizontal speed against the walking speed learnt at the fixes, m/s")
       ->check(CLI::Range(0.001, 10.0))
       ->capture_default_str();
+  cmd->add_option("--ped-max-gyro-rms", o.ped_max_gyro_rms,
+                  "eskf-ped: the constraints pause while the gyro's rms rate over 2 s exceeds this, rad/s (a phone "
+                  "swinging in the hand; 0: never pause)")
+      ->check(CLI::Range(0.0, 100.0))
+      ->capture_default_str();
+  cmd->add_option("--ped-noise-inflation", o.ped_noise_inflation,
+                  "eskf-ped: multiplies every noise density (on top of --noise-scale) while the constraints are on")
+      ->check(CLI::Range(0.01, 100.0))
+      ->capture_default_str();
 }
 
 inline core::FilterNavigatorConfig filterConfig(const FilterOptions& o) {
@@ -70,6 +81,8 @@ inline core::FilterNavigatorConfig filterConfig(const FilterOptions& o) {
   c.filter.gate_chi2 = o.gate_chi2;
   c.filter.pedestrian.vertical_sigma_mps = o.ped_vertical_sigma;
   c.filter.pedestrian.speed_sigma_mps = o.ped_speed_sigma;
+  c.filter.pedestrian.max_gyro_rms_radps = o.ped_max_gyro_rms;
+  c.filter.pedestrian.noise_inflation = o.ped_noise_inflation;
   c.filter.min_sigma_att_rad = o.attitude_floor_deg * M_PI / 180.0;
   return c;
 }

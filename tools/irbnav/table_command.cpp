@@ -59,7 +59,7 @@ CommandAction addTableCommand(CLI::App& app) {
       ->capture_default_str();
   cmd->add_option("--truth", o->spec.truth_path, "Reference trajectory CSV (fixes are sampled from it)")->required();
   cmd->add_option("--methods", o->spec.case_ids,
-                  "Cases to run, in order (default all): table-3 ... table-7, eskf, hold, constant-velocity")
+                  "Cases to run, in order (default all): table-3 ... table-7, eskf, eskf-ped, hold, constant-velocity")
       ->delimiter(',');
   addFilterOptions(cmd, o->filter);
   cmd->add_option("--intervals", o->spec.intervals_s, "Fix intervals, s")

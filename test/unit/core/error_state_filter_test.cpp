@@ -194,7 +194,7 @@ irbnav::core::SyntheticMotion levelWalk() {
   return irbnav::core::SyntheticMotion(p, e);
 }
 
-double verticalVelocityRms(Scenario& sc, const FilterConfig& cfg) {
+double verticalVelocityRms(Scenario& sc, const FilterConfig& cfg, std::uint32_t* paused = nullptr) {
   ErrorStateFilter<double> f(cfg);
   const std::vector<irbnav::hal::ImuSample>& imu = sc.samples();
   std::size_t next_fix = 0;
@@ -217,6 +217,7 @@ double verticalVelocityRms(Scenario& sc, const FilterConfig& cfg) {
       ++n;
     }
   }
+  if (paused != nullptr) *paused = f.pedestrianPaused();
   return std::sqrt(sum2 / n);
 }
 }  // namespace
@@ -235,6 +236,31 @@ TEST(ErrorStateFilter, LevelWalkingBoundsTheVerticalVelocityBetweenSparseFixes) 
   const double e_level = verticalVelocityRms(sc, level);
   if (verbose()) std::printf("\n  vertical velocity rms: plain %.3f m/s, level walking %.3f m/s", e_plain, e_level);
   CHECK(e_level < 0.5 * e_plain);
+}
+
+TEST(ErrorStateFilter, APhoneRotatingFasterThanTheThresholdPausesTheConstraints) {
+  ScenarioSpec spec;
+  spec.motion = levelWalk();
+  spec.duration_s = 60.0;
+  spec.fix_interval_s = 5.0;
+  spec.fix_sigma_pos_m = 0.3;
+  Scenario sc(spec);
+  FilterConfig level = biasedWalkConfig();
+  level.pedestrian.level_walking = true;
+  level.pedestrian.max_gyro_rms_radps = 10.0;  // this walk turns at well under 10 rad/s: never paused
+  FilterConfig swinging = level;
+  swinging.pedestrian.max_gyro_rms_radps = 0.01;  // and at more than 0.01 rad/s: always paused
+  std::uint32_t paused_level = 0;
+  std::uint32_t paused_swinging = 0;
+  const double e_level = verticalVelocityRms(sc, level, &paused_level);
+  const double e_swinging = verticalVelocityRms(sc, swinging, &paused_swinging);
+  if (verbose()) {
+    std::printf("\n  vertical velocity rms: constrained %.3f m/s, paused %.3f m/s (%u updates paused)", e_level,
+                e_swinging, static_cast<unsigned>(paused_swinging));
+  }
+  CHECK_EQUAL(0u, paused_level);
+  CHECK(paused_swinging > 200u);  // one every 250 ms over 60 s, less the start
+  CHECK(e_swinging > 2.0 * e_level);
 }
 
 TEST(ErrorStateFilter, TheWalkingSpeedIsLearntAtTheFixes) {

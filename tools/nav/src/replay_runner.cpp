@@ -152,6 +152,7 @@ struct FilterEngine final : ReplayRunner::Engine {
     sum.forced = d.forced;
     sum.checkpoints = d.checkpoints_written;
     sum.filter_restarts = d.filter_restarts;
+    sum.pedestrian_paused = nav.filter().pedestrianPaused();
     sum.jobs = jobs.completed;
   }
 };
@@ -325,6 +326,11 @@ std::vector<std::string> summaryLines(const ReplaySummary& s, double wall_s) {
                               "past it after its lock-out, {} fixes before the first attitude (unused), {} "
                               "checkpoints written",
                               s.position_gated, s.attitude_gated, s.forced, s.fixes_waiting, s.checkpoints));
+  }
+  if (s.pedestrian_paused != 0) {
+    out.push_back(fmt::format("pedestrian constraints: {} updates paused while the phone rotated faster than "
+                              "--ped-max-gyro-rms (a phone swinging in the hand)",
+                              s.pedestrian_paused));
   }
   if (s.filter_restarts != 0) {
     out.push_back(fmt::format("warning: the filter started over {} times: a late fix found no checkpoint before it "

@@ -26,6 +26,7 @@
 /// Never allocates, never throws, never reads a clock. Float and double are instantiated.
 
 #include <array>
+#include <cmath>
 #include <cstdint>
 
 #include "irbnav/core/nav_state.hpp"
@@ -70,13 +71,24 @@ struct PedestrianConfig {
   bool level_walking = false;
   double vertical_sigma_mps = 0.1;
   bool walking_speed = false;
-  double speed_sigma_mps = 0.3;
+  double speed_sigma_mps = 0.2;
   double speed_learning_rate = 0.2;
   /// A fix teaches the speed only when the filter's horizontal velocity σ after it is below this: with
   /// sparse fixes its velocity is too poor a teacher (at 5 s intervals the constraint then drove the
   /// estimate tens of metres off: docs/eskf.md).
   double speed_learning_max_sigma_mps = 0.15;
   hal::DurationUs period_us = 250'000;
+  /// The constraints hold for a phone carried with the body (texting, at the ear, in a pocket). A phone
+  /// swinging in the hand rotates faster, and its velocity swings about the walking velocity: while the
+  /// gyro's rms rate (|ω|², exponential mean over activity_tau_us) exceeds this, both constraints pause
+  /// (counted; 0 disables the check). 1.6 rad/s lies between the shared walks' texting and swinging
+  /// rates (docs/eskf.md).
+  double max_gyro_rms_radps = 1.6;
+  hal::DurationUs activity_tau_us = 2'000'000;
+  /// With either constraint on, every process-noise density is multiplied by this: the constraints
+  /// bound the velocity, so the filter can weigh the IMU less (tuned with the sigmas on the iPhone 5
+  /// texting walk, docs/eskf.md).
+  double noise_inflation = 1.4;
 };
 
 struct FilterConfig {
@@ -133,6 +145,8 @@ struct FilterSnapshot {
   hal::DurationUs block_us = 0;
   hal::DurationUs since_pedestrian_us = 0;
   S walking_speed_mps = S(0);
+  S gyro_power_radps2 = S(0);
+  std::uint32_t pedestrian_paused = 0;
   std::int32_t speed_samples = 0;
   std::int16_t gated_in_a_row[2] = {0, 0};
   bool initialised = false;
@@ -168,6 +182,10 @@ class ErrorStateFilter {
   const FilterConfig& config() const { return config_; }
   /// The walking speed learnt at the fixes (PedestrianConfig::walking_speed), m/s; 0 before any.
   S walkingSpeedMps() const { return walking_speed_mps_; }
+  /// Pedestrian updates skipped because the phone rotated faster than max_gyro_rms_radps.
+  std::uint32_t pedestrianPaused() const { return pedestrian_paused_; }
+  /// The gyro's rms rate over the activity window, rad/s (pedestrian constraints on; 0 otherwise).
+  S gyroRmsRadps() const { return std::sqrt(gyro_power_radps2_); }
 
   /// A restore point of everything but the configuration. Restoring it into a filter of the same
   /// configuration continues bit for bit as this filter would.
@@ -176,7 +194,7 @@ class ErrorStateFilter {
 
  private:
   void flushBlock();
-  void accumulate(const NavState<S>& before, hal::Status st);
+  void accumulate(const NavState<S>& before, hal::Status st, const hal::ImuSample& sample);
   UpdateResult update3(int block, const Vec3<S>& r, S sigma, S gate_floor);
   void updateScalar(const Eigen::Matrix<S, 1, 15>& h, S r, S sigma);
   void inject(const Vec15<S>& dx);
@@ -194,6 +212,8 @@ class ErrorStateFilter {
   int gated_in_a_row_[2] = {0, 0};  // position, attitude
   hal::DurationUs since_pedestrian_us_ = 0;
   S walking_speed_mps_ = S(0);
+  S gyro_power_radps2_ = S(0);
+  std::uint32_t pedestrian_paused_ = 0;
   int speed_samples_ = 0;
 };
 

@@ -64,6 +64,7 @@ struct ReplaySummary {
   std::uint32_t position_gated = 0, attitude_gated = 0, forced = 0, fixes_waiting = 0;  ///< kEskf
   std::uint64_t checkpoints = 0;                                             ///< kEskf
   std::uint32_t filter_restarts = 0;  ///< kEskf: no checkpoint before a late fix; the filter started over
+  std::uint32_t pedestrian_paused = 0;  ///< kEskfPed: constraint updates skipped, the phone rotating fast
   hal::TimeUs t_first_us = hal::kTimeUnknownUs, t_last_us = hal::kTimeUnknownUs;
 };
 
