@@ -64,12 +64,14 @@ def main():
     print("|---|" + "---:|---:|---:|---:|" * len(INTERVALS))
     for kind, lat, title, target in TARGETS:
         per = [load(f"{out}/{w}/{kind}-{lat}.csv") for w in walks]
-        def median(case, i):
+        def median(case, i, digits=2):
             v = sorted(float(r[(case, i, "2D")]["p67_m"]) for r in per if (case, i, "2D") in r and r[(case, i, "2D")]["status"] == "ok")
-            return f"{v[len(v) // 2]:.2f}" if v else "–"
+            return f"{v[len(v) // 2]:.{digits}f}" if v else "–"
         cells = []
         for i, t in zip(INTERVALS, target):
-            cells += [median("eskf", i) + " (ped " + median("eskf-ped", i) + ")", t, median("table-4", i), median("hold", i)]
+            # The filter's to 3 decimals: they are read against the targets.
+            cells += [median("eskf", i, 3) + " (ped " + median("eskf-ped", i, 3) + ")", t, median("table-4", i),
+                      median("hold", i)]
         print(f"| {title} | " + " | ".join(cells) + " |")
     print()
     print("Metres. Mean, 67th and 95th percentile of the error of every output row (the real-time estimate at "
