@@ -17,6 +17,8 @@ find_package(Eigen3 3.3 REQUIRED CONFIG)
 find_package(PkgConfig REQUIRED)
 pkg_check_modules(SERIALPORT REQUIRED IMPORTED_TARGET libserialport)
 pkg_check_modules(LIBUSB REQUIRED IMPORTED_TARGET libusb-1.0)
+# HMAC-SHA256 of the fix link (platform/posix only).
+pkg_check_modules(NETTLE REQUIRED IMPORTED_TARGET nettle)
 find_package(CLI11 CONFIG REQUIRED)
 find_package(fmt CONFIG REQUIRED)
 find_package(nlohmann_json 3.10 CONFIG REQUIRED)

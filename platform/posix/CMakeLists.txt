@@ -1,8 +1,10 @@
 # irbnav_plat_posix: the host's and the rig's Linux platform: the monotonic clock, serial ports over
-# libserialport, pseudo-terminals for the emulator, signals, and USB discovery over libusb (linked PRIVATE,
+# libserialport, pseudo-terminals for the emulator, signals, USB discovery over libusb, and the fix link's
+# HMAC-SHA256 over nettle (linked PRIVATE,
 # as the dependency rules say: nothing above this layer sees a vendor header).
 add_library(irbnav_plat_posix STATIC
   src/clock.cpp
+  src/hmac_sha256_authenticator.cpp
   src/process_stats.cpp
   src/pseudo_terminal.cpp
   src/serial_port.cpp
@@ -10,5 +12,5 @@ add_library(irbnav_plat_posix STATIC
 )
 add_library(irbnav::plat_posix ALIAS irbnav_plat_posix)
 target_include_directories(irbnav_plat_posix PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
-target_link_libraries(irbnav_plat_posix PUBLIC irbnav_hal PRIVATE PkgConfig::SERIALPORT PkgConfig::LIBUSB)
+target_link_libraries(irbnav_plat_posix PUBLIC irbnav_hal PRIVATE PkgConfig::SERIALPORT PkgConfig::LIBUSB PkgConfig::NETTLE)
 irbnav_warnings(irbnav_plat_posix)

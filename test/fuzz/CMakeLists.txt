@@ -16,3 +16,17 @@ add_test(NAME irbnav_mip_fuzz
          COMMAND irbnav_mip_fuzz ${corpus} -runs=1000000 -seed=1 -max_len=1100
                  -dict=${CMAKE_CURRENT_SOURCE_DIR}/mip.dict -print_final_stats=1)
 set_tests_properties(irbnav_mip_fuzz PROPERTIES FIXTURES_REQUIRED mip_corpus TIMEOUT 600 LABELS fuzz)
+
+# The fix link (issue 9 §2): the datagram codec and the admission policy behind a real HMAC.
+add_executable(irbnav_fixlink_fuzz fixlink_fuzz.cpp)
+target_link_libraries(irbnav_fixlink_fuzz PRIVATE irbnav_drv_fixlink irbnav_plat_posix)
+target_link_options(irbnav_fixlink_fuzz PRIVATE -fsanitize=fuzzer)
+add_executable(irbnav_fixlink_fuzz_seeds fixlink_fuzz_seeds.cpp)
+target_link_libraries(irbnav_fixlink_fuzz_seeds PRIVATE irbnav_drv_fixlink irbnav_plat_posix)
+set(fixlink_corpus ${CMAKE_CURRENT_BINARY_DIR}/fixlink_corpus)
+add_test(NAME irbnav_fixlink_fuzz_seeds
+         COMMAND ${CMAKE_COMMAND} -E env sh -c "rm -rf '${fixlink_corpus}' && mkdir -p '${fixlink_corpus}' && '$<TARGET_FILE:irbnav_fixlink_fuzz_seeds>' '${fixlink_corpus}'")
+set_tests_properties(irbnav_fixlink_fuzz_seeds PROPERTIES FIXTURES_SETUP fixlink_corpus LABELS fuzz)
+add_test(NAME irbnav_fixlink_fuzz
+         COMMAND irbnav_fixlink_fuzz ${fixlink_corpus} -runs=300000 -seed=1 -max_len=800 -print_final_stats=1)
+set_tests_properties(irbnav_fixlink_fuzz PROPERTIES FIXTURES_REQUIRED fixlink_corpus TIMEOUT 600 LABELS fuzz)

@@ -1,0 +1,31 @@
+#pragma once
+/// @file
+/// MessageAuthenticator: signs and verifies a message's authentication tag under a pre-shared key (the fix
+/// link's datagrams, drivers/fixlink). The contract only: the rig's implementation is HMAC-SHA256 over a
+/// Debian-packaged library, in platform/posix (hmac_sha256_authenticator.hpp); nothing above the platform
+/// sees the library or the key.
+/// Tags are the first kTagBytes of the MAC. verify() compares in constant time. Never allocates.
+
+#include <cstddef>
+#include <cstdint>
+#include <span>
+
+namespace irbnav::hal {
+
+class MessageAuthenticator {
+ public:
+  static constexpr std::size_t kTagBytes = 16;  ///< 128 bits of HMAC-SHA256 (RFC 2104 §5 truncation).
+
+  virtual ~MessageAuthenticator() = default;
+  /// Writes the tag of `message`.
+  virtual void sign(std::span<const std::uint8_t> message, std::span<std::uint8_t, kTagBytes> tag) const = 0;
+  /// True when `tag` is the tag of `message` (constant time in the tag's bytes).
+  virtual bool verify(std::span<const std::uint8_t> message, std::span<const std::uint8_t, kTagBytes> tag) const = 0;
+
+ protected:
+  MessageAuthenticator() = default;
+  MessageAuthenticator(const MessageAuthenticator&) = default;
+  MessageAuthenticator& operator=(const MessageAuthenticator&) = default;
+};
+
+}  // namespace irbnav::hal
