@@ -194,6 +194,16 @@ irbnav::core::SyntheticMotion levelWalk() {
   return irbnav::core::SyntheticMotion(p, e);
 }
 
+/// 60 s of level walking with noisy position fixes every 5 s.
+ScenarioSpec sparseLevelWalk() {
+  ScenarioSpec spec;
+  spec.motion = levelWalk();
+  spec.duration_s = 60.0;
+  spec.fix_interval_s = 5.0;
+  spec.fix_sigma_pos_m = 0.3;
+  return spec;
+}
+
 double verticalVelocityRms(Scenario& sc, const FilterConfig& cfg, std::uint32_t* paused = nullptr) {
   ErrorStateFilter<double> f(cfg);
   const std::vector<irbnav::hal::ImuSample>& imu = sc.samples();
@@ -223,12 +233,7 @@ double verticalVelocityRms(Scenario& sc, const FilterConfig& cfg, std::uint32_t*
 }  // namespace
 
 TEST(ErrorStateFilter, LevelWalkingBoundsTheVerticalVelocityBetweenSparseFixes) {
-  ScenarioSpec spec;
-  spec.motion = levelWalk();
-  spec.duration_s = 60.0;
-  spec.fix_interval_s = 5.0;
-  spec.fix_sigma_pos_m = 0.3;
-  Scenario sc(spec);
+  Scenario sc(sparseLevelWalk());
   FilterConfig plain = biasedWalkConfig();
   FilterConfig level = plain;
   level.pedestrian.level_walking = true;
@@ -239,12 +244,7 @@ TEST(ErrorStateFilter, LevelWalkingBoundsTheVerticalVelocityBetweenSparseFixes) 
 }
 
 TEST(ErrorStateFilter, APhoneRotatingFasterThanTheThresholdPausesTheConstraints) {
-  ScenarioSpec spec;
-  spec.motion = levelWalk();
-  spec.duration_s = 60.0;
-  spec.fix_interval_s = 5.0;
-  spec.fix_sigma_pos_m = 0.3;
-  Scenario sc(spec);
+  Scenario sc(sparseLevelWalk());
   FilterConfig level = biasedWalkConfig();
   level.pedestrian.level_walking = true;
   level.pedestrian.max_gyro_rms_radps = 10.0;  // this walk turns at well under 10 rad/s: never paused

@@ -8,6 +8,7 @@
 #include <limits>
 
 #include "irbnav/platform/posix/hmac_sha256_authenticator.hpp"
+#include "test_fix_key.hpp"
 
 #include "CppUTest/TestHarness.h"
 
@@ -16,17 +17,10 @@ using irbnav::drivers::fixlink::decodeFixDatagram;
 using irbnav::drivers::fixlink::encodeFixDatagram;
 using irbnav::drivers::fixlink::FixDatagram;
 using irbnav::drivers::fixlink::kFixDatagramBytes;
-using irbnav::platform::posix::FixKey;
+using irbnav::test::testFixKey;
 using irbnav::platform::posix::HmacSha256Authenticator;
 
 namespace {
-
-FixKey testKey(std::uint8_t seed) {
-  FixKey k;
-  k.size = 32;
-  for (std::size_t i = 0; i < k.size; ++i) k.bytes[i] = static_cast<std::uint8_t>(seed + 7 * i);
-  return k;
-}
 
 FixDatagram sampleFix() {
   FixDatagram f;
@@ -45,7 +39,7 @@ FixDatagram sampleFix() {
 TEST_GROUP(FixDatagram){};
 
 TEST(FixDatagram, TheLayoutIsTheDocumentedOne) {
-  const HmacSha256Authenticator auth(testKey(1));
+  const HmacSha256Authenticator auth(testFixKey(1));
   std::array<std::uint8_t, kFixDatagramBytes> b{};
   encodeFixDatagram(sampleFix(), auth, b);
   CHECK_EQUAL(0, std::memcmp(b.data(), "IRBF", 4));
@@ -69,7 +63,7 @@ TEST(FixDatagram, TheLayoutIsTheDocumentedOne) {
 }
 
 TEST(FixDatagram, RoundTripsWithAndWithoutAttitude) {
-  const HmacSha256Authenticator auth(testKey(1));
+  const HmacSha256Authenticator auth(testFixKey(1));
   for (bool att : {true, false}) {
     FixDatagram f = sampleFix();
     f.has_attitude = att;
@@ -88,7 +82,7 @@ TEST(FixDatagram, RoundTripsWithAndWithoutAttitude) {
 }
 
 TEST(FixDatagram, NoSingleBitFlipIsEverAccepted) {
-  const HmacSha256Authenticator auth(testKey(1));
+  const HmacSha256Authenticator auth(testFixKey(1));
   std::array<std::uint8_t, kFixDatagramBytes> good{};
   encodeFixDatagram(sampleFix(), auth, good);
   int by_reason[8] = {};
@@ -111,8 +105,8 @@ TEST(FixDatagram, NoSingleBitFlipIsEverAccepted) {
 }
 
 TEST(FixDatagram, WrongLengthsAndOtherKeysAreRefused) {
-  const HmacSha256Authenticator auth(testKey(1));
-  const HmacSha256Authenticator other(testKey(2));
+  const HmacSha256Authenticator auth(testFixKey(1));
+  const HmacSha256Authenticator other(testFixKey(2));
   std::array<std::uint8_t, kFixDatagramBytes + 1> b{};
   encodeFixDatagram(sampleFix(), auth, std::span<std::uint8_t, kFixDatagramBytes>(b.data(), kFixDatagramBytes));
   FixDatagram out;
@@ -124,7 +118,7 @@ TEST(FixDatagram, WrongLengthsAndOtherKeysAreRefused) {
 }
 
 TEST(FixDatagram, NonFiniteOrNegativeValuesAreRefusedEvenWhenSigned) {
-  const HmacSha256Authenticator auth(testKey(1));
+  const HmacSha256Authenticator auth(testFixKey(1));
   const float nan = std::numeric_limits<float>::quiet_NaN();
   const auto verdict = [&auth](const FixDatagram& f) {
     std::array<std::uint8_t, kFixDatagramBytes> b{};

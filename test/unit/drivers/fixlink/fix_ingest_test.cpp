@@ -4,6 +4,7 @@
 #include "irbnav/drivers/fixlink/fix_ingest.hpp"
 
 #include "irbnav/platform/posix/hmac_sha256_authenticator.hpp"
+#include "test_fix_key.hpp"
 
 #include "CppUTest/TestHarness.h"
 
@@ -15,17 +16,10 @@ using irbnav::drivers::fixlink::IngestVerdict;
 using irbnav::drivers::fixlink::kFixDatagramBytes;
 using irbnav::hal::AbsoluteFix;
 using irbnav::hal::TimeUs;
-using irbnav::platform::posix::FixKey;
+using irbnav::test::testFixKey;
 using irbnav::platform::posix::HmacSha256Authenticator;
 
 namespace {
-
-FixKey key(std::uint8_t seed) {
-  FixKey k;
-  k.size = 32;
-  for (std::size_t i = 0; i < k.size; ++i) k.bytes[i] = static_cast<std::uint8_t>(seed * 31 + i);
-  return k;
-}
 
 using Datagram = std::array<std::uint8_t, kFixDatagramBytes>;
 
@@ -44,7 +38,7 @@ Datagram make(const irbnav::hal::MessageAuthenticator& auth, std::uint64_t seq, 
 }
 
 struct Link {
-  HmacSha256Authenticator auth{key(1)};
+  HmacSha256Authenticator auth{testFixKey(1)};
   FixIngest ingest;
   explicit Link(const FixIngestConfig& c = FixIngestConfig{}) : ingest(auth, c) {}
   IngestVerdict send(std::uint64_t seq, TimeUs t_capture_us, TimeUs t_rx_us, AbsoluteFix* out = nullptr) {
@@ -121,7 +115,7 @@ TEST(FixIngest, AFloodBeyondTheRateIsLimitedAndTheBucketRefills) {
 
 TEST(FixIngest, ForgeriesAreCountedByReasonAndChangeNothing) {
   Link link;
-  const HmacSha256Authenticator attacker(key(2));
+  const HmacSha256Authenticator attacker(testFixKey(2));
   AbsoluteFix f;
   f.sequence = 4242;
   CHECK(IngestVerdict::kBadTag == link.ingest.onDatagram(make(attacker, 50, 10 * kS), 10 * kS, f));
