@@ -47,7 +47,8 @@ fi
 if [[ " ${presets[*]} " == *" cortex-m4f "* ]] && [ -f build/cortex-m4f/platform/cortex_m4f/irbnav_firmware.elf ]; then
   echo "=== Cortex-M4F firmware image ==="
   NM=arm-none-eabi-nm SIZE=arm-none-eabi-size platform/cortex_m4f/check_image.sh \
-    build/cortex-m4f/platform/cortex_m4f/irbnav_firmware.elf 131072 65536 || true
+    build/cortex-m4f/platform/cortex_m4f/irbnav_firmware.elf 131072 65536 \
+    "$(sed -n 's/^IRBNAV_M4_STACK_RESERVE:STRING=//p' build/cortex-m4f/CMakeCache.txt)" || true
 fi
 
 echo "=== test-all: ${#presets[@]} presets in $(( $(date +%s) - start )) s ==="
