@@ -1,7 +1,9 @@
 // The real walks (../shared/data/tyrex/, SOURCE.md) through the whole chain: import (time alignment, units,
 // the rotation convention), fixes sampled from the motion capture, the replay on the virtual clock, and the
 // paper's statistics. The bounds are the numbers of docs/accuracy.md with a margin of about 40 %, so a
-// regression of the method, the importer or the replay fails here. Prints every figure it checks.
+// regression of the method, the importer or the replay fails here; issue 8's targets are held exactly, on
+// the median walk. Prints every figure it checks.
+#include <algorithm>
 #include <cstdio>
 #include <filesystem>
 #include <memory>
@@ -122,6 +124,55 @@ TEST(TyrexAccuracy, TheErrorStateFilterOnTheRealWalksMeetsItsDocumentedFigures) 
     CHECK(i1.horizontal.p67_m < 0.5 * paper.horizontal.p67_m);  // and halves the paper's method at least
     std::filesystem::remove_all(scratchFor(b.walk));
   }
+}
+
+// Issue 8's targets themselves, not a margin: eskf-ped's real-time 2D error at 67 %, the median of the
+// three walks, at fix intervals of 1 / 2 / 5 s, for IRB-like fixes (0.3 m, 1°) 2 s late, exact fixes on
+// time, and exact fixes 2 s late (docs/accuracy.md, "against issue 8's targets").
+TEST(TyrexAccuracy, ThePedestrianFilterMeetsIssue8sTargetsOnTheMedianWalk) {
+  const std::string root = std::string(IRBNAV_SHARED_DATA_DIR) + "/tyrex/";
+  if (!std::filesystem::exists(root)) {
+    std::printf("\nSKIPPED TyrexAccuracy: %s not found (../shared/data is absent)\n", root.c_str());
+    return;
+  }
+  struct Setting {
+    const char* name;
+    double latency_s, sigma_pos_m, sigma_att_deg;
+    double target_m[3];
+  };
+  constexpr Setting kSettings[] = {
+      {"IRB-like fixes, 2 s late", 2.0, 0.3, 1.0, {0.9, 1.0, 1.6}},
+      {"exact fixes, on time", 0.0, 0.0, 0.0, {0.04, 0.10, 0.50}},
+      {"exact fixes, 2 s late", 2.0, 0.0, 0.0, {0.30, 0.45, 0.90}},
+  };
+  constexpr double kIntervals[3] = {1.0, 2.0, 5.0};
+  double p67[3][3][3] = {};  // [setting][interval][walk]
+  int walks = 0;
+  for (const FilterBounds& b : kFilterWalks) {
+    tools::TyrexImport w;
+    if (!importWalk(root, b.platform, b.walk, w)) continue;
+    for (int s = 0; s < 3; ++s) {
+      for (int i = 0; i < 3; ++i) {
+        tools::EvalResult ev;
+        replayWalk(w, tools::ReplayMethod::kEskfPed, kIntervals[i], kSettings[s].latency_s, ev,
+                   kSettings[s].sigma_pos_m, kSettings[s].sigma_att_deg * 3.14159265358979323846 / 180.0);
+        p67[s][i][walks] = ev.horizontal.p67_m;
+      }
+    }
+    ++walks;
+    std::filesystem::remove_all(scratchFor(b.walk));
+  }
+  CHECK_EQUAL(3, walks);
+  for (int s = 0; s < 3; ++s) {
+    std::printf("\neskf-ped, %s, median 2D 67 %%:", kSettings[s].name);
+    for (int i = 0; i < 3; ++i) {
+      double* v = p67[s][i];
+      std::sort(v, v + 3);
+      std::printf(" %.3f m (%g s; target %.2f)", v[1], kIntervals[i], kSettings[s].target_m[i]);
+      CHECK(v[1] <= kSettings[s].target_m[i]);
+    }
+  }
+  std::printf("\n");
 }
 
 TEST(TyrexAccuracy, ThePapersMethodOnTheThreeRealWalksMeetsTheDocumentedFigures) {
