@@ -2,6 +2,7 @@
 # the admission policy (replay window, capture-time bound, rate limit), over irbnav_hal only. The MAC is a
 # hal::MessageAuthenticator implemented in platform/ (HMAC-SHA256 over nettle on the rig).
 add_library(irbnav_drv_fixlink STATIC
+  src/clock_offset_estimator.cpp
   src/fix_datagram.cpp
   src/fix_ingest.cpp
 )

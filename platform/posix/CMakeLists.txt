@@ -4,6 +4,7 @@
 # as the dependency rules say: nothing above this layer sees a vendor header).
 add_library(irbnav_plat_posix STATIC
   src/clock.cpp
+  src/datagram_socket.cpp
   src/hmac_sha256_authenticator.cpp
   src/process_stats.cpp
   src/pseudo_terminal.cpp

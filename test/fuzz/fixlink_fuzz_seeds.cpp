@@ -28,6 +28,7 @@ int main(int argc, char** argv) {
         fixlink::FixDatagram f;
         f.sequence = order[j];
         f.t_capture_us = 1'000'000'000 + 50'000 * j - 2'000'000;
+        f.t_send_us = f.t_capture_us + 1'500'000;
         f.p_n_m = {1.0 + j, -2.0, 0.1};
         f.has_attitude = att;
         f.q_nb = {0.7071f, 0.0f, 0.0f, 0.7071f};

@@ -74,10 +74,11 @@ void encodeFixDatagram(const FixDatagram& fix, const hal::MessageAuthenticator& 
   p[7] = 0;
   putU64(p + 8, fix.sequence);
   putU64(p + 16, static_cast<std::uint64_t>(fix.t_capture_us));
-  for (int i = 0; i < 3; ++i) putF64(p + 24 + 8 * i, fix.p_n_m[static_cast<std::size_t>(i)]);
-  for (int i = 0; i < 4; ++i) putF32(p + 48 + 4 * i, fix.q_nb[static_cast<std::size_t>(i)]);
-  putF32(p + 64, fix.sigma_pos_m);
-  putF32(p + 68, fix.sigma_att_rad);
+  putU64(p + 24, static_cast<std::uint64_t>(fix.t_send_us));
+  for (int i = 0; i < 3; ++i) putF64(p + 32 + 8 * i, fix.p_n_m[static_cast<std::size_t>(i)]);
+  for (int i = 0; i < 4; ++i) putF32(p + 56 + 4 * i, fix.q_nb[static_cast<std::size_t>(i)]);
+  putF32(p + 72, fix.sigma_pos_m);
+  putF32(p + 76, fix.sigma_att_rad);
   auth.sign(out.first<kFixDatagramSignedBytes>(), out.last<hal::MessageAuthenticator::kTagBytes>());
 }
 
@@ -95,21 +96,22 @@ DatagramVerdict decodeFixDatagram(std::span<const std::uint8_t> bytes, const hal
   FixDatagram f;
   f.sequence = getU64(p + 8);
   f.t_capture_us = static_cast<hal::TimeUs>(getU64(p + 16));
+  f.t_send_us = static_cast<hal::TimeUs>(getU64(p + 24));
   f.has_attitude = (p[5] & kFixFlagAttitude) != 0;
   bool finite = true;
   for (int i = 0; i < 3; ++i) {
-    f.p_n_m[static_cast<std::size_t>(i)] = getF64(p + 24 + 8 * i);
+    f.p_n_m[static_cast<std::size_t>(i)] = getF64(p + 32 + 8 * i);
     finite = finite && std::isfinite(f.p_n_m[static_cast<std::size_t>(i)]);
   }
   for (int i = 0; i < 4; ++i) {
-    f.q_nb[static_cast<std::size_t>(i)] = getF32(p + 48 + 4 * i);
+    f.q_nb[static_cast<std::size_t>(i)] = getF32(p + 56 + 4 * i);
     finite = finite && (!f.has_attitude || std::isfinite(f.q_nb[static_cast<std::size_t>(i)]));
   }
-  f.sigma_pos_m = getF32(p + 64);
-  f.sigma_att_rad = getF32(p + 68);
+  f.sigma_pos_m = getF32(p + 72);
+  f.sigma_att_rad = getF32(p + 76);
   // isfinite before the comparison: an ordered comparison with a NaN raises FE_INVALID.
   const auto sigma_ok = [](float x) { return std::isfinite(x) && x >= 0.0f; };
-  if (!finite || !sigma_ok(f.sigma_pos_m) || !sigma_ok(f.sigma_att_rad)) {
+  if (!finite || !sigma_ok(f.sigma_pos_m) || !sigma_ok(f.sigma_att_rad) || f.t_capture_us > f.t_send_us) {
     return DatagramVerdict::kBadValue;
   }
   out = f;

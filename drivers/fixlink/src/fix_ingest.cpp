@@ -42,7 +42,11 @@ const char* ingestVerdictName(IngestVerdict v) {
 }
 
 FixIngest::FixIngest(const hal::MessageAuthenticator& auth, const FixIngestConfig& config)
-    : auth_(auth), config_(config), tokens_micro_(config.burst * kMicro) {}
+    : auth_(auth), config_(config), estimator_(config.estimator), tokens_micro_(config.burst * kMicro) {}
+
+hal::DurationUs FixIngest::clockOffset() const {
+  return config_.clock == SenderClock::kFixed ? config_.clock_offset_us : estimator_.offset();
+}
 
 IngestVerdict FixIngest::tally(IngestVerdict v) {
   ++counts_[static_cast<std::size_t>(v)];
@@ -94,10 +98,13 @@ IngestVerdict FixIngest::onDatagram(std::span<const std::uint8_t> bytes, hal::Ti
   const IngestVerdict w = checkWindow(d.sequence);
   if (w != IngestVerdict::kAccepted) return tally(w);
   // An authenticated but absurd time (|t| ≥ 2^62 µs, 146,000 years) is out of bounds before any sum can
-  // overflow (the configured offset is below 2^62 too: fix_ingest.hpp).
+  // overflow (the configured offset is below 2^62 too: fix_ingest.hpp; so is every bound the estimate takes).
   constexpr hal::TimeUs kLimit = hal::TimeUs{1} << 62;
-  const bool sane = d.t_capture_us > -kLimit && d.t_capture_us < kLimit;
-  const hal::TimeUs t_meas = sane ? d.t_capture_us + config_.clock_offset_us : hal::kTimeUnknownUs;
+  const auto inRange = [](hal::TimeUs t) { return t > -kLimit && t < kLimit; };
+  const bool sane = inRange(d.t_capture_us) && inRange(d.t_send_us) && inRange(t_rx_us) &&
+                    inRange(t_rx_us - d.t_send_us);
+  if (sane && config_.clock == SenderClock::kEstimate) estimator_.observe(d.t_send_us, t_rx_us);
+  const hal::TimeUs t_meas = sane ? d.t_capture_us + clockOffset() : hal::kTimeUnknownUs;
   if (!sane || t_meas < t_rx_us - config_.max_age_us || t_meas > t_rx_us + config_.max_ahead_us) {
     return tally(IngestVerdict::kCaptureOutOfBounds);
   }

@@ -26,6 +26,7 @@ FixDatagram sampleFix() {
   FixDatagram f;
   f.sequence = 0x0102030405060708ull;
   f.t_capture_us = 123'456'789;
+  f.t_send_us = 125'000'000;
   f.p_n_m = {1.25, -3.5, 0.75};
   f.has_attitude = true;
   f.q_nb = {0.9f, 0.1f, -0.3f, 0.3f};
@@ -51,15 +52,22 @@ TEST(FixDatagram, TheLayoutIsTheDocumentedOne) {
   std::int64_t t = 0;
   for (int i = 0; i < 8; ++i) t |= static_cast<std::int64_t>(b[16 + i]) << (8 * i);
   CHECK_EQUAL(123'456'789, t);
+  std::int64_t sent = 0;
+  std::memcpy(&sent, &b[24], 8);  // this host is little-endian like the wire
+  CHECK_EQUAL(125'000'000, sent);
   double east = 0.0;
-  std::memcpy(&east, &b[24], 8);  // this host is little-endian like the wire
+  std::memcpy(&east, &b[32], 8);
   CHECK_EQUAL(1.25, east);
+  float qz = 0.0f;
+  std::memcpy(&qz, &b[68], 4);
+  CHECK_EQUAL(0.3f, qz);
   float sigma = 0.0f;
-  std::memcpy(&sigma, &b[64], 4);
+  std::memcpy(&sigma, &b[72], 4);
   CHECK_EQUAL(0.3f, sigma);
   std::array<std::uint8_t, 32> mac{};
-  auth.mac(std::span<const std::uint8_t>(b.data(), 72), mac);
-  CHECK_EQUAL(0, std::memcmp(mac.data(), &b[72], 16));  // the tag: HMAC-SHA256 of bytes 0-71, truncated
+  auth.mac(std::span<const std::uint8_t>(b.data(), 80), mac);
+  CHECK_EQUAL(96u, kFixDatagramBytes);
+  CHECK_EQUAL(0, std::memcmp(mac.data(), &b[80], 16));  // the tag: HMAC-SHA256 of bytes 0-79, truncated
 }
 
 TEST(FixDatagram, RoundTripsWithAndWithoutAttitude) {
@@ -73,6 +81,7 @@ TEST(FixDatagram, RoundTripsWithAndWithoutAttitude) {
     CHECK(DatagramVerdict::kOk == decodeFixDatagram(b, auth, g));
     CHECK_EQUAL(f.sequence, g.sequence);
     CHECK_EQUAL(f.t_capture_us, g.t_capture_us);
+    CHECK_EQUAL(f.t_send_us, g.t_send_us);
     CHECK(f.p_n_m == g.p_n_m);
     CHECK_EQUAL(att, g.has_attitude);
     CHECK(f.q_nb == g.q_nb);
@@ -143,4 +152,9 @@ TEST(FixDatagram, NonFiniteOrNegativeValuesAreRefusedEvenWhenSigned) {
   f = sampleFix();
   f.sigma_pos_m = std::numeric_limits<float>::infinity();
   CHECK(DatagramVerdict::kBadValue == verdict(f));
+  f = sampleFix();
+  f.t_send_us = f.t_capture_us - 1;  // sent before the image was taken
+  CHECK(DatagramVerdict::kBadValue == verdict(f));
+  f.t_send_us = f.t_capture_us;      // at once: allowed
+  CHECK(DatagramVerdict::kOk == verdict(f));
 }

@@ -23,10 +23,12 @@ namespace {
 
 using Datagram = std::array<std::uint8_t, kFixDatagramBytes>;
 
-Datagram make(const irbnav::hal::MessageAuthenticator& auth, std::uint64_t seq, TimeUs t_capture_us) {
+Datagram make(const irbnav::hal::MessageAuthenticator& auth, std::uint64_t seq, TimeUs t_capture_us,
+              TimeUs t_send_us) {
   FixDatagram f;
   f.sequence = seq;
   f.t_capture_us = t_capture_us;
+  f.t_send_us = t_send_us;
   f.p_n_m = {1.0, 2.0, 0.5};
   f.has_attitude = true;
   f.q_nb = {1.0f, 0.0f, 0.0f, 0.0f};
@@ -37,13 +39,26 @@ Datagram make(const irbnav::hal::MessageAuthenticator& auth, std::uint64_t seq, 
   return d;
 }
 
+// The sender on the local clock (a fixed offset of 0) unless the test says otherwise; sent at capture time.
+FixIngestConfig sameClock() {
+  FixIngestConfig c;
+  c.clock = irbnav::drivers::fixlink::SenderClock::kFixed;
+  return c;
+}
+
+Datagram make(const irbnav::hal::MessageAuthenticator& auth, std::uint64_t seq, TimeUs t_capture_us) {
+  return make(auth, seq, t_capture_us, t_capture_us);
+}
+
 struct Link {
   HmacSha256Authenticator auth{testFixKey(1)};
   FixIngest ingest;
-  explicit Link(const FixIngestConfig& c = FixIngestConfig{}) : ingest(auth, c) {}
-  IngestVerdict send(std::uint64_t seq, TimeUs t_capture_us, TimeUs t_rx_us, AbsoluteFix* out = nullptr) {
+  explicit Link(const FixIngestConfig& c = sameClock()) : ingest(auth, c) {}
+  IngestVerdict send(std::uint64_t seq, TimeUs t_capture_us, TimeUs t_rx_us, AbsoluteFix* out = nullptr,
+                     TimeUs t_send_us = INT64_MIN) {
     AbsoluteFix f;
-    const IngestVerdict v = ingest.onDatagram(make(auth, seq, t_capture_us), t_rx_us, f);
+    const TimeUs sent = t_send_us == INT64_MIN ? t_capture_us : t_send_us;
+    const IngestVerdict v = ingest.onDatagram(make(auth, seq, t_capture_us, sent), t_rx_us, f);
     if (out != nullptr) *out = f;
     return v;
   }
@@ -55,9 +70,9 @@ constexpr TimeUs kS = irbnav::hal::kUsPerS;
 
 TEST_GROUP(FixIngest){};
 
-TEST(FixIngest, AnAcceptedDatagramIsAFixOnTheImuTimeBase) {
-  FixIngestConfig c;
-  c.clock_offset_us = -5 * kS;  // the sender's clock runs 5 s ahead of the IMU's
+TEST(FixIngest, AnAcceptedDatagramIsAFixOnTheLocalClock) {
+  FixIngestConfig c = sameClock();
+  c.clock_offset_us = -5 * kS;  // the sender's clock runs 5 s ahead of the local one
   Link link(c);
   AbsoluteFix f;
   CHECK(IngestVerdict::kAccepted == link.send(9, 105 * kS, 101 * kS, &f));
@@ -91,11 +106,12 @@ TEST(FixIngest, CaptureTimesOutOfBoundsAreRejectedWithoutOverflow) {
   CHECK(IngestVerdict::kCaptureOutOfBounds == link.send(2, 100 * kS + 300'000, 100 * kS));    // 0.3 s ahead
   CHECK(IngestVerdict::kCaptureOutOfBounds == link.send(3, INT64_MAX, 100 * kS));
   CHECK(IngestVerdict::kCaptureOutOfBounds == link.send(4, INT64_MIN + 1, 100 * kS));
+  CHECK(IngestVerdict::kCaptureOutOfBounds == link.send(4, 100 * kS, 100 * kS, nullptr, INT64_MAX));  // send time
   CHECK(IngestVerdict::kAccepted == link.send(5, 91 * kS, 100 * kS));                        // 9 s old
   CHECK(IngestVerdict::kAccepted == link.send(6, 100 * kS + 100'000, 100 * kS));             // 0.1 s ahead
   // Rejected fixes did not move the window: sequence 1 may come again, with a good time.
   CHECK(IngestVerdict::kAccepted == link.send(1, 99 * kS, 100 * kS));
-  CHECK_EQUAL(4u, link.ingest.count(IngestVerdict::kCaptureOutOfBounds));
+  CHECK_EQUAL(5u, link.ingest.count(IngestVerdict::kCaptureOutOfBounds));
 }
 
 TEST(FixIngest, AFloodBeyondTheRateIsLimitedAndTheBucketRefills) {

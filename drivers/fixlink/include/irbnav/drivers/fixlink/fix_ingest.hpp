@@ -8,18 +8,21 @@
 ///  1. the datagram's codec: length, magic, version, flags, tag, values (fix_datagram.hpp);
 ///  2. the replay window on the sequence number (a 64-wide sliding window as in RFC 4303 §3.4.3):
 ///     a sequence already seen → kReplayed; older than the window → kBeforeWindow;
-///  3. the capture time, mapped to the IMU's time base (t_capture + clock_offset_us), must lie within
-///     [t_rx - max_age_us, t_rx + max_ahead_us] of the arrival time → kCaptureOutOfBounds;
+///  3. the clock: an authentic, fresh datagram's send time updates the sender clock's offset estimate
+///     (clock_offset_estimator.hpp; or a configured fixed offset), and its capture time, mapped to the local
+///     clock, must lie within [t_rx - max_age_us, t_rx + max_ahead_us] of its arrival → kCaptureOutOfBounds
+///     (times with |t| ≥ 2^62 µs too, before any sum can overflow);
 ///  4. a token bucket on accepted fixes (rate_hz, burst) → kRateLimited.
 /// The window advances only for an accepted fix, so a fix rejected by 3 or 4 can be sent again.
-/// Time: int64 µs; the caller passes each datagram's arrival time on the IMU's time base. The clock
-/// offset is configured here (estimating it from the fixes is issue 9's next step). Never allocates,
-/// never throws, never reads a clock. Single-threaded (the receiving thread).
+/// Time: int64 µs on the caller's local clock (the rig's monotonic clock): t_rx_us is the datagram's arrival,
+/// and an accepted fix's t_meas_us and t_rx_us are on that clock (the live loop maps them to the IMU's time
+/// base). Never allocates, never throws, never reads a clock. Single-threaded (the receiving thread).
 
 #include <array>
 #include <cstdint>
 #include <span>
 
+#include "irbnav/drivers/fixlink/clock_offset_estimator.hpp"
 #include "irbnav/drivers/fixlink/fix_datagram.hpp"
 #include "irbnav/hal/absolute_fix.hpp"
 #include "irbnav/hal/message_authenticator.hpp"
@@ -44,8 +47,15 @@ enum class IngestVerdict : std::uint8_t {
 
 const char* ingestVerdictName(IngestVerdict v);
 
+enum class SenderClock : std::uint8_t {
+  kEstimate,  ///< The offset is estimated from the send times (the default).
+  kFixed,     ///< local = sender + clock_offset_us (a sender on the same clock: offset 0).
+};
+
 struct FixIngestConfig {
-  hal::DurationUs clock_offset_us = 0;              ///< IMU time = sender time + this (|offset| < 2^62).
+  SenderClock clock = SenderClock::kEstimate;
+  hal::DurationUs clock_offset_us = 0;              ///< kFixed: local = sender + this (|offset| < 2^62).
+  ClockOffsetConfig estimator{};                    ///< kEstimate.
   hal::DurationUs max_age_us = 10 * hal::kUsPerS;   ///< Oldest capture accepted, before arrival.
   hal::DurationUs max_ahead_us = 200'000;           ///< Capture at most this after arrival (clock error).
   std::int64_t rate_hz = 20;                        ///< Sustained accepted fixes per second.
@@ -56,13 +66,16 @@ class FixIngest {
  public:
   FixIngest(const hal::MessageAuthenticator& auth, const FixIngestConfig& config);
 
-  /// One datagram, received at t_rx_us (IMU time base). `out` is written only for kAccepted.
+  /// One datagram, received at t_rx_us (local clock). `out` is written only for kAccepted.
   IngestVerdict onDatagram(std::span<const std::uint8_t> bytes, hal::TimeUs t_rx_us, hal::AbsoluteFix& out);
 
   std::uint64_t count(IngestVerdict v) const { return counts_[static_cast<std::size_t>(v)]; }
   std::uint64_t received() const { return received_; }
   std::uint64_t rejected() const { return received_ - count(IngestVerdict::kAccepted); }
   const FixIngestConfig& config() const { return config_; }
+  /// The sender clock's offset in use (local = sender + offset): estimated, or the configured one.
+  hal::DurationUs clockOffset() const;
+  const ClockOffsetEstimator& estimator() const { return estimator_; }
 
  private:
   IngestVerdict checkWindow(std::uint64_t sequence) const;
@@ -72,6 +85,7 @@ class FixIngest {
 
   const hal::MessageAuthenticator& auth_;
   FixIngestConfig config_;
+  ClockOffsetEstimator estimator_;
   bool any_ = false;
   std::uint64_t highest_ = 0;
   std::uint64_t seen_ = 0;  // bit i: highest_ - i accepted
