@@ -6,6 +6,7 @@ add_library(irbnav_tool_nav STATIC
   src/fix_generator.cpp
   src/imu_denoise.cpp
   src/imu_input.cpp
+  src/live_navigator.cpp
   src/nav_files.cpp
   src/noise_analysis.cpp
   src/paper_tables.cpp
@@ -16,7 +17,7 @@ add_library(irbnav_tool_nav STATIC
   src/walk_simulator.cpp
 )
 target_include_directories(irbnav_tool_nav PUBLIC include)
-target_link_libraries(irbnav_tool_nav PUBLIC irbnav_core irbnav_drv_gx3 irbnav_drv_phone_mems irbnav_plat_replay
+target_link_libraries(irbnav_tool_nav PUBLIC irbnav_core irbnav_drv_gx3 irbnav_drv_fixlink irbnav_drv_phone_mems irbnav_plat_replay
                       irbnav_plat_phone irbnav_gx3_emulator PRIVATE fmt::fmt)
 target_compile_definitions(irbnav_tool_nav PRIVATE IRBNAV_VERSION="${PROJECT_VERSION}")
 irbnav_warnings(irbnav_tool_nav)

@@ -36,10 +36,8 @@ bool numbers(CsvReader& r, std::size_t first, Eigen::Matrix<double, N, 1>& out) 
 bool quaternion(CsvReader& r, std::size_t first, Eigen::Quaterniond& q) {
   Eigen::Vector4d v;
   if (!numbers<4>(r, first, v)) return false;
-  if (std::abs(v.norm() - 1.0) > 1e-3) {
-    return r.fail(first, fmt::format("expected a unit quaternion (w,x,y,z), found norm {:.6f}", v.norm()));
-  }
-  v.normalize();
+  std::string why;
+  if (!unitQuaternionAsRead(v, why)) return r.fail(first, why);
   q = Eigen::Quaterniond(v(0), v(1), v(2), v(3));
   return true;
 }
@@ -52,6 +50,31 @@ std::string seconds(hal::TimeUs t_us) {
 }
 
 }  // namespace
+
+bool unitQuaternionAsRead(Eigen::Vector4d& wxyz, std::string& why) {
+  if (std::abs(wxyz.norm() - 1.0) > 1e-3) {
+    why = fmt::format("expected a unit quaternion (w,x,y,z), found norm {:.6f}", wxyz.norm());
+    return false;
+  }
+  wxyz.normalize();
+  return true;
+}
+
+bool fixAsRead(hal::AbsoluteFix& f, std::string& why) {
+  if (f.has_attitude) {
+    Eigen::Vector4d v(f.q_nb[0], f.q_nb[1], f.q_nb[2], f.q_nb[3]);
+    if (!unitQuaternionAsRead(v, why)) return false;
+    f.q_nb = {v(0), v(1), v(2), v(3)};
+  } else {
+    f.q_nb = {1.0, 0.0, 0.0, 0.0};
+    f.sigma_att_rad = 0.0;
+  }
+  if (!(f.sigma_pos_m >= 0.0) || !(f.sigma_att_rad >= 0.0)) {
+    why = "expected a sigma of zero or more";
+    return false;
+  }
+  return true;
+}
 
 TextWriter::~TextWriter() {
   std::string ignored;
@@ -213,19 +236,28 @@ bool readFixes(const std::string& path, std::vector<hal::AbsoluteFix>& out, std:
   return true;
 }
 
+std::string formatFixRow(const hal::AbsoluteFix& f, FixPrecision precision) {
+  if (precision == FixPrecision::kExact) {
+    // Shortest round-trip text: read back, every value is the same double.
+    const std::string q = f.has_attitude ? fmt::format("{},{},{},{}", f.q_nb[0], f.q_nb[1], f.q_nb[2], f.q_nb[3])
+                                         : std::string(",,,");
+    return fmt::format("{},{},{},{},{},{},{},{}", seconds(f.t_meas_us), seconds(f.t_rx_us), f.p_n_m[0], f.p_n_m[1],
+                       f.p_n_m[2], q, f.sigma_pos_m, f.has_attitude ? fmt::format("{}", f.sigma_att_rad) : std::string());
+  }
+  const std::string q = f.has_attitude ? fmt::format("{:.9f},{:.9f},{:.9f},{:.9f}", f.q_nb[0], f.q_nb[1], f.q_nb[2],
+                                                     f.q_nb[3])
+                                       : std::string(",,,");
+  return fmt::format("{},{},{:.6f},{:.6f},{:.6f},{},{:.6g},{}", seconds(f.t_meas_us), seconds(f.t_rx_us), f.p_n_m[0],
+                     f.p_n_m[1], f.p_n_m[2], q, f.sigma_pos_m,
+                     f.has_attitude ? fmt::format("{:.6g}", f.sigma_att_rad) : std::string());
+}
+
 bool writeFixes(const std::string& path, const std::vector<hal::AbsoluteFix>& fixes, const std::string& comment,
                 std::string& error) {
   TextWriter w;
   if (!w.open(path, error)) return false;
-  writeHeader(w, comment, "t_capture_s,t_arrival_s,e_m,n_m,u_m,qw,qx,qy,qz,sigma_pos_m,sigma_att_rad");
-  for (const hal::AbsoluteFix& f : fixes) {
-    const std::string q = f.has_attitude ? fmt::format("{:.9f},{:.9f},{:.9f},{:.9f}", f.q_nb[0], f.q_nb[1], f.q_nb[2],
-                                                       f.q_nb[3])
-                                         : std::string(",,,");
-    w.line(fmt::format("{},{},{:.6f},{:.6f},{:.6f},{},{:.6g},{}", seconds(f.t_meas_us), seconds(f.t_rx_us),
-                       f.p_n_m[0], f.p_n_m[1], f.p_n_m[2], q, f.sigma_pos_m,
-                       f.has_attitude ? fmt::format("{:.6g}", f.sigma_att_rad) : std::string()));
-  }
+  writeHeader(w, comment, kFixesHeader);
+  for (const hal::AbsoluteFix& f : fixes) w.line(formatFixRow(f, FixPrecision::kPrinted));
   return w.close(error);
 }
 

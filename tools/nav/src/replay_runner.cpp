@@ -245,6 +245,14 @@ void ReplayRunner::onImu(const hal::ImuSample& sample, TrajectoryRow& row) {
   engine_->onImu(sample, row);
 }
 
+bool ReplayRunner::addFix(const hal::AbsoluteFix& fix) {
+  if (sum_.t_last_us != hal::kTimeUnknownUs && fix.t_rx_us <= sum_.t_last_us) return false;
+  if (!by_arrival_.empty() && fix.t_rx_us <= by_arrival_.back().t_rx_us) return false;
+  by_arrival_.push_back(fix);
+  ++sum_.fixes_in_file;
+  return true;
+}
+
 void ReplayRunner::onDeviceAttitude(const hal::AttitudeSample& attitude) { engine_->onAttitude(attitude); }
 
 ReplaySummary ReplayRunner::summary() const {

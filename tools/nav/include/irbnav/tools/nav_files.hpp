@@ -40,6 +40,17 @@ bool interpolateReference(const std::vector<ReferencePose>& ref, hal::TimeUs t_u
 bool readFixes(const std::string& path, std::vector<hal::AbsoluteFix>& out, std::string& error);
 bool writeFixes(const std::string& path, const std::vector<hal::AbsoluteFix>& fixes, const std::string& comment,
                 std::string& error);
+inline constexpr const char* kFixesHeader = "t_capture_s,t_arrival_s,e_m,n_m,u_m,qw,qx,qy,qz,sigma_pos_m,sigma_att_rad";
+/// kPrinted: 6 decimals of metres, 9 of the quaternion (writeFixes, `irbnav fixes`); kExact: the shortest
+/// text that reads back to the same doubles (a live run's record, replayed bit for bit).
+enum class FixPrecision : std::uint8_t { kPrinted, kExact };
+std::string formatFixRow(const hal::AbsoluteFix& f, FixPrecision precision);
+/// What readFixes makes of a fix's values: the quaternion checked (within 1e-3 of unit norm) and normalised;
+/// a position-only fix with the identity and no attitude σ; σ ≥ 0. False with `why` for what it refuses.
+/// A live run applies it to each fix before navigating, so its record replays to the same bits.
+bool fixAsRead(hal::AbsoluteFix& f, std::string& why);
+/// The quaternion rule alone (w, x, y, z).
+bool unitQuaternionAsRead(Eigen::Vector4d& wxyz, std::string& why);
 
 /// One row of a trajectory out: `t_s,e_m,n_m,u_m,qw,qx,qy,qz,ve_mps,vn_mps,vu_mps,fix_age_s,status`.
 struct TrajectoryRow {

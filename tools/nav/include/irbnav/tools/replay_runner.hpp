@@ -78,6 +78,13 @@ class ReplayRunner {
 
   /// One IMU sample: the navigator, the fixes arrived by its time, a loop step; `row` is the output at it.
   void onImu(const hal::ImuSample& sample, TrajectoryRow& row);
+  /// A fix that arrives while the run goes on (the live path, live_navigator.hpp): it joins the fixes in
+  /// arrival order and becomes visible at the first sample at or after its t_rx_us, exactly as if it had
+  /// been in the file. Refused (false) unless its t_rx_us is after the newest sample and after the previous
+  /// fix's: a replay of the recorded fixes could not otherwise see it at the same sample, in the same order.
+  bool addFix(const hal::AbsoluteFix& fix);
+  /// The newest sample's time (kTimeUnknownUs before the first).
+  hal::TimeUs newestSampleUs() const { return sum_.t_last_us; }
   /// The device's own attitude (DriftMode::kDevice).
   void onDeviceAttitude(const hal::AttitudeSample& attitude);
   /// Counts of everything; call after the last sample.

@@ -1,0 +1,92 @@
+// The live run's deterministic part (live_navigator.hpp).
+#include "irbnav/tools/live_navigator.hpp"
+
+#include "irbnav/tools/nav_files.hpp"
+
+namespace irbnav::tools {
+
+namespace {
+
+namespace fl = drivers::fixlink;
+
+drivers::gx3::Gx3DecoderConfig decoderConfig(bool prefer_increments) {
+  drivers::gx3::Gx3DecoderConfig c;  // exactly the replay's (imu_input.cpp, MipInput)
+  c.prefer_increments = prefer_increments;
+  return c;
+}
+
+}  // namespace
+
+LiveNavigator::LiveNavigator(const LiveConfig& config, const hal::MessageAuthenticator& auth, LiveSink& sink)
+    : config_(config),
+      sink_(sink),
+      runner_(std::make_unique<ReplayRunner>(config.replay, std::vector<hal::AbsoluteFix>{})),
+      ingest_(auth, config.ingest),
+      decoder_(decoderConfig(config.prefer_increments)) {}
+
+LiveNavigator::~LiveNavigator() = default;
+
+void LiveNavigator::onDeviceBytes(std::span<const std::uint8_t> bytes, hal::TimeUs t_rx_host_us) {
+  chunk_rx_host_us_ = t_rx_host_us;
+  decoder_.feed(bytes, hal::kTimeUnknownUs, *this);  // the replay's time base: receive times ignored
+}
+
+void LiveNavigator::finish() { decoder_.finish(*this); }
+
+void LiveNavigator::onImu(const hal::ImuSample& s) {
+  if (chunk_rx_host_us_ != hal::kTimeUnknownUs) {
+    host_minus_imu_us_ = mapper_.map(s.t_meas_us, chunk_rx_host_us_) - s.t_meas_us;
+    have_mapping_ = true;
+  }
+  hal::ImuSample sample = s;
+  sample.t_rx_us = hal::kTimeUnknownUs;  // as the replay reads it
+  runner_->onImu(sample, row_);
+  row_host_us_ = have_mapping_ ? s.t_meas_us + host_minus_imu_us_ : hal::kTimeUnknownUs;
+  sink_.onSolution(row_, row_host_us_);
+}
+
+void LiveNavigator::onAttitude(const hal::AttitudeSample& a) { runner_->onDeviceAttitude(a); }
+
+fl::IngestVerdict LiveNavigator::onFixDatagram(std::span<const std::uint8_t> bytes, std::size_t true_length,
+                                                hal::TimeUs t_rx_host_us) {
+  hal::AbsoluteFix fix;
+  // A datagram cut to the buffer is judged by its true length (bad-length, counted): never a prefix parsed.
+  const bool cut = true_length != bytes.size();
+  const fl::IngestVerdict v = ingest_.onDatagram(cut ? std::span<const std::uint8_t>() : bytes, t_rx_host_us, fix);
+  sink_.onDatagram(bytes, true_length, t_rx_host_us, fl::ingestVerdictName(v));
+  if (v != fl::IngestVerdict::kAccepted) return v;
+  if (!have_mapping_) {
+    ++fixes_.before_imu;
+    return v;
+  }
+  hal::AbsoluteFix as_received = fix;  // the record keeps the values as received: a replay reads them as below
+  std::string why;
+  if (!fixAsRead(fix, why)) {
+    ++fixes_.refused_as_read;
+    return v;
+  }
+  fix.t_meas_us -= host_minus_imu_us_;
+  hal::TimeUs t_rx = fix.t_rx_us - host_minus_imu_us_;
+  hal::TimeUs floor = runner_->newestSampleUs();
+  if (fixes_.last_delivered_rx_us != hal::kTimeUnknownUs && fixes_.last_delivered_rx_us > floor) {
+    floor = fixes_.last_delivered_rx_us;
+  }
+  if (t_rx <= floor) {
+    t_rx = floor + 1;
+    ++fixes_.arrival_moved;
+  }
+  fix.t_rx_us = t_rx;
+  fix.sequence = static_cast<std::uint32_t>(fixes_.delivered);  // readFixes numbers the rows the same way
+  runner_->addFix(fix);
+  ++fixes_.delivered;
+  fixes_.last_delivered_rx_us = t_rx;
+  fixes_.last_capture_us = fix.t_meas_us;
+  as_received.t_meas_us = fix.t_meas_us;
+  as_received.t_rx_us = fix.t_rx_us;
+  as_received.sequence = fix.sequence;
+  if (!as_received.has_attitude) as_received = fix;  // nothing normalised: the identity, no attitude σ
+  sink_.onFixDelivered(as_received);
+  return v;
+}
+
+}  // namespace irbnav::tools
