@@ -26,6 +26,11 @@ if(IRBNAV_BUILD_TOOLS)
                    ${PROJECT_SOURCE_DIR}/../shared/data/microstrain/mip_data.bin)
   set_tests_properties(irbnav_hil_cli_emulated PROPERTIES TIMEOUT 120 LABELS hil-emulated
                        ENVIRONMENT "ASAN_OPTIONS=verify_asan_link_order=0")
+  # The whole rig (issue 9 §4): emulator, send-fix with attacks, run, listen against the truth, record replayed.
+  add_test(NAME irbnav_hil_rig_emulated
+           COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/rig_emulated.sh $<TARGET_FILE:irbnav> $<TARGET_FILE:irbnav_pty_modem_shim>)
+  set_tests_properties(irbnav_hil_rig_emulated PROPERTIES TIMEOUT 180 LABELS hil-emulated
+                       ENVIRONMENT "ASAN_OPTIONS=verify_asan_link_order=0")
   add_test(NAME irbnav_hil_device COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/hil_device.sh $<TARGET_FILE:irbnav>)
   set_tests_properties(irbnav_hil_device PROPERTIES TIMEOUT 300 LABELS hil-device SKIP_RETURN_CODE 77)
 endif()

@@ -54,6 +54,15 @@ CommandAction addImportTyrexCommand(CLI::App& app);
 /// `irbnav denoise --imu F --out F`: wavelet denoising of a whole recording.
 CommandAction addDenoiseCommand(CLI::App& app);
 
+/// `irbnav run --port P --key K`: navigate live (docs/live.md).
+CommandAction addRunCommand(CLI::App& app);
+
+/// `irbnav send-fix --fixes F --key K`: fixes as signed datagrams, paced (docs/live.md).
+CommandAction addSendFixCommand(CLI::App& app);
+
+/// `irbnav listen --from ADDR`: the solution stream received, counted, and measured against a truth.
+CommandAction addListenCommand(CLI::App& app);
+
 /// `irbnav noise --imu F`: RMS and Allan deviation of a static recording.
 CommandAction addNoiseCommand(CLI::App& app);
 

@@ -12,6 +12,7 @@
 #include "irbnav/hal/clock.hpp"
 #include "irbnav/platform/posix/pseudo_terminal.hpp"
 #include "irbnav/tools/gx3_sources.hpp"
+#include "irbnav/tools/nav_files.hpp"
 #include "irbnav/tools/pty_emulator.hpp"
 
 namespace irbnav::tools {
@@ -29,16 +30,42 @@ struct EmulateOptions {
   double stall_at_s = -1.0, stall_for_s = 0.5;
   double hangup_at_s = -1.0, hangup_for_s = 1.0;
   std::string model_number = "6225-4220";
+  std::string truth_out;
+  std::string origin_out;
 };
 
 core::SyntheticMotion motionNamed(const std::string& name) {
   if (name == "circle") return core::SyntheticMotion::circle(5.0, 1.0);
   if (name == "stationary") return core::SyntheticMotion::stationary(0.7, 0.0, 0.0, Eigen::Vector3d::Zero());
   if (name == "coning") return core::SyntheticMotion::coning(0.1, 2.0 * M_PI);
+  if (name == "courtyard") return core::SyntheticMotion::courtyardWalk();
   return core::SyntheticMotion::handheldWalk();
 }
 
+// The motion's truth at 100 Hz from t = 0 (the emulator's start) for `duration_s`: a reference trajectory
+// (docs/formats.md) on the walk's clock, whose t = 0 is origin_mono_us on CLOCK_MONOTONIC.
+bool writeTruth(const core::SyntheticMotion& motion, double duration_s, hal::TimeUs origin_mono_us,
+                const std::string& path, std::string& err) {
+  std::vector<ReferencePose> poses;
+  for (hal::TimeUs t = 0; t <= hal::secondsToDuration(duration_s); t += 10'000) {
+    const core::MotionTruth m = motion.at(hal::durationToSeconds(t), core::kStandardGravityMps2);
+    ReferencePose p;
+    p.t_us = t;
+    p.p_n_m = m.p_n_m;
+    p.q_nb = m.q_nb;
+    poses.push_back(p);
+  }
+  return writeReference(path, poses,
+                        fmt::format("irbnav emulate: the emulated motion's truth; t = 0 at CLOCK_MONOTONIC {} µs",
+                                    origin_mono_us),
+                        err);
+}
+
 int runEmulate(const EmulateOptions& o) {
+  if ((!o.truth_out.empty() || !o.origin_out.empty()) && (o.duration_s <= 0 || !o.capture.empty())) {
+    fmt::print(stderr, "irbnav emulate: --truth-out and --origin-out need a synthetic motion and --duration\n");
+    return 2;
+  }
   std::unique_ptr<CaptureGx3Source> capture;
   std::unique_ptr<SyntheticGx3Source> synthetic;
   drivers::gx3::Gx3ModelSource* source = nullptr;
@@ -52,8 +79,18 @@ int runEmulate(const EmulateOptions& o) {
     fmt::print("replaying {} AHRS packets of {}\n", capture->packets(), o.capture);
     source = capture.get();
   } else {
-    synthetic = std::make_unique<SyntheticGx3Source>(motionNamed(o.motion), GeoOrigin{}, hal::monotonicNow());
+    const hal::TimeUs origin_us = hal::monotonicNow();
+    synthetic = std::make_unique<SyntheticGx3Source>(motionNamed(o.motion), GeoOrigin{}, origin_us);
     source = synthetic.get();
+    if (!o.truth_out.empty() && !writeTruth(motionNamed(o.motion), o.duration_s, origin_us, o.truth_out, err)) {
+      fmt::print(stderr, "irbnav emulate: {}\n", err);
+      return 1;
+    }
+    // Written last, so a reader that sees it finds the truth complete.
+    if (!o.origin_out.empty() && !writeTextFile(o.origin_out, fmt::format("{}\n", origin_us), err)) {
+      fmt::print(stderr, "irbnav emulate: {}\n", err);
+      return 1;
+    }
   }
   drivers::gx3::Gx3ModelIdentity id;
   id.model_number = o.model_number.c_str();
@@ -119,8 +156,10 @@ CommandAction addEmulateCommand(CLI::App& app) {
       ->check(CLI::IsMember({0, 9600, 19200, 115200, 230400, 460800, 921600}))
       ->capture_default_str();
   cmd->add_option("--motion", opts->motion, "Synthetic motion streamed")
-      ->check(CLI::IsMember({"walk", "circle", "stationary", "coning"}))
+      ->check(CLI::IsMember({"walk", "courtyard", "circle", "stationary", "coning"}))
       ->capture_default_str();
+  cmd->add_option("--truth-out", opts->truth_out, "Write the motion's truth (a reference CSV, t = 0 at the start) for --duration");
+  cmd->add_option("--origin-out", opts->origin_out, "Write the CLOCK_MONOTONIC µs of the motion's t = 0 (for send-fix --t0-mono-us)");
   cmd->add_option("--capture", opts->capture, "Stream the AHRS values of this capture instead")->check(CLI::ExistingFile);
   cmd->add_option("--duration", opts->duration_s, "Seconds to run (default: until Ctrl-C)")->check(CLI::Range(0.0, 1e7));
   cmd->add_option("--drop-every", opts->drop_every, "Fault: drop every Nth output byte");

@@ -32,6 +32,9 @@ int main(int argc, char** argv) {
   irbnav::tools::CommandAction import_tyrex = irbnav::tools::addImportTyrexCommand(app);
   irbnav::tools::CommandAction denoise = irbnav::tools::addDenoiseCommand(app);
   irbnav::tools::CommandAction noise = irbnav::tools::addNoiseCommand(app);
+  irbnav::tools::CommandAction run = irbnav::tools::addRunCommand(app);
+  irbnav::tools::CommandAction send_fix = irbnav::tools::addSendFixCommand(app);
+  irbnav::tools::CommandAction listen = irbnav::tools::addListenCommand(app);
 
   try {
     app.parse(argc, argv);
@@ -56,6 +59,9 @@ int main(int argc, char** argv) {
   if (app.got_subcommand("import-tyrex")) return import_tyrex();
   if (app.got_subcommand("denoise")) return denoise();
   if (app.got_subcommand("noise")) return noise();
+  if (app.got_subcommand("run")) return run();
+  if (app.got_subcommand("send-fix")) return send_fix();
+  if (app.got_subcommand("listen")) return listen();
   std::fprintf(stderr, "irbnav: no command given (try --help)\n");
   return 2;
 }

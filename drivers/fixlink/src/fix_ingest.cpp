@@ -100,9 +100,9 @@ IngestVerdict FixIngest::onDatagram(std::span<const std::uint8_t> bytes, hal::Ti
   // An authenticated but absurd time (|t| ≥ 2^62 µs, 146,000 years) is out of bounds before any sum can
   // overflow (the configured offset is below 2^62 too: fix_ingest.hpp; so is every bound the estimate takes).
   constexpr hal::TimeUs kLimit = hal::TimeUs{1} << 62;
-  const auto inRange = [](hal::TimeUs t) { return t > -kLimit && t < kLimit; };
-  const bool sane = inRange(d.t_capture_us) && inRange(d.t_send_us) && inRange(t_rx_us) &&
-                    inRange(t_rx_us - d.t_send_us);
+  const auto in_range = [](hal::TimeUs t) { return t > -kLimit && t < kLimit; };
+  const bool sane = in_range(d.t_capture_us) && in_range(d.t_send_us) && in_range(t_rx_us) &&
+                    in_range(t_rx_us - d.t_send_us);
   if (sane && config_.clock == SenderClock::kEstimate) estimator_.observe(d.t_send_us, t_rx_us);
   const hal::TimeUs t_meas = sane ? d.t_capture_us + clockOffset() : hal::kTimeUnknownUs;
   if (!sane || t_meas < t_rx_us - config_.max_age_us || t_meas > t_rx_us + config_.max_ahead_us) {

@@ -1,0 +1,81 @@
+// The solution stream's JSON lines (docs/formats.md, "Solution stream") and the live run's duration
+// figures: every documented field, nulls while initialising, the heading convention, and quantiles that
+// land in the right bin.
+#include "irbnav/tools/solution_stream.hpp"
+
+#include <cmath>
+
+#include <nlohmann/json.hpp>
+
+#include "irbnav/tools/duration_histogram.hpp"
+
+#include "CppUTest/TestHarness.h"
+
+using irbnav::tools::DurationHistogram;
+using irbnav::tools::formatSolutionJson;
+using irbnav::tools::SolutionMessage;
+
+TEST_GROUP(SolutionStream){};
+
+TEST(SolutionStream, AValidSolutionCarriesEveryDocumentedField) {
+  SolutionMessage m;
+  m.seq = 42;
+  m.t_mono_us = 1'234'567'890;
+  m.row.t_us = 12'500'000;
+  m.row.position_valid = true;
+  m.row.p_n_m = {1.5, -2.25, 0.125};
+  m.row.v_n_mps = {0.0, 1.25, 0.0};
+  m.row.q_nb = Eigen::Quaterniond::Identity();  // body x along ENU's x: east, a heading of 90° from north
+  m.row.fix_age_s = 0.75;
+  m.row.status = "tracking";
+  m.fixes_applied = 7;
+  m.fixes_rejected = 3;
+  m.corrected = true;
+  const nlohmann::json j = nlohmann::json::parse(formatSolutionJson(m));
+  CHECK_EQUAL(42u, j["seq"].get<std::uint64_t>());
+  DOUBLES_EQUAL(12.5, j["t_s"].get<double>(), 1e-12);
+  CHECK_EQUAL(1'234'567'890, j["t_mono_us"].get<std::int64_t>());
+  STRCMP_EQUAL("tracking", j["status"].get<std::string>().c_str());
+  CHECK_TRUE(j["valid"].get<bool>());
+  CHECK_EQUAL(-2.25, j["p_enu_m"][1].get<double>());
+  CHECK_EQUAL(1.25, j["v_enu_mps"][1].get<double>());
+  CHECK_EQUAL(4u, j["q_nb"].size());
+  DOUBLES_EQUAL(90.0, j["yaw_deg"].get<double>(), 1e-9);  // body x east: 90° from north
+  DOUBLES_EQUAL(0.75, j["fix_age_s"].get<double>(), 1e-12);
+  CHECK_EQUAL(7u, j["fixes_applied"].get<std::uint64_t>());
+  CHECK_EQUAL(3u, j["fixes_rejected"].get<std::uint64_t>());
+  CHECK_TRUE(j["corrected"].get<bool>());
+  // Body x north (a yaw of +90° from east about up): heading 0; body x west: 270.
+  m.row.q_nb = Eigen::Quaterniond(Eigen::AngleAxisd(M_PI / 2, Eigen::Vector3d::UnitZ()));
+  DOUBLES_EQUAL(0.0, nlohmann::json::parse(formatSolutionJson(m))["yaw_deg"].get<double>(), 1e-9);
+  m.row.q_nb = Eigen::Quaterniond(Eigen::AngleAxisd(M_PI, Eigen::Vector3d::UnitZ()));
+  DOUBLES_EQUAL(270.0, nlohmann::json::parse(formatSolutionJson(m))["yaw_deg"].get<double>(), 1e-9);
+}
+
+TEST(SolutionStream, NothingIsInventedWhileInitialising) {
+  SolutionMessage m;
+  m.row.status = "initialising";
+  const nlohmann::json j = nlohmann::json::parse(formatSolutionJson(m));
+  CHECK_FALSE(j["valid"].get<bool>());
+  CHECK_TRUE(j["p_enu_m"].is_null());
+  CHECK_TRUE(j["v_enu_mps"].is_null());
+  CHECK_TRUE(j["q_nb"].is_null());
+  CHECK_TRUE(j["yaw_deg"].is_null());
+  CHECK_TRUE(j["fix_age_s"].is_null());  // no fix yet
+}
+
+TEST(SolutionStream, TheHistogramsQuantilesLandInTheirBins) {
+  DurationHistogram h;
+  CHECK_EQUAL(0, h.quantileUs(0.5));
+  for (int i = 0; i < 990; ++i) h.add(25);   // the 20-30 µs bin
+  for (int i = 0; i < 9; ++i) h.add(1'005);  // 1,000-1,010 µs
+  h.add(80'000);                             // beyond the last bin: counted there, the max exact
+  CHECK_EQUAL(1000u, h.count());
+  CHECK_EQUAL(30, h.quantileUs(0.5));
+  CHECK_EQUAL(30, h.quantileUs(0.99));
+  CHECK_EQUAL(1'010, h.quantileUs(0.999));
+  CHECK_EQUAL(80'000, h.maxUs());
+  DOUBLES_EQUAL((990.0 * 25 + 9 * 1005 + 80'000) / 1000.0, h.meanUs(), 1e-9);
+  h.add(-5);  // a clock that went backwards counts as 0
+  CHECK_EQUAL(1001u, h.count());
+}

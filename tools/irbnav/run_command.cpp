@@ -1,0 +1,436 @@
+// `irbnav run`: the rig live (issue 9; docs/live.md). A GX3-35 on a serial port, fixes from the fix link
+// (UDP on loopback, optionally a Unix socket), the navigator on the device clock, the solution published
+// over UDP, an optional record that `irbnav replay` replays bit for bit. The loop ticks on the monotonic
+// clock; between ticks it waits for fix datagrams, so a fix is stamped the moment it arrives.
+#include <chrono>
+#include <ctime>
+#include <filesystem>
+#include <memory>
+#include <string>
+#include <thread>
+#include <vector>
+
+#include <fmt/format.h>
+
+#include "commands.hpp"
+#include "filter_options.hpp"
+#include "gx3_text.hpp"
+#include "irbnav/tools/duration_histogram.hpp"
+#include "irbnav/hal/clock.hpp"
+#include "irbnav/platform/posix/datagram_socket.hpp"
+#include "irbnav/platform/posix/hmac_sha256_authenticator.hpp"
+#include "irbnav/platform/posix/process_stats.hpp"
+#include "irbnav/platform/posix/pseudo_terminal.hpp"
+#include "irbnav/platform/posix/serial_port.hpp"
+#include "irbnav/platform/replay/capture_writer.hpp"
+#include "irbnav/platform/replay/recording_byte_stream.hpp"
+#include "irbnav/tools/live_navigator.hpp"
+#include "irbnav/tools/solution_stream.hpp"
+
+namespace irbnav::tools {
+
+namespace {
+
+namespace gx3 = drivers::gx3;
+namespace fl = drivers::fixlink;
+namespace px = platform::posix;
+
+struct RunOptions {
+  std::string port;
+  std::uint32_t baud = 115200;
+  std::uint16_t rate_hz = 0;
+  bool increments = false;
+  std::string key;
+  std::string fix_listen = "127.0.0.1:5600";
+  std::string fix_socket;
+  bool allow_remote = false;
+  std::string sender_clock = "estimate";
+  double clock_offset_s = 0.0;
+  std::string method = "eskf-ped";
+  std::string scalar = "double";
+  double horizon_s = 30.0;
+  std::uint64_t budget_steps = 20'000;
+  double loop_hz = 100.0;
+  std::string solution_to;
+  double solution_hz = 10.0;
+  std::string record;
+  double duration_s = 0.0;
+  bool quiet = false;
+  FilterOptions filter;
+};
+
+struct Quiet final : gx3::Gx3Listener {};
+
+// What the live run writes: the record's files and the solution datagrams.
+class RunOutputs final : public LiveSink {
+ public:
+  TextWriter solution, fixes, datagrams;
+  px::DatagramSocket stream;
+  bool streaming = false;
+  std::uint64_t sent = 0, send_errors = 0;
+
+  void onSolution(const TrajectoryRow& row, hal::TimeUs) override {
+    if (solution.isOpen()) solution.line(formatTrajectoryRow(row));
+  }
+  void onFixDelivered(const hal::AbsoluteFix& f) override {
+    if (fixes.isOpen()) fixes.line(formatFixRow(f, FixPrecision::kExact));
+  }
+  void onDatagram(std::span<const std::uint8_t> bytes, std::size_t true_length, hal::TimeUs t_rx_host_us,
+                  const char* verdict) override {
+    if (!datagrams.isOpen()) return;
+    std::string hex;
+    hex.reserve(bytes.size() * 2);
+    for (std::uint8_t b : bytes) hex += fmt::format("{:02x}", b);
+    datagrams.line(fmt::format("{:.6f},{},{},{}", static_cast<double>(t_rx_host_us) * 1e-6, verdict, true_length, hex));
+  }
+  void publish(const SolutionMessage& m) {
+    if (!streaming) return;
+    const std::string line = formatSolutionJson(m) + "\n";
+    if (stream.send(std::span(reinterpret_cast<const std::uint8_t*>(line.data()), line.size()))) {
+      ++sent;
+    } else {
+      ++send_errors;  // nobody listening (ECONNREFUSED): the stream is lossy by design
+    }
+  }
+};
+
+// The recording decorator's sink: the capture file (if recording) and, in the same order, the navigator.
+class TeeSink final : public platform::replay::CaptureSink {
+ public:
+  TeeSink(LiveNavigator& live, platform::replay::CaptureSink* file) : live_(live), file_(file) {}
+  bool received(std::span<const std::uint8_t> bytes, hal::TimeUs t_rx_us) override {
+    live_.onDeviceBytes(bytes, t_rx_us);
+    return file_ == nullptr || file_->received(bytes, t_rx_us);
+  }
+  bool sent(std::span<const std::uint8_t> bytes, hal::TimeUs t_us) override {
+    return file_ == nullptr || file_->sent(bytes, t_us);
+  }
+  bool event(hal::Status status, const std::string& note, hal::TimeUs t_us) override {
+    return file_ == nullptr || file_->event(status, note, t_us);
+  }
+  const std::string& error() const override { return file_ != nullptr ? file_->error() : none_; }
+  std::uint64_t bytesWritten() const override { return file_ != nullptr ? file_->bytesWritten() : 0; }
+
+ private:
+  LiveNavigator& live_;
+  platform::replay::CaptureSink* file_;
+  std::string none_;
+};
+
+std::string replayCommand(const RunOptions& o) {
+  return fmt::format("irbnav replay --imu capture.irbcap --format mip --fixes fixes.csv --method {} --scalar {} "
+                     "--horizon-s {} --budget-steps {}{} --out replayed.csv",
+                     o.method == "eskf-ped" || o.method == "eskf" || o.method == "dabove" ? o.method : "dabove",
+                     o.scalar, o.horizon_s, o.budget_steps, o.increments ? " --increments" : "");
+}
+
+int runLive(const RunOptions& o) {
+  std::string err;
+  px::FixKey key;
+  if (!px::loadFixKeyFile(o.key, key, err)) {
+    fmt::print(stderr, "irbnav run: {}\n", err);
+    return 1;
+  }
+  const px::HmacSha256Authenticator auth(key);
+  // The fix link's sockets.
+  std::vector<std::unique_ptr<px::DatagramSocket>> inputs;
+  for (const std::string& spec : {o.fix_listen, o.fix_socket}) {
+    if (spec.empty()) continue;
+    px::DatagramEndpoint at;
+    auto s = std::make_unique<px::DatagramSocket>();
+    if (!px::parseDatagramEndpoint(spec, at, err) || !s->bind(at, o.allow_remote, err)) {
+      fmt::print(stderr, "irbnav run: fix link: {}\n", err);
+      return 1;
+    }
+    inputs.push_back(std::move(s));
+  }
+  std::vector<int> fds;
+  for (const auto& s : inputs) fds.push_back(s->fd());
+
+  LiveConfig cfg;
+  replayMethodFromName(o.method, cfg.replay.method);
+  cfg.replay.filter = filterConfig(o.filter);
+  cfg.replay.use_float = o.scalar == "float";
+  cfg.replay.horizon_us = hal::secondsToDuration(o.horizon_s);
+  cfg.replay.loop.budget_replay_steps = o.budget_steps;
+  cfg.prefer_increments = o.increments;
+  cfg.ingest.clock = o.sender_clock == "fixed" ? fl::SenderClock::kFixed : fl::SenderClock::kEstimate;
+  cfg.ingest.clock_offset_us = hal::secondsToDuration(o.clock_offset_s);
+
+  RunOutputs out;
+  if (!o.solution_to.empty()) {
+    px::DatagramEndpoint to;
+    if (!px::parseDatagramEndpoint(o.solution_to, to, err) || !out.stream.connect(to, err)) {
+      fmt::print(stderr, "irbnav run: solution stream: {}\n", err);
+      return 1;
+    }
+    out.streaming = true;
+  }
+  std::unique_ptr<platform::replay::TimestampedCaptureWriter> capture;
+  if (!o.record.empty()) {
+    std::error_code ec;
+    std::filesystem::create_directories(o.record, ec);
+    const std::string d = o.record + "/";
+    capture = std::make_unique<platform::replay::TimestampedCaptureWriter>();
+    const std::vector<std::string> header = {"format=irbnav-capture", "version=1",
+                                             std::string("tool=irbnav ") + IRBNAV_VERSION + " run",
+                                             "port=" + o.port, "baud=" + std::to_string(o.baud)};
+    if (ec || !capture->open(d + "capture.irbcap", header, err) || !out.solution.open(d + "solution.csv", err) ||
+        !out.fixes.open(d + "fixes.csv", err) || !out.datagrams.open(d + "datagrams.csv", err)) {
+      fmt::print(stderr, "irbnav run: --record {}: {}\n", o.record, ec ? ec.message() : err);
+      return 1;
+    }
+    writeHeader(out.solution,
+                fmt::format("irbnav {} run: the live solution, one row per IMU sample; times: seconds on the IMU's "
+                            "time base (the GX3-35's internal timestamp, unwrapped, 0 at the first AHRS packet)",
+                            IRBNAV_VERSION),
+                kTrajectoryHeader);
+    writeHeader(out.fixes,
+                "the fixes as delivered to the navigator, on the IMU's time base, exact (replay: session.txt)",
+                kFixesHeader);
+    writeHeader(out.datagrams, "every fix datagram as received: arrival on the rig's monotonic clock, verdict",
+                "t_rx_mono_s,verdict,length,hex");
+  }
+
+  px::SerialPort port;
+  if (!port.open(o.port, o.baud)) {
+    fmt::print(stderr, "irbnav run: {}\n", port.error());
+    return 1;
+  }
+  LiveNavigator live(cfg, auth, out);
+  TeeSink tee(live, capture.get());
+  platform::replay::RecordingByteStream rec(port, tee, hal::monotonicNow);
+  Quiet quiet;
+  gx3::Gx3DeviceConfig dcfg;
+  dcfg.decoder.packet_timeout_us = gx3::mipPacketTimeoutUs(o.baud);
+  gx3::Gx3Device dev(rec, hal::monotonicNow, quiet, dcfg);
+  auto configure = [&]() -> bool {
+    if (o.rate_hz == 0) {
+      const gx3::CommandResult r = dev.command(gx3::encodeResume(), gx3::kCmdResume);
+      if (!r.ok()) fmt::print(stderr, "irbnav run: {}\n", commandFailureText(r, o.port, o.baud));
+      return r.ok();
+    }
+    gx3::StreamRequest req;
+    req.ahrs_rate_hz = o.rate_hz;
+    req.increments = o.increments;
+    req.baud = o.baud;
+    const gx3::BringUpResult b = dev.bringUp(req);
+    if (!b.ok()) fmt::print(stderr, "irbnav run: {}\n", bringUpFailureText(b, o.port, o.baud));
+    return b.ok();
+  };
+  if (!configure()) return 1;
+
+  px::installInterruptHandler();
+  const bool tty = px::stderrIsTerminal();
+  const hal::DurationUs period = static_cast<hal::DurationUs>(1e6 / o.loop_hz + 0.5);
+  const hal::DurationUs solution_period = static_cast<hal::DurationUs>(1e6 / o.solution_hz + 0.5);
+  const hal::TimeUs t0 = hal::monotonicNow();
+  const hal::TimeUs end = o.duration_s > 0 ? t0 + hal::secondsToDuration(o.duration_s) : INT64_MAX;
+  DurationHistogram lateness, work, fix_latency;
+  std::uint64_t overruns = 0, skipped_ticks = 0, reconnects = 0, seq = 0;
+  hal::TimeUs next_tick = t0, next_solution = t0, next_status = t0, next_retry = 0;
+  std::uint64_t applied_seen = 0;
+  std::vector<hal::TimeUs> pending_arrivals;  // rig-clock arrivals of delivered fixes not applied yet
+  std::array<std::uint8_t, 512> buf{};
+  auto fixes_rejected = [&]() { return live.ingest().rejected(); };
+  auto status_line = [&](bool final_line) {
+    const ReplaySummary s = live.summary();
+    const hal::TimeUs now = hal::monotonicNow();
+    const double span = hal::durationToSeconds(now - t0);
+    const LiveFixCounters& fc = live.fixCounters();
+    const std::string age = live.latest().fix_age_s >= 0 ? fmt::format("{:.1f} s", live.latest().fix_age_s) : "-";
+    const std::string line = fmt::format(
+        "{:7.1f} s  imu {:.1f} Hz  {}  fixes {} applied, {} rejected  last fix {}  late max {} µs  overruns {}  "
+        "worst replay {} steps{}",
+        span, span > 0 ? static_cast<double>(s.samples) / span : 0.0, live.latest().status, s.applied,
+        fixes_rejected() + fc.before_imu + fc.refused_as_read, age, lateness.maxUs(), overruns, s.replay_steps_max,
+        reconnects ? fmt::format("  {} reconnects", reconnects) : std::string());
+    if (tty && !final_line) {
+      fmt::print(stderr, "\r{}\033[K", line);
+    } else {
+      fmt::print(stderr, "{}{}\n", tty ? "\r" : "", line);
+    }
+  };
+  bool link_down = false;
+  while (!px::interruptRequested() && hal::monotonicNow() < end) {
+    // Until the tick: fix datagrams, stamped as they arrive.
+    for (;;) {
+      const hal::TimeUs now = hal::monotonicNow();
+      if (now >= next_tick || px::interruptRequested()) break;
+      const int ready = fds.empty() ? -1 : px::waitReadable(fds, next_tick - now);
+      if (fds.empty()) std::this_thread::sleep_for(std::chrono::microseconds(next_tick - now));
+      if (ready < 0) continue;
+      for (int k = 0; k < 64; ++k) {  // drain, bounded: a flood cannot stall the loop
+        const px::DatagramReceive r = inputs[static_cast<std::size_t>(ready)]->receive(buf);
+        if (r.status != px::DatagramReceive::Status::kDatagram) break;
+        const hal::TimeUs t_rx = hal::monotonicNow();
+        const std::size_t kept = r.truncated ? buf.size() : r.length;
+        const std::uint64_t before = live.fixCounters().delivered;
+        live.onFixDatagram(std::span<const std::uint8_t>(buf.data(), kept), r.length, t_rx);
+        if (live.fixCounters().delivered != before) pending_arrivals.push_back(t_rx);
+      }
+    }
+    const hal::TimeUs tick_start = hal::monotonicNow();
+    lateness.add(tick_start - next_tick);
+    // The device: everything that arrived since the last tick.
+    if (!link_down) {
+      for (int k = 0; k < 64; ++k) {
+        const hal::Status st = dev.pump(0);
+        if (st == hal::Status::kTimeout) break;
+        if (st == hal::Status::kDisconnected || st == hal::Status::kIoError) {
+          fmt::print(stderr, "\nirbnav run: {}: retrying every 0.5 s (Ctrl-C to stop)\n", port.error());
+          link_down = true;
+          next_retry = tick_start;
+          break;
+        }
+      }
+    } else if (tick_start >= next_retry) {
+      next_retry = tick_start + 500'000;
+      if (port.reconnect()) {
+        ++reconnects;
+        fmt::print(stderr, "irbnav run: {} is back\n", o.port);
+        tee.event(hal::Status::kOk, "reconnected", hal::monotonicNow());
+        link_down = !configure();
+      }
+    }
+    // A fix applied: the corrected solution leaves at once.
+    const ReplaySummary s = live.summary();
+    const bool corrected = s.applied != applied_seen;
+    if (corrected) {
+      const hal::TimeUs now = hal::monotonicNow();
+      for (std::uint64_t k = applied_seen; k < s.applied && !pending_arrivals.empty(); ++k) {
+        fix_latency.add(now - pending_arrivals.front());
+        pending_arrivals.erase(pending_arrivals.begin());
+      }
+      applied_seen = s.applied;
+    }
+    if ((corrected || tick_start >= next_solution) && live.haveImu()) {
+      SolutionMessage m;
+      m.seq = seq++;
+      m.row = live.latest();
+      m.t_mono_us = live.latestHostUs();
+      m.fixes_applied = s.applied;
+      m.fixes_rejected = fixes_rejected();
+      m.corrected = corrected;
+      out.publish(m);
+      if (tick_start >= next_solution) next_solution += solution_period;
+      if (next_solution < tick_start) next_solution = tick_start + solution_period;
+    }
+    if (!o.quiet && tick_start >= next_status) {
+      status_line(false);
+      next_status = tick_start + (tty ? 250'000 : 5'000'000);
+    }
+    const hal::DurationUs used = hal::monotonicNow() - tick_start;
+    work.add(used);
+    if (used > period) ++overruns;
+    next_tick += period;
+    const hal::TimeUs now = hal::monotonicNow();
+    if (next_tick < now) {  // behind by more than a tick: count the ticks skipped, never burst to catch up
+      const hal::DurationUs behind = now - next_tick;
+      skipped_ticks += static_cast<std::uint64_t>(behind / period) + 1;
+      next_tick += (behind / period + 1) * period;
+    }
+  }
+  // The stop: everything read is navigated, every file closed, the summary printed.
+  for (int k = 0; k < 1024 && !link_down && dev.pump(0) == hal::Status::kOk; ++k) {
+  }
+  live.finish();
+  if (!o.quiet) status_line(true);
+  bool ok = true;
+  for (TextWriter* w : {&out.solution, &out.fixes, &out.datagrams}) {
+    if (w->isOpen() && !w->close(err)) {
+      fmt::print(stderr, "irbnav run: {}\n", err);
+      ok = false;
+    }
+  }
+  if (capture != nullptr && !capture->error().empty()) {
+    fmt::print(stderr, "irbnav run: capture: {}\n", capture->error());
+    ok = false;
+  }
+  const ReplaySummary s = live.summary();
+  const double wall_s = hal::durationToSeconds(hal::monotonicNow() - t0);
+  fmt::print("irbnav run: {} at {} baud, method {}, {:.1f} s{}\n", o.port, o.baud, o.method, wall_s,
+             px::interruptRequested() ? ", stopped by the user" : "");
+  for (const std::string& line : summaryLines(s, 0.0)) fmt::print("  {}\n", line);
+  std::string verdicts;
+  for (int v = 0; v < static_cast<int>(fl::IngestVerdict::kCount); ++v) {
+    const std::uint64_t n = live.ingest().count(static_cast<fl::IngestVerdict>(v));
+    if (n != 0) verdicts += fmt::format("{}{} {}", verdicts.empty() ? "" : ", ", n, fl::ingestVerdictName(static_cast<fl::IngestVerdict>(v)));
+  }
+  const LiveFixCounters& fc = live.fixCounters();
+  fmt::print("  fix link: {} datagrams: {}; {} before the IMU, {} refused by the fix rules, {} arrivals moved after "
+             "the newest sample\n",
+             live.ingest().received(), verdicts.empty() ? "none" : verdicts, fc.before_imu, fc.refused_as_read,
+             fc.arrival_moved);
+  const fl::ClockOffsetEstimator& ce = live.ingest().estimator();
+  if (cfg.ingest.clock == fl::SenderClock::kEstimate && ce.valid()) {
+    fmt::print("  sender clock: rig = sender {:+.6f} s, skew {:+.1f} ppm, {} steps\n",
+               static_cast<double>(ce.offset()) * 1e-6, ce.skewPpm(), ce.steps());
+  }
+  fmt::print("  loop at {:.0f} Hz: lateness {}; work {}; {} overruns, {} ticks skipped\n", o.loop_hz, lateness.text(),
+             work.text(), overruns, skipped_ticks);
+  if (fix_latency.count() != 0) fmt::print("  fix arrival to corrected solution: {}\n", fix_latency.text());
+  if (out.streaming) fmt::print("  solution stream: {} messages to {} ({} not delivered)\n", out.sent, o.solution_to, out.send_errors);
+  fmt::print("  CPU {:.3f} s ({:.1f} % of one core), peak memory {:.1f} MiB\n", px::cpuSeconds(),
+             wall_s > 0 ? 100.0 * px::cpuSeconds() / wall_s : 0.0,
+             static_cast<double>(px::peakResidentBytes()) / (1024.0 * 1024.0));
+  if (!o.record.empty()) {
+    const std::string text = fmt::format("# irbnav {} run, recorded\nreplay: (cd {} && {})\n", IRBNAV_VERSION,
+                                         o.record, replayCommand(o));
+    if (!writeTextFile(o.record + "/session.txt", text, err)) {
+      fmt::print(stderr, "irbnav run: {}\n", err);
+      ok = false;
+    }
+    fmt::print("  record: {} (replay it: see session.txt)\n", o.record);
+  }
+  return ok ? 0 : 1;
+}
+
+}  // namespace
+
+CommandAction addRunCommand(CLI::App& app) {
+  auto o = std::make_shared<RunOptions>();
+  CLI::App* cmd = app.add_subcommand("run", "Navigate live: a GX3-35, fixes from the fix link, the solution published (docs/live.md)");
+  cmd->add_option("--port", o->port, "The GX3-35's serial port (/dev/ttyACM0, ...)")->required();
+  cmd->add_option("--baud", o->baud, "Line rate")
+      ->check(CLI::IsMember({9600, 19200, 115200, 230400, 460800, 921600}))
+      ->capture_default_str();
+  cmd->add_option("--rate", o->rate_hz, "AHRS rate to configure, Hz (divides 1000); omitted: keep the stored format")
+      ->check(CLI::Range(1, 1000));
+  cmd->add_flag("--increments", o->increments, "Stream and integrate Δθ/Δv instead of accel/gyro");
+  cmd->add_option("--key", o->key, "The fix link's pre-shared key: a file of hex digits, mode 0600 (docs/formats.md)")
+      ->required();
+  cmd->add_option("--fix-listen", o->fix_listen, "UDP endpoint the fixes arrive on (loopback unless --allow-remote); empty: none")
+      ->capture_default_str();
+  cmd->add_option("--fix-socket", o->fix_socket, "Also a Unix datagram socket for fixes: unix:PATH (mode 0600)");
+  cmd->add_flag("--allow-remote", o->allow_remote, "Allow --fix-listen on a non-loopback address");
+  cmd->add_option("--sender-clock", o->sender_clock, "estimate: the sender clock's offset from the send times; fixed: --clock-offset-s")
+      ->check(CLI::IsMember({"estimate", "fixed"}))
+      ->capture_default_str();
+  cmd->add_option("--clock-offset-s", o->clock_offset_s, "With --sender-clock fixed: rig clock = sender clock + this, s")
+      ->capture_default_str();
+  cmd->add_option("--method", o->method, "dabove: the paper's method; eskf: the error-state filter; eskf-ped: with pedestrian constraints")
+      ->check(CLI::IsMember({"dabove", "eskf", "eskf-ped"}))
+      ->capture_default_str();
+  addFilterOptions(cmd, o->filter);
+  cmd->add_option("--scalar", o->scalar, "The core's scalar")->check(CLI::IsMember({"double", "float"}))->capture_default_str();
+  cmd->add_option("--horizon-s", o->horizon_s, "Longest fix latency accepted, s")->check(CLI::Range(0.1, 600.0))->capture_default_str();
+  cmd->add_option("--budget-steps", o->budget_steps, "Strapdown steps one loop step may spend on a replay")
+      ->check(CLI::Range(std::uint64_t{1}, std::uint64_t{100'000'000}))
+      ->capture_default_str();
+  cmd->add_option("--loop-hz", o->loop_hz, "The loop's tick rate on the monotonic clock, Hz")
+      ->check(CLI::Range(1.0, 2000.0))
+      ->capture_default_str();
+  cmd->add_option("--solution-to", o->solution_to, "Publish the solution as JSON lines to this UDP endpoint (docs/formats.md)");
+  cmd->add_option("--solution-rate", o->solution_hz, "Solutions a second on the stream (and one at once after each applied fix)")
+      ->check(CLI::Range(0.1, 1000.0))
+      ->capture_default_str();
+  cmd->add_option("--record", o->record, "Record the run into this folder: capture, fixes as delivered, datagrams, solution");
+  cmd->add_option("--duration", o->duration_s, "Seconds to run (default: until Ctrl-C or SIGTERM)")->check(CLI::Range(0.0, 1e7));
+  cmd->add_flag("--quiet", o->quiet, "No status line");
+  cmd->footer("Ctrl-C or SIGTERM stops cleanly: what was read is navigated, the record closed, the summary printed.\n"
+              "Exit codes: 0 stopped by duration or signal; 1 a port, device, key, socket or file error; 2 bad usage.");
+  return [o]() { return runLive(*o); };
+}
+
+}  // namespace irbnav::tools
