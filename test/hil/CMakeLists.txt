@@ -1,15 +1,25 @@
 # Bench tests. hil-emulated: the real driver and serial backend against the emulated GX3-35 on a pseudo-
-# terminal, part of every host test run. hil-device: the same against a real device, only when IRBNAV_GX3_PORT
+# terminal, part of every host test run. They share one lock (RESOURCE_LOCK pty_bench): each paces real time, and
+# two at once on a 2-core machine could miss deadlines that none misses alone.
+# hil-device: the same against a real device, only when IRBNAV_GX3_PORT
 # names its port (reported as skipped otherwise). Decision: docs/decisions/0005-bench-tests-on-pseudo-terminals.md.
-if(CMAKE_CROSSCOMPILING)
-  message(STATUS "hil-emulated tests not built: they run on the build host only (ptys under qemu-user are not the rig's)")
-  return()
-endif()
-
-# The libserialport pty workaround, for this binary only: never linked into irbnav.
+# The libserialport pty workaround, for the bench only: never linked into irbnav.
 add_library(irbnav_pty_modem_shim MODULE pty_modem_shim.c)
 target_link_libraries(irbnav_pty_modem_shim PRIVATE ${CMAKE_DL_LIBS})
 set_target_properties(irbnav_pty_modem_shim PROPERTIES PREFIX "")
+
+if(CMAKE_CROSSCOMPILING)
+  # Under qemu-user the whole rig runs (the aarch64 irbnav against the emulator on a pty), at 115200 baud;
+  # the driver-level bench tests stay on the build host (rig_emulated.sh says why).
+  message(STATUS "hil-emulated under ${CMAKE_CROSSCOMPILING_EMULATOR}: the whole-rig test only, at 115200 baud")
+  if(IRBNAV_BUILD_TOOLS)
+    add_test(NAME irbnav_hil_rig_emulated
+             COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/rig_emulated.sh $<TARGET_FILE:irbnav>
+                     $<TARGET_FILE:irbnav_pty_modem_shim> ${CMAKE_CROSSCOMPILING_EMULATOR})
+    set_tests_properties(irbnav_hil_rig_emulated PROPERTIES TIMEOUT 240 LABELS hil-emulated)
+  endif()
+  return()
+endif()
 
 add_executable(irbnav_hil_emulated_tests hil_emulated_test.cpp)
 target_link_libraries(irbnav_hil_emulated_tests PRIVATE irbnav_test_support irbnav_gx3_emulator)
@@ -17,19 +27,19 @@ irbnav_warnings(irbnav_hil_emulated_tests)
 add_dependencies(irbnav_hil_emulated_tests irbnav_pty_modem_shim)
 add_test(NAME irbnav_hil_emulated_tests COMMAND irbnav_hil_emulated_tests -v)
 # ASan must come first among the loaded libraries unless told otherwise; the shim only wraps ioctl().
-set_tests_properties(irbnav_hil_emulated_tests PROPERTIES TIMEOUT 300 LABELS hil-emulated
+set_tests_properties(irbnav_hil_emulated_tests PROPERTIES TIMEOUT 300 LABELS hil-emulated RESOURCE_LOCK pty_bench
   ENVIRONMENT "LD_PRELOAD=$<TARGET_FILE:irbnav_pty_modem_shim>;ASAN_OPTIONS=verify_asan_link_order=0")
 
 if(IRBNAV_BUILD_TOOLS)
   add_test(NAME irbnav_hil_cli_emulated
            COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli_emulated.sh $<TARGET_FILE:irbnav> $<TARGET_FILE:irbnav_pty_modem_shim>
                    ${PROJECT_SOURCE_DIR}/../shared/data/microstrain/mip_data.bin)
-  set_tests_properties(irbnav_hil_cli_emulated PROPERTIES TIMEOUT 120 LABELS hil-emulated
+  set_tests_properties(irbnav_hil_cli_emulated PROPERTIES TIMEOUT 120 LABELS hil-emulated RESOURCE_LOCK pty_bench
                        ENVIRONMENT "ASAN_OPTIONS=verify_asan_link_order=0")
   # The whole rig (issue 9 §4): emulator, send-fix with attacks, run, listen against the truth, record replayed.
   add_test(NAME irbnav_hil_rig_emulated
            COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/rig_emulated.sh $<TARGET_FILE:irbnav> $<TARGET_FILE:irbnav_pty_modem_shim>)
-  set_tests_properties(irbnav_hil_rig_emulated PROPERTIES TIMEOUT 180 LABELS hil-emulated
+  set_tests_properties(irbnav_hil_rig_emulated PROPERTIES TIMEOUT 180 LABELS hil-emulated RESOURCE_LOCK pty_bench
                        ENVIRONMENT "ASAN_OPTIONS=verify_asan_link_order=0")
   add_test(NAME irbnav_hil_device COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/hil_device.sh $<TARGET_FILE:irbnav>)
   set_tests_properties(irbnav_hil_device PROPERTIES TIMEOUT 300 LABELS hil-device SKIP_RETURN_CODE 77)

@@ -1,5 +1,5 @@
 #!/usr/bin/env bash
-# rig_emulated.sh IRBNAV SHIM: the whole rig on the bench (issue 9 §4, label hil-emulated; docs/live.md).
+# rig_emulated.sh IRBNAV SHIM [EMULATOR]: the whole rig on the bench (issue 9 §4, label hil-emulated; docs/live.md).
 # `irbnav emulate` plays the courtyard walk as a GX3-35 on a pseudo-terminal and writes its truth;
 # `irbnav send-fix` sends IRB-like fixes from that truth, 1-2 s late, stamped by a sender clock an hour off
 # drifting 80 ppm, with forgeries, replays and malformed datagrams among them; `irbnav run` navigates live
@@ -8,8 +8,21 @@
 # and counted under its reason, and every signed fix accepted; the record replays bit for bit.
 # The fix link and the stream use Unix sockets here (parallel runs never collide on a port; UDP is tested
 # in datagram_socket_test.cpp). Prints the loop's figures (issue 9 §5).
+# EMULATOR (the aarch64 build: qemu-aarch64): every irbnav runs under it, the shim preloaded into the guest
+# only, at 115200 baud: qemu-user does not implement TCSETS2 (ioctl 0x802c542a), which libserialport uses to
+# set 921600 baud, so the fast line is tested on the build host only.
 set -u
-irbnav=$(realpath "$1") shim=$(realpath "$2")
+irbnav=$(realpath "$1") shim=$(realpath "$2") emulator=${3:-}
+if [ -n "$emulator" ]; then
+  cmd=("$emulator" "$irbnav")
+  run_cmd=("$emulator" -E "LD_PRELOAD=$shim" "$irbnav")
+  baud=115200
+  echo "rig_emulated: the aarch64 build under $emulator, at $baud baud (qemu-user cannot set 921600: see above)"
+else
+  cmd=("$irbnav")
+  run_cmd=(env "LD_PRELOAD=$shim" "$irbnav")
+  baud=921600
+fi
 walk_s=${IRBNAV_RIG_WALK_S:-30}
 dir=$(mktemp -d)
 link="$dir/gx3"
@@ -20,7 +33,7 @@ fail() { echo "rig_emulated: FAILED: $*"; for f in "$dir"/*.log; do echo "--- $f
 count() { grep -oE "[0-9]+ $1" "$2" | head -1 | cut -d' ' -f1; }
 
 (umask 077; echo 000102030405060708090a0b0c0d0e0f101112131415161718191a1b1c1d1e1f > "$dir/fix.key")
-"$irbnav" emulate --link "$link" --baud 921600 --motion courtyard --duration $((walk_s + 15)) \
+"${cmd[@]}" emulate --link "$link" --baud "$baud" --motion courtyard --duration $((walk_s + 30)) \
   --truth-out "$dir/truth.csv" --origin-out "$dir/origin.txt" > "$dir/emulate.log" 2>&1 &
 pids+=($!)
 for _ in $(seq 200); do [ -s "$dir/origin.txt" ] && [ -L "$link" ] && break; sleep 0.05; done
@@ -28,17 +41,17 @@ for _ in $(seq 200); do [ -s "$dir/origin.txt" ] && [ -L "$link" ] && break; sle
 t0=$(cat "$dir/origin.txt")
 
 # Fixes every second from 4 s, 1.5 ± 0.5 s late, IRB-like (0.1 m, 1°), all arriving before the run ends.
-"$irbnav" fixes --truth "$dir/truth.csv" --interval 1 --first 4 --latency 1.5 --jitter 0.5 --sigma-pos 0.1 \
+"${cmd[@]}" fixes --truth "$dir/truth.csv" --interval 1 --first 4 --latency 1.5 --jitter 0.5 --sigma-pos 0.1 \
   --sigma-att-deg 1 --seed 3 --out "$dir/all-fixes.csv" > "$dir/fixes.log" 2>&1 || fail "irbnav fixes failed"
 awk -F, -v end=$((walk_s - 3)) '/^#/ || NR == 1 || $1 == "t_capture_s" || $2 < end' "$dir/all-fixes.csv" > "$dir/fixes.csv"
 
-"$irbnav" listen --from "unix:$dir/solution.sock" --duration $((walk_s + 4)) --truth "$dir/truth.csv" \
+"${cmd[@]}" listen --from "unix:$dir/solution.sock" --duration $((walk_s + 4)) --truth "$dir/truth.csv" \
   --t0-mono-us "$t0" --settle-s 7 --max-p95-m 2.0 --max-error-m 3.0 --out "$dir/listened.csv" > "$dir/listen.log" 2>&1 &
 listen_pid=$!
 pids+=($listen_pid)
 for _ in $(seq 100); do [ -S "$dir/solution.sock" ] && break; sleep 0.05; done
 
-LD_PRELOAD=$shim "$irbnav" run --port "/dev/../../..$link" --baud 921600 --rate 100 --key "$dir/fix.key" \
+"${run_cmd[@]}" run --port "/dev/../../..$link" --baud "$baud" --rate 100 --key "$dir/fix.key" \
   --fix-listen "" --fix-socket "unix:$dir/fix.sock" --solution-to "unix:$dir/solution.sock" --solution-rate 20 \
   --method eskf-ped --duration "$walk_s" --record "$dir/rec" --quiet > "$dir/run.log" 2>&1 &
 run_pid=$!
@@ -46,7 +59,7 @@ pids+=($run_pid)
 for _ in $(seq 200); do [ -S "$dir/fix.sock" ] && break; sleep 0.05; done
 [ -S "$dir/fix.sock" ] || fail "irbnav run did not open its fix socket"
 
-"$irbnav" send-fix --fixes "$dir/fixes.csv" --key "$dir/fix.key" --to "unix:$dir/fix.sock" --t0-mono-us "$t0" \
+"${cmd[@]}" send-fix --fixes "$dir/fixes.csv" --key "$dir/fix.key" --to "unix:$dir/fix.sock" --t0-mono-us "$t0" \
   --clock-offset-s 3600 --clock-skew-ppm 80 --forge-every 3 --replay-every 4 --malform-every 5 --quiet \
   > "$dir/send.log" 2>&1 || fail "irbnav send-fix failed"
 wait "$run_pid" || fail "irbnav run failed"
@@ -66,9 +79,20 @@ grep -q " 0 before the IMU" "$dir/run.log" || fail "fixes arrived before the IMU
 grep -q "fixes: $signed in the file, $signed applied" "$dir/run.log" || fail "not every accepted fix was applied"
 
 # The record replays bit for bit.
-(cd "$dir/rec" && "$irbnav" replay --imu capture.irbcap --format mip --fixes fixes.csv --method eskf-ped \
+(cd "$dir/rec" && "${cmd[@]}" replay --imu capture.irbcap --format mip --fixes fixes.csv --method eskf-ped \
   --out replayed.csv --quiet > ../replay.log 2>&1) || fail "the replay of the record failed"
 cmp <(grep -v '^#' "$dir/rec/solution.csv") <(grep -v '^#' "$dir/rec/replayed.csv") \
   || fail "the record does not replay to the live solution"
 rows=$(grep -vc '^#' "$dir/rec/solution.csv")
+
+# The loop at 1 kHz (issue 9 §5): the device at 1,000 Hz, the loop ticking at 1 kHz, for 8 s.
+if [ "$baud" = 921600 ]; then
+  "${run_cmd[@]}" run --port "/dev/../../..$link" --baud "$baud" --rate 1000 --loop-hz 1000 --key "$dir/fix.key" \
+    --fix-listen "" --method eskf-ped --duration 8 --quiet > "$dir/run1k.log" 2>&1 || fail "irbnav run at 1 kHz failed"
+  grep -E "samples:|loop at|CPU" "$dir/run1k.log"
+  n1k=$(sed -nE 's/^  samples: ([0-9]+) .*/\1/p' "$dir/run1k.log")
+  [ "${n1k:-0}" -ge 7000 ] || fail "only ${n1k:-0} samples in 8 s at 1 kHz"
+else
+  echo "rig_emulated: the 1 kHz loop SKIPPED at $baud baud (1,000 AHRS packets a second need 921600)"
+fi
 echo "rig_emulated: ok: $signed fixes accepted; $forged forged, $replayed replayed, $((cut + badver + flipped)) malformed rejected; the record's $rows rows replay bit for bit"

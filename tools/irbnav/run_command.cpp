@@ -21,6 +21,7 @@
 #include "irbnav/platform/posix/hmac_sha256_authenticator.hpp"
 #include "irbnav/platform/posix/process_stats.hpp"
 #include "irbnav/platform/posix/pseudo_terminal.hpp"
+#include "irbnav/platform/posix/realtime.hpp"
 #include "irbnav/platform/posix/serial_port.hpp"
 #include "irbnav/platform/replay/capture_writer.hpp"
 #include "irbnav/platform/replay/recording_byte_stream.hpp"
@@ -56,6 +57,7 @@ struct RunOptions {
   std::string record;
   double duration_s = 0.0;
   bool quiet = false;
+  int realtime = 0;
   FilterOptions filter;
 };
 
@@ -221,6 +223,11 @@ int runLive(const RunOptions& o) {
   if (!configure()) return 1;
 
   px::installInterruptHandler();
+  px::tightenTimerSlack();
+  if (o.realtime > 0 && !px::enterRealtime(o.realtime, err)) {
+    fmt::print(stderr, "irbnav run: --realtime: {}\n", err);
+    return 1;
+  }
   const bool tty = px::stderrIsTerminal();
   const hal::DurationUs period = static_cast<hal::DurationUs>(1e6 / o.loop_hz + 0.5);
   const hal::DurationUs solution_period = static_cast<hal::DurationUs>(1e6 / o.solution_hz + 0.5);
@@ -428,6 +435,8 @@ CommandAction addRunCommand(CLI::App& app) {
   cmd->add_option("--record", o->record, "Record the run into this folder: capture, fixes as delivered, datagrams, solution");
   cmd->add_option("--duration", o->duration_s, "Seconds to run (default: until Ctrl-C or SIGTERM)")->check(CLI::Range(0.0, 1e7));
   cmd->add_flag("--quiet", o->quiet, "No status line");
+  cmd->add_option("--realtime", o->realtime, "Run the loop SCHED_FIFO at this priority with memory locked (needs CAP_SYS_NICE)")
+      ->check(CLI::Range(1, 99));
   cmd->footer("Ctrl-C or SIGTERM stops cleanly: what was read is navigated, the record closed, the summary printed.\n"
               "Exit codes: 0 stopped by duration or signal; 1 a port, device, key, socket or file error; 2 bad usage.");
   return [o]() { return runLive(*o); };
