@@ -34,6 +34,7 @@ count() { grep -oE "[0-9]+ $1" "$2" | head -1 | cut -d' ' -f1; }
 
 (umask 077; echo 000102030405060708090a0b0c0d0e0f101112131415161718191a1b1c1d1e1f > "$dir/fix.key")
 "${cmd[@]}" emulate --link "$link" --baud "$baud" --motion courtyard --duration $((walk_s + 30)) \
+  --hangup-at $((walk_s + 8)) --hangup-for 0.5 \
   --truth-out "$dir/truth.csv" --origin-out "$dir/origin.txt" > "$dir/emulate.log" 2>&1 &
 pids+=($!)
 for _ in $(seq 200); do [ -s "$dir/origin.txt" ] && [ -L "$link" ] && break; sleep 0.05; done
@@ -85,13 +86,25 @@ cmp <(grep -v '^#' "$dir/rec/solution.csv") <(grep -v '^#' "$dir/rec/replayed.cs
   || fail "the record does not replay to the live solution"
 rows=$(grep -vc '^#' "$dir/rec/solution.csv")
 
-# The loop at 1 kHz (issue 9 §5): the device at 1,000 Hz, the loop ticking at 1 kHz, for 8 s.
+# The loop at 1 kHz (issue 9 §5): the device at 1,000 Hz, the loop ticking at 1 kHz, for 10 s; the emulator
+# hangs up for 0.5 s in the middle (an unplug): the run must see it, reconnect, bring the device up again.
 if [ "$baud" = 921600 ]; then
+  # The stream in its binary form this time, read by the listener.
+  "${cmd[@]}" listen --from "unix:$dir/binary.sock" --duration 13 > "$dir/listen1k.log" 2>&1 &
+  listen_pid=$!
+  pids+=($listen_pid)
+  for _ in $(seq 100); do [ -S "$dir/binary.sock" ] && break; sleep 0.05; done
   "${run_cmd[@]}" run --port "/dev/../../..$link" --baud "$baud" --rate 1000 --loop-hz 1000 --key "$dir/fix.key" \
-    --fix-listen "" --method eskf-ped --duration 8 --quiet > "$dir/run1k.log" 2>&1 || fail "irbnav run at 1 kHz failed"
-  grep -E "samples:|loop at|CPU" "$dir/run1k.log"
+    --fix-listen "" --method eskf-ped --duration 10 --solution-to "unix:$dir/binary.sock" --solution-format binary \
+    --solution-rate 50 --quiet > "$dir/run1k.log" 2>&1 || fail "irbnav run at 1 kHz failed"
+  wait "$listen_pid" || fail "no binary solution received"
+  grep -E "samples:|loop at|CPU|is back" "$dir/run1k.log"
+  cat "$dir/listen1k.log"
+  nbin=$(sed -nE 's/.*\(([0-9]+) binary.*/\1/p' "$dir/listen1k.log")
+  [ "${nbin:-0}" -ge 300 ] && grep -q " 0 malformed" "$dir/listen1k.log" || fail "the binary stream was not received whole"
+  grep -q "is back" "$dir/run1k.log" || fail "the unplug was not seen and recovered"
   n1k=$(sed -nE 's/^  samples: ([0-9]+) .*/\1/p' "$dir/run1k.log")
-  [ "${n1k:-0}" -ge 7000 ] || fail "only ${n1k:-0} samples in 8 s at 1 kHz"
+  [ "${n1k:-0}" -ge 8000 ] || fail "only ${n1k:-0} samples in 10 s at 1 kHz with a 0.5 s unplug"
 else
   echo "rig_emulated: the 1 kHz loop SKIPPED at $baud baud (1,000 AHRS packets a second need 921600)"
 fi

@@ -4,6 +4,7 @@
 #include <algorithm>
 #include <array>
 #include <cmath>
+#include <cstring>
 #include <memory>
 #include <string>
 #include <vector>
@@ -16,6 +17,7 @@
 #include "irbnav/platform/posix/datagram_socket.hpp"
 #include "irbnav/platform/posix/pseudo_terminal.hpp"
 #include "irbnav/tools/nav_files.hpp"
+#include "irbnav/tools/solution_stream.hpp"
 
 namespace irbnav::tools {
 
@@ -88,7 +90,7 @@ int runListen(const ListenOptions& o) {
   const hal::TimeUs t_end = o.duration_s > 0 ? hal::monotonicNow() + hal::secondsToDuration(o.duration_s) : INT64_MAX;
   std::array<std::uint8_t, 4096> buf{};
   std::uint64_t received = 0, malformed = 0, truncated = 0, valid_n = 0, corrected_n = 0, lost = 0, reordered = 0;
-  std::uint64_t outside_truth = 0;
+  std::uint64_t outside_truth = 0, binary_n = 0, nmea_n = 0;
   bool have_seq = false;
   std::uint64_t next_seq = 0;
   std::vector<double> errors;
@@ -105,15 +107,33 @@ int runListen(const ListenOptions& o) {
         ++truncated;
         continue;
       }
-      const nlohmann::json j = nlohmann::json::parse(buf.begin(), buf.begin() + static_cast<std::ptrdiff_t>(r.length),
-                                                     nullptr, false);
       std::uint64_t seq = 0;
       std::int64_t t_mono = 0;
       bool valid = false, corrected = false;
       Eigen::Vector3d p = Eigen::Vector3d::Zero();
-      if (j.is_discarded() || !readMessage(j, seq, t_mono, valid, p, corrected)) {
-        ++malformed;
+      const std::span<const std::uint8_t> bytes(buf.data(), r.length);
+      if (r.length >= 4 && std::memcmp(buf.data(), "IRBS", 4) == 0) {  // the binary form
+        SolutionMessage m;
+        if (!decodeSolutionBinary(bytes, m)) {
+          ++malformed;
+          continue;
+        }
+        ++binary_n;
+        seq = m.seq;
+        t_mono = m.t_mono_us;
+        valid = m.row.position_valid;
+        p = m.row.p_n_m;
+        corrected = m.corrected;
+      } else if (r.length >= 1 && buf[0] == '$') {  // NMEA: counted, not measured (no sequence, no time base)
+        ++nmea_n;
+        if (o.print) std::fwrite(buf.data(), 1, r.length, stdout);
         continue;
+      } else {
+        const nlohmann::json j = nlohmann::json::parse(bytes.begin(), bytes.end(), nullptr, false);
+        if (j.is_discarded() || !readMessage(j, seq, t_mono, valid, p, corrected)) {
+          ++malformed;
+          continue;
+        }
       }
       if (have_seq && seq > next_seq) lost += seq - next_seq;
       if (have_seq && seq < next_seq) ++reordered;
@@ -132,7 +152,7 @@ int runListen(const ListenOptions& o) {
           ++outside_truth;
         }
       }
-      if (o.print) std::fwrite(buf.data(), 1, r.length, stdout);
+      if (o.print && binary_n == 0) std::fwrite(buf.data(), 1, r.length, stdout);
       if (out.isOpen()) {
         out.line(fmt::format("{:.6f},{},{},{},{},{},{},{}", static_cast<double>(t_mono) * 1e-6, seq, valid ? 1 : 0,
                              valid ? fmt::format("{:.6f}", p.x()) : "", valid ? fmt::format("{:.6f}", p.y()) : "",
@@ -145,9 +165,9 @@ int runListen(const ListenOptions& o) {
     fmt::print(stderr, "irbnav listen: {}\n", err);
     return 1;
   }
-  fmt::print("irbnav listen: {} messages on {}: {} valid, {} sent at once after a fix; {} lost, {} out of order, {} "
-             "malformed, {} too long\n",
-             received, o.from, valid_n, corrected_n, lost, reordered, malformed, truncated);
+  fmt::print("irbnav listen: {} messages on {} ({} binary, {} NMEA): {} valid, {} sent at once after a fix; {} lost, "
+             "{} out of order, {} malformed, {} too long\n",
+             received, o.from, binary_n, nmea_n, valid_n, corrected_n, lost, reordered, malformed, truncated);
   if (truth.empty()) return received == 0 ? 1 : 0;
   if (errors.empty()) {
     fmt::print(stderr, "irbnav listen: no valid solution within the truth after the first {} s\n", o.settle_s);

@@ -3,6 +3,7 @@
 // over UDP, an optional record that `irbnav replay` replays bit for bit. The loop ticks on the monotonic
 // clock; between ticks it waits for fix datagrams, so a fix is stamped the moment it arrives.
 #include <chrono>
+#include <cmath>
 #include <ctime>
 #include <filesystem>
 #include <memory>
@@ -53,6 +54,8 @@ struct RunOptions {
   std::uint64_t budget_steps = 20'000;
   double loop_hz = 100.0;
   std::string solution_to;
+  std::string solution_format = "json";
+  std::vector<double> nmea_origin;
   double solution_hz = 10.0;
   std::string record;
   double duration_s = 0.0;
@@ -69,6 +72,8 @@ class RunOutputs final : public LiveSink {
   TextWriter solution, fixes, datagrams;
   px::DatagramSocket stream;
   bool streaming = false;
+  std::string format = "json";
+  core::GeodeticPoint origin{};
   std::uint64_t sent = 0, send_errors = 0;
 
   void onSolution(const TrajectoryRow& row, hal::TimeUs) override {
@@ -87,8 +92,24 @@ class RunOutputs final : public LiveSink {
   }
   void publish(const SolutionMessage& m) {
     if (!streaming) return;
-    const std::string line = formatSolutionJson(m) + "\n";
-    if (stream.send(std::span(reinterpret_cast<const std::uint8_t*>(line.data()), line.size()))) {
+    std::array<std::uint8_t, kSolutionBinaryBytes> record{};
+    std::string text;
+    std::span<const std::uint8_t> datagram;
+    if (format == "binary") {
+      encodeSolutionBinary(m, record);
+      datagram = record;
+    } else {
+      if (format == "nmea") {
+        // UTC of the solution: the wall clock now, less the solution's age on the monotonic clock.
+        const double now_utc_s =
+            std::chrono::duration<double>(std::chrono::system_clock::now().time_since_epoch()).count();
+        text = formatSolutionNmea(m, origin, now_utc_s - hal::durationToSeconds(hal::monotonicNow() - m.t_mono_us));
+      } else {
+        text = formatSolutionJson(m) + "\n";
+      }
+      datagram = std::span(reinterpret_cast<const std::uint8_t*>(text.data()), text.size());
+    }
+    if (stream.send(datagram)) {
       ++sent;
     } else {
       ++send_errors;  // nobody listening (ECONNREFUSED): the stream is lossy by design
@@ -167,6 +188,18 @@ int runLive(const RunOptions& o) {
       return 1;
     }
     out.streaming = true;
+    out.format = o.solution_format;
+    if (o.solution_format == "nmea") {
+      if (o.nmea_origin.size() != 3) {
+        fmt::print(stderr, "irbnav run: --solution-format nmea needs --nmea-origin LAT,LON,H (the ENU frame's origin)\n");
+        return 2;
+      }
+      out.origin = {o.nmea_origin[0], o.nmea_origin[1], o.nmea_origin[2]};
+      if (!(std::fabs(out.origin.lat_deg) <= 90.0) || !(std::fabs(out.origin.lon_deg) <= 180.0)) {
+        fmt::print(stderr, "irbnav run: --nmea-origin: latitude within ±90° and longitude within ±180° expected\n");
+        return 2;
+      }
+    }
   }
   std::unique_ptr<platform::replay::TimestampedCaptureWriter> capture;
   if (!o.record.empty()) {
@@ -429,6 +462,13 @@ CommandAction addRunCommand(CLI::App& app) {
       ->check(CLI::Range(1.0, 2000.0))
       ->capture_default_str();
   cmd->add_option("--solution-to", o->solution_to, "Publish the solution as JSON lines to this UDP endpoint (docs/formats.md)");
+  cmd->add_option("--solution-format", o->solution_format,
+                  "json: JSON lines; binary: 96-byte IRBS records; nmea: GGA and HDT sentences (docs/formats.md)")
+      ->check(CLI::IsMember({"json", "binary", "nmea"}))
+      ->capture_default_str();
+  cmd->add_option("--nmea-origin", o->nmea_origin, "With nmea: the ENU frame's origin, LAT,LON,H (degrees, degrees, m)")
+      ->delimiter(',')
+      ->expected(3);
   cmd->add_option("--solution-rate", o->solution_hz, "Solutions a second on the stream (and one at once after each applied fix)")
       ->check(CLI::Range(0.1, 1000.0))
       ->capture_default_str();

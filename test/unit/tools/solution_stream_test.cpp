@@ -4,6 +4,7 @@
 #include "irbnav/tools/solution_stream.hpp"
 
 #include <cmath>
+#include <cstring>
 
 #include <nlohmann/json.hpp>
 
@@ -78,4 +79,66 @@ TEST(SolutionStream, TheHistogramsQuantilesLandInTheirBins) {
   DOUBLES_EQUAL((990.0 * 25 + 9 * 1005 + 80'000) / 1000.0, h.meanUs(), 1e-9);
   h.add(-5);  // a clock that went backwards counts as 0
   CHECK_EQUAL(1001u, h.count());
+}
+
+TEST(SolutionStream, TheBinaryRecordRoundTripsAndRefusesOthers) {
+  SolutionMessage m;
+  m.seq = 0x0102030405060708ull;
+  m.t_mono_us = -5;
+  m.row.t_us = 99'000'001;
+  m.row.position_valid = true;
+  m.row.p_n_m = {1e6 + 0.123456789, -2.5, 3.25};
+  m.row.v_n_mps = {0.5, -0.25, 0.125};
+  m.row.q_nb = Eigen::Quaterniond(0.5, 0.5, -0.5, 0.5);
+  m.row.fix_age_s = 1.5;
+  m.row.status = "coasting";
+  m.fixes_applied = 12;
+  m.fixes_rejected = 4;
+  m.corrected = true;
+  std::array<std::uint8_t, irbnav::tools::kSolutionBinaryBytes> b{};
+  irbnav::tools::encodeSolutionBinary(m, b);
+  CHECK_EQUAL(0, std::memcmp(b.data(), "IRBS", 4));
+  CHECK_EQUAL(1, b[4]);
+  CHECK_EQUAL(2, b[5]);        // coasting
+  CHECK_EQUAL(0x07, b[6]);     // valid, corrected, fix age known
+  CHECK_EQUAL(0x08, b[8]);     // seq, little-endian
+  SolutionMessage d;
+  CHECK_TRUE(irbnav::tools::decodeSolutionBinary(b, d));
+  CHECK_EQUAL(m.seq, d.seq);
+  CHECK_EQUAL(-5, d.t_mono_us);
+  CHECK_EQUAL(99'000'001, d.row.t_us);
+  CHECK(d.row.p_n_m == m.row.p_n_m);  // f64 on the wire: exact
+  CHECK_EQUAL(0.125, d.row.v_n_mps.z());
+  CHECK_EQUAL(-0.5, d.row.q_nb.y());
+  DOUBLES_EQUAL(1.5, d.row.fix_age_s, 1e-7);
+  STRCMP_EQUAL("coasting", d.row.status.c_str());
+  CHECK_TRUE(d.corrected);
+  CHECK_EQUAL(12u, d.fixes_applied);
+  std::array<std::uint8_t, irbnav::tools::kSolutionBinaryBytes> bad = b;
+  bad[0] = 'X';
+  CHECK_FALSE(irbnav::tools::decodeSolutionBinary(bad, d));
+  bad = b;
+  bad[6] |= 0x10;  // an unknown flag
+  CHECK_FALSE(irbnav::tools::decodeSolutionBinary(bad, d));
+  CHECK_FALSE(irbnav::tools::decodeSolutionBinary(std::span<const std::uint8_t>(b.data(), 95), d));
+}
+
+TEST(SolutionStream, NmeaSentencesCarryTheRightChecksumPositionAndHeading) {
+  // The checksum of NMEA-0183's classic GGA example.
+  STRCMP_EQUAL("$GPGGA,123519,4807.038,N,01131.000,E,1,08,0.9,545.4,M,46.9,M,,*47\r\n",
+               irbnav::tools::nmeaSentence("GPGGA,123519,4807.038,N,01131.000,E,1,08,0.9,545.4,M,46.9,M,,").c_str());
+  SolutionMessage m;
+  m.row.position_valid = true;
+  m.row.status = "tracking";
+  m.row.q_nb = Eigen::Quaterniond(Eigen::AngleAxisd(M_PI / 2, Eigen::Vector3d::UnitZ()));  // body x north
+  const irbnav::core::GeodeticPoint origin{45.0625, 7.6625, 300.0};
+  const std::string s = irbnav::tools::formatSolutionNmea(m, origin, 12 * 3600.0 + 34 * 60.0 + 56.5);
+  CHECK_TRUE(s.rfind("$GPGGA,123456.50,4503.75000,N,00739.75000,E,6,00,,300.000,M,0.0,M,,*", 0) == 0);
+  CHECK_TRUE(s.find("$GPHDT,0.00,T*") != std::string::npos);
+  // 1 km north is 0.540' of latitude at 45° (1 km over the meridian radius, 6,367 km).
+  m.row.p_n_m = {0.0, 1000.0, 0.0};
+  const std::string north = irbnav::tools::formatSolutionNmea(m, origin, 0.0);
+  CHECK_TRUE_TEXT(north.find(",4504.28") != std::string::npos, north.c_str());
+  m.row.position_valid = false;
+  CHECK_TRUE(irbnav::tools::formatSolutionNmea(m, origin, 0.0).rfind("$GPGGA,000000.00,,,,,0,00,", 0) == 0);
 }

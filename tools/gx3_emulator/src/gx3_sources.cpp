@@ -3,6 +3,7 @@
 #include <array>
 #include <cmath>
 
+#include "irbnav/core/local_geodetic.hpp"
 #include "irbnav/drivers/gx3/gx3_stream_decoder.hpp"
 #include "irbnav/platform/replay/capture_reader.hpp"
 
@@ -59,15 +60,11 @@ void SyntheticGx3Source::ahrs(hal::TimeUs t_us, hal::DurationUs period_us, gx3::
 void SyntheticGx3Source::gps(hal::TimeUs t_us, gx3::GpsPacket& out) {
   const double t_s = hal::durationToSeconds(t_us - t0_us_);
   const core::MotionTruth truth = motion_.at(t_s, core::kStandardGravityMps2);
-  // WGS-84 radii of curvature at the origin (meridian M, prime vertical N).
-  const double a = 6378137.0, e2 = 6.69437999014e-3;
-  const double lat0 = origin_.lat_deg * M_PI / 180.0;
-  const double s = std::sin(lat0);
-  const double n_r = a / std::sqrt(1.0 - e2 * s * s);
-  const double m_r = n_r * (1.0 - e2) / (1.0 - e2 * s * s);
-  out.llh.lat_deg = origin_.lat_deg + truth.p_n_m.y() / (m_r + origin_.h_m) * 180.0 / M_PI;
-  out.llh.lon_deg = origin_.lon_deg + truth.p_n_m.x() / ((n_r + origin_.h_m) * std::cos(lat0)) * 180.0 / M_PI;
-  out.llh.h_ellipsoid_m = origin_.h_m + truth.p_n_m.z();
+  const core::GeodeticPoint llh = core::enuToGeodetic({origin_.lat_deg, origin_.lon_deg, origin_.h_m},
+                                                      truth.p_n_m.x(), truth.p_n_m.y(), truth.p_n_m.z());
+  out.llh.lat_deg = llh.lat_deg;
+  out.llh.lon_deg = llh.lon_deg;
+  out.llh.h_ellipsoid_m = llh.h_m;
   out.llh.h_msl_m = out.llh.h_ellipsoid_m - 48.0;
   out.llh.horizontal_accuracy_m = 2.5f;
   out.llh.vertical_accuracy_m = 4.0f;

@@ -1,13 +1,18 @@
 #pragma once
 /// @file
 /// The solution stream of `irbnav run` (issue 9 §3; docs/formats.md, "Solution stream"): one message per
-/// published solution, as a JSON line (one UDP datagram each). Frames and units as everywhere: ENU metres,
+/// published solution and one UDP datagram each, in one of three forms: a JSON line, a compact 96-byte
+/// little-endian binary record ("IRBS"), or NMEA-0183 sentences (GGA and HDT) for tools that read them. Frames and units as everywhere: ENU metres,
 /// q_nb body → ENU (w, x, y, z), velocity ENU m/s, yaw = heading of the body x axis from north, clockwise,
 /// degrees. Times: t_s on the IMU's time base (the record's), t_mono_us on the rig's monotonic clock.
 /// Tools layer: allocates the string.
 
+#include <array>
 #include <cstdint>
+#include <span>
 #include <string>
+
+#include "irbnav/core/local_geodetic.hpp"
 
 #include "irbnav/tools/nav_files.hpp"
 
@@ -26,5 +31,27 @@ struct SolutionMessage {
 ///  "q_nb":[…],"yaw_deg":…,"fix_age_s":…,"fixes_applied":…,"fixes_rejected":…,"corrected":false}
 /// Position, velocity and attitude are null while not valid; fix_age_s is null before the first fix.
 std::string formatSolutionJson(const SolutionMessage& m);
+
+/// The heading of the body x axis, degrees from north, clockwise, in [0, 360).
+double headingDeg(const Eigen::Quaterniond& q_nb);
+
+/// The binary form, little-endian:
+///   0 magic "IRBS" | 4 version u8 (1) | 5 status u8 (0 initialising, 1 tracking, 2 coasting, 255 other)
+///   6 flags u8: bit 0 valid, bit 1 corrected, bit 2 fix age known | 7 reserved u8 (0)
+///   8 seq u64 | 16 t_mono_us i64 | 24 t_us i64 (IMU time base) | 32 position ENU f64 × 3, m
+///   56 velocity ENU f32 × 3, m/s | 68 q_nb f32 × 4 (w, x, y, z) | 84 fix age f32, s
+///   88 fixes applied u32 | 92 fixes rejected u32 | 96 bytes in all.
+inline constexpr std::size_t kSolutionBinaryBytes = 96;
+void encodeSolutionBinary(const SolutionMessage& m, std::span<std::uint8_t, kSolutionBinaryBytes> out);
+/// False when the bytes are not a version-1 record (length, magic, version, reserved bits).
+bool decodeSolutionBinary(std::span<const std::uint8_t> bytes, SolutionMessage& out);
+
+/// NMEA-0183: a GGA (position; quality 6 = estimated, dead reckoning, or 0 = invalid; satellites 00; the
+/// ellipsoidal height as the altitude and 0 geoid separation) and an HDT (true heading) sentence, each ending
+/// in CR LF, talker "GP" (what most readers expect). `utc_s` is the UTC time of day of the solution, s.
+/// The ENU frame's origin is `origin` (flat-earth, core/local_geodetic.hpp).
+std::string formatSolutionNmea(const SolutionMessage& m, const core::GeodeticPoint& origin, double utc_s);
+/// "$<body>*HH\r\n": the XOR checksum of the body (NMEA-0183 §5.3).
+std::string nmeaSentence(const std::string& body);
 
 }  // namespace irbnav::tools
