@@ -133,6 +133,19 @@ if(IRBNAV_BUILD_TOOLS)
                     phone "${phone_formats}/phyphox/Raw Data.head201.csv")
   irbnav_cli_expect(irbnav_cli_phone_not_a_recording 1 "not a recognised phone recording \\(tried irbnav, androsensor"
                     phone ${PROJECT_SOURCE_DIR}/README.md)
+  # The live rig's refusals (docs/live.md): each with its reason and exit code.
+  irbnav_cli_expect(irbnav_cli_run_key_too_open 1 "its group or others may access it"
+                    run --port /dev/null --fix-listen 127.0.0.1:0 --key ${PROJECT_SOURCE_DIR}/README.md)
+  irbnav_cli_expect(irbnav_cli_run_remote_refused 1 "not a loopback address.+accepted only when asked \\(--allow-remote\\)"
+                    run --port /dev/null --key /no/such.key --fix-listen 0.0.0.0:5600)
+  irbnav_cli_expect(irbnav_cli_run_no_name_lookup 1 "'localhost': expected a numeric IPv4 or IPv6 address"
+                    run --port /dev/null --key /no/such.key --fix-listen localhost:5600)
+  irbnav_cli_expect(irbnav_cli_run_nmea_needs_origin 2 "--solution-format nmea needs --nmea-origin"
+                    run --port /dev/null --key /no/such.key --solution-to 127.0.0.1:9 --solution-format nmea)
+  irbnav_cli_expect(irbnav_cli_send_fix_missing 1 "/no/such.csv: cannot open the file"
+                    send-fix --fixes /no/such.csv --key /no/such.key)
+  irbnav_cli_expect(irbnav_cli_listen_truth_needs_t0 2 "--truth needs --t0-mono-us"
+                    listen --truth ${PROJECT_SOURCE_DIR}/README.md)
   # The replay path end to end (sim, fixes, replay, eval, table) and its errors.
   add_test(NAME irbnav_cli_pipeline COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/pipeline.sh
                                           ${CMAKE_CROSSCOMPILING_EMULATOR} $<TARGET_FILE:irbnav>)

@@ -148,13 +148,18 @@ std::string replayCommand(const RunOptions& o) {
 }
 
 int runLive(const RunOptions& o) {
-  std::string err;
-  px::FixKey key;
-  if (!px::loadFixKeyFile(o.key, key, err)) {
-    fmt::print(stderr, "irbnav run: {}\n", err);
-    return 1;
+  // Usage first (exit 2), before any file or socket is touched.
+  if (o.solution_format == "nmea") {
+    if (o.nmea_origin.size() != 3) {
+      fmt::print(stderr, "irbnav run: --solution-format nmea needs --nmea-origin LAT,LON,H (the ENU frame's origin)\n");
+      return 2;
+    }
+    if (!(std::fabs(o.nmea_origin[0]) <= 90.0) || !(std::fabs(o.nmea_origin[1]) <= 180.0)) {
+      fmt::print(stderr, "irbnav run: --nmea-origin: latitude within ±90° and longitude within ±180° expected\n");
+      return 2;
+    }
   }
-  const px::HmacSha256Authenticator auth(key);
+  std::string err;
   // The fix link's sockets.
   std::vector<std::unique_ptr<px::DatagramSocket>> inputs;
   for (const std::string& spec : {o.fix_listen, o.fix_socket}) {
@@ -169,6 +174,12 @@ int runLive(const RunOptions& o) {
   }
   std::vector<int> fds;
   for (const auto& s : inputs) fds.push_back(s->fd());
+  px::FixKey key;
+  if (!px::loadFixKeyFile(o.key, key, err)) {
+    fmt::print(stderr, "irbnav run: {}\n", err);
+    return 1;
+  }
+  const px::HmacSha256Authenticator auth(key);
 
   LiveConfig cfg;
   replayMethodFromName(o.method, cfg.replay.method);
@@ -189,17 +200,7 @@ int runLive(const RunOptions& o) {
     }
     out.streaming = true;
     out.format = o.solution_format;
-    if (o.solution_format == "nmea") {
-      if (o.nmea_origin.size() != 3) {
-        fmt::print(stderr, "irbnav run: --solution-format nmea needs --nmea-origin LAT,LON,H (the ENU frame's origin)\n");
-        return 2;
-      }
-      out.origin = {o.nmea_origin[0], o.nmea_origin[1], o.nmea_origin[2]};
-      if (!(std::fabs(out.origin.lat_deg) <= 90.0) || !(std::fabs(out.origin.lon_deg) <= 180.0)) {
-        fmt::print(stderr, "irbnav run: --nmea-origin: latitude within ±90° and longitude within ±180° expected\n");
-        return 2;
-      }
-    }
+    if (o.solution_format == "nmea") out.origin = {o.nmea_origin[0], o.nmea_origin[1], o.nmea_origin[2]};
   }
   std::unique_ptr<platform::replay::TimestampedCaptureWriter> capture;
   if (!o.record.empty()) {
