@@ -11,7 +11,7 @@
 #include <fmt/core.h>
 
 #include "commands.hpp"
-#include "gx3_text.hpp"
+#include "gx3_streaming.hpp"
 #include "irbnav/hal/clock.hpp"
 #include "irbnav/platform/posix/pseudo_terminal.hpp"
 #include "irbnav/platform/posix/serial_port.hpp"
@@ -82,26 +82,12 @@ int runCapture(const CaptureOptions& o) {
   config.decoder.packet_timeout_us = gx3::mipPacketTimeoutUs(o.baud);  // partial packets expire per the line rate
   gx3::Gx3Device dev(rec, hal::monotonicNow, quiet, config);
   auto configure = [&]() -> bool {
-    if (o.rate_hz == 0) {
-      const gx3::CommandResult r = dev.command(gx3::encodeResume(), gx3::kCmdResume);
-      if (!r.ok()) fmt::print(stderr, "irbnav capture: {}\n", commandFailureText(r, o.port, o.baud));
-      return r.ok();
-    }
-    gx3::StreamRequest req;
-    req.ahrs_rate_hz = o.rate_hz;
-    req.gps_rate_hz = o.gps_rate_hz;
-    req.increments = o.increments;
-    req.baud = o.baud;
-    const gx3::BringUpResult b = dev.bringUp(req);
-    if (!b.ok()) {
-      fmt::print(stderr, "irbnav capture: {}\n", bringUpFailureText(b, o.port, o.baud));
+    std::string identity;
+    if (!startStreaming(dev, StreamSetup{o.rate_hz, o.gps_rate_hz, o.increments}, o.port, o.baud, "irbnav capture",
+                        &identity)) {
       return false;
     }
-    sink->event(hal::Status::kOk,
-                fmt::format("device={} {} serial {} firmware {}", b.device_info.model_name.data(),
-                            b.device_info.model_number.data(), b.device_info.serial_number.data(),
-                            firmwareText(b.device_info.firmware_version)),
-                hal::monotonicNow());
+    if (!identity.empty()) sink->event(hal::Status::kOk, identity, hal::monotonicNow());
     return true;
   };
   if (!configure()) return 1;
@@ -162,12 +148,7 @@ int runCapture(const CaptureOptions& o) {
 CommandAction addCaptureCommand(CLI::App& app) {
   auto opts = std::make_shared<CaptureOptions>();
   CLI::App* cmd = app.add_subcommand("capture", "Record a GX3-35 session to a capture file (docs/formats.md)");
-  cmd->add_option("--port", opts->port, "Serial port (/dev/ttyACM0, ...)")->required();
-  cmd->add_option("--baud", opts->baud, "Line rate")
-      ->check(CLI::IsMember({9600, 19200, 115200, 230400, 460800, 921600}))
-      ->capture_default_str();
-  cmd->add_option("--rate", opts->rate_hz, "AHRS rate to configure, Hz (divides 1000); omitted: keep the stored format")
-      ->check(CLI::Range(1, 1000));
+  addStreamingPortOptions(cmd, opts->port, opts->baud, opts->rate_hz, "Serial port (/dev/ttyACM0, ...)");
   cmd->add_option("--gps-rate", opts->gps_rate_hz, "GPS rate with --rate, Hz (1, 2 or 4; 0 = off)")
       ->check(CLI::IsMember({0, 1, 2, 4}));
   cmd->add_flag("--increments", opts->increments, "With --rate: stream Δθ/Δv instead of accel/gyro");

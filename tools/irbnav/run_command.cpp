@@ -15,7 +15,7 @@
 
 #include "commands.hpp"
 #include "filter_options.hpp"
-#include "gx3_text.hpp"
+#include "gx3_streaming.hpp"
 #include "irbnav/tools/duration_histogram.hpp"
 #include "irbnav/hal/clock.hpp"
 #include "irbnav/platform/posix/datagram_socket.hpp"
@@ -240,19 +240,8 @@ int runLive(const RunOptions& o) {
   gx3::Gx3DeviceConfig dcfg;
   dcfg.decoder.packet_timeout_us = gx3::mipPacketTimeoutUs(o.baud);
   gx3::Gx3Device dev(rec, hal::monotonicNow, quiet, dcfg);
-  auto configure = [&]() -> bool {
-    if (o.rate_hz == 0) {
-      const gx3::CommandResult r = dev.command(gx3::encodeResume(), gx3::kCmdResume);
-      if (!r.ok()) fmt::print(stderr, "irbnav run: {}\n", commandFailureText(r, o.port, o.baud));
-      return r.ok();
-    }
-    gx3::StreamRequest req;
-    req.ahrs_rate_hz = o.rate_hz;
-    req.increments = o.increments;
-    req.baud = o.baud;
-    const gx3::BringUpResult b = dev.bringUp(req);
-    if (!b.ok()) fmt::print(stderr, "irbnav run: {}\n", bringUpFailureText(b, o.port, o.baud));
-    return b.ok();
+  auto configure = [&]() {
+    return startStreaming(dev, StreamSetup{o.rate_hz, 0, o.increments}, o.port, o.baud, "irbnav run");
   };
   if (!configure()) return 1;
 
@@ -432,12 +421,7 @@ int runLive(const RunOptions& o) {
 CommandAction addRunCommand(CLI::App& app) {
   auto o = std::make_shared<RunOptions>();
   CLI::App* cmd = app.add_subcommand("run", "Navigate live: a GX3-35, fixes from the fix link, the solution published (docs/live.md)");
-  cmd->add_option("--port", o->port, "The GX3-35's serial port (/dev/ttyACM0, ...)")->required();
-  cmd->add_option("--baud", o->baud, "Line rate")
-      ->check(CLI::IsMember({9600, 19200, 115200, 230400, 460800, 921600}))
-      ->capture_default_str();
-  cmd->add_option("--rate", o->rate_hz, "AHRS rate to configure, Hz (divides 1000); omitted: keep the stored format")
-      ->check(CLI::Range(1, 1000));
+  addStreamingPortOptions(cmd, o->port, o->baud, o->rate_hz, "The GX3-35's serial port (/dev/ttyACM0, ...)");
   cmd->add_flag("--increments", o->increments, "Stream and integrate Δθ/Δv instead of accel/gyro");
   cmd->add_option("--key", o->key, "The fix link's pre-shared key: a file of hex digits, mode 0600 (docs/formats.md)")
       ->required();
