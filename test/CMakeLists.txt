@@ -146,6 +146,10 @@ if(IRBNAV_BUILD_TOOLS)
                     send-fix --fixes /no/such.csv --key /no/such.key)
   irbnav_cli_expect(irbnav_cli_listen_truth_needs_t0 2 "--truth needs --t0-mono-us"
                     listen --truth ${PROJECT_SOURCE_DIR}/README.md)
+  # The live run with a recording as its IMU source, its record replayed bit for bit, SIGTERM (docs/live.md).
+  add_test(NAME irbnav_cli_run_recording COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/run_recording.sh
+                                              ${CMAKE_CROSSCOMPILING_EMULATOR} $<TARGET_FILE:irbnav>)
+  set_tests_properties(irbnav_cli_run_recording PROPERTIES TIMEOUT 180 LABELS cli)
   # The replay path end to end (sim, fixes, replay, eval, table) and its errors.
   add_test(NAME irbnav_cli_pipeline COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/pipeline.sh
                                           ${CMAKE_CROSSCOMPILING_EMULATOR} $<TARGET_FILE:irbnav>)

@@ -9,6 +9,7 @@ add_executable(irbnav
   import_tyrex_command.cpp
   fixes_command.cpp
   listen_command.cpp
+  live_sources.cpp
   main.cpp
   noise_command.cpp
   phone_command.cpp

@@ -45,15 +45,16 @@ inline bool startStreaming(drivers::gx3::Gx3Device& dev, const StreamSetup& s, c
   return true;
 }
 
-/// --port (required), --baud and --rate, worded the same for every streaming command.
-inline void addStreamingPortOptions(CLI::App* cmd, std::string& port, std::uint32_t& baud, std::uint16_t& rate_hz,
-                                    const char* port_help) {
-  cmd->add_option("--port", port, port_help)->required();
+/// --port, --baud and --rate, worded the same for every streaming command. Returns --port.
+inline CLI::Option* addStreamingPortOptions(CLI::App* cmd, std::string& port, std::uint32_t& baud,
+                                            std::uint16_t& rate_hz, const char* port_help, bool required = true) {
+  CLI::Option* p = cmd->add_option("--port", port, port_help)->required(required);
   cmd->add_option("--baud", baud, "Line rate")
       ->check(CLI::IsMember({9600, 19200, 115200, 230400, 460800, 921600}))
       ->capture_default_str();
   cmd->add_option("--rate", rate_hz, "AHRS rate to configure, Hz (divides 1000); omitted: keep the stored format")
       ->check(CLI::Range(1, 1000));
+  return p;
 }
 
 }  // namespace irbnav::tools

@@ -4,7 +4,6 @@
 // clock; between ticks it waits for fix datagrams, so a fix is stamped the moment it arrives.
 #include <chrono>
 #include <cmath>
-#include <ctime>
 #include <filesystem>
 #include <memory>
 #include <string>
@@ -16,6 +15,7 @@
 #include "commands.hpp"
 #include "filter_options.hpp"
 #include "gx3_streaming.hpp"
+#include "live_sources.hpp"
 #include "irbnav/tools/duration_histogram.hpp"
 #include "irbnav/hal/clock.hpp"
 #include "irbnav/platform/posix/datagram_socket.hpp"
@@ -23,9 +23,6 @@
 #include "irbnav/platform/posix/process_stats.hpp"
 #include "irbnav/platform/posix/pseudo_terminal.hpp"
 #include "irbnav/platform/posix/realtime.hpp"
-#include "irbnav/platform/posix/serial_port.hpp"
-#include "irbnav/platform/replay/capture_writer.hpp"
-#include "irbnav/platform/replay/recording_byte_stream.hpp"
 #include "irbnav/tools/live_navigator.hpp"
 #include "irbnav/tools/solution_stream.hpp"
 
@@ -33,12 +30,13 @@ namespace irbnav::tools {
 
 namespace {
 
-namespace gx3 = drivers::gx3;
 namespace fl = drivers::fixlink;
 namespace px = platform::posix;
 
 struct RunOptions {
   std::string port;
+  std::vector<std::string> imu;
+  std::string imu_format = "auto";
   std::uint32_t baud = 115200;
   std::uint16_t rate_hz = 0;
   bool increments = false;
@@ -63,8 +61,6 @@ struct RunOptions {
   int realtime = 0;
   FilterOptions filter;
 };
-
-struct Quiet final : gx3::Gx3Listener {};
 
 // What the live run writes: the record's files and the solution datagrams.
 class RunOutputs final : public LiveSink {
@@ -117,38 +113,18 @@ class RunOutputs final : public LiveSink {
   }
 };
 
-// The recording decorator's sink: the capture file (if recording) and, in the same order, the navigator.
-class TeeSink final : public platform::replay::CaptureSink {
- public:
-  TeeSink(LiveNavigator& live, platform::replay::CaptureSink* file) : live_(live), file_(file) {}
-  bool received(std::span<const std::uint8_t> bytes, hal::TimeUs t_rx_us) override {
-    live_.onDeviceBytes(bytes, t_rx_us);
-    return file_ == nullptr || file_->received(bytes, t_rx_us);
-  }
-  bool sent(std::span<const std::uint8_t> bytes, hal::TimeUs t_us) override {
-    return file_ == nullptr || file_->sent(bytes, t_us);
-  }
-  bool event(hal::Status status, const std::string& note, hal::TimeUs t_us) override {
-    return file_ == nullptr || file_->event(status, note, t_us);
-  }
-  const std::string& error() const override { return file_ != nullptr ? file_->error() : none_; }
-  std::uint64_t bytesWritten() const override { return file_ != nullptr ? file_->bytesWritten() : 0; }
-
- private:
-  LiveNavigator& live_;
-  platform::replay::CaptureSink* file_;
-  std::string none_;
-};
-
-std::string replayCommand(const RunOptions& o) {
-  return fmt::format("irbnav replay --imu capture.irbcap --format mip --fixes fixes.csv --method {} --scalar {} "
-                     "--horizon-s {} --budget-steps {}{} --out replayed.csv",
-                     o.method == "eskf-ped" || o.method == "eskf" || o.method == "dabove" ? o.method : "dabove",
-                     o.scalar, o.horizon_s, o.budget_steps, o.increments ? " --increments" : "");
+std::string replayCommand(const RunOptions& o, const LiveSource& source) {
+  return fmt::format("irbnav replay {} --fixes fixes.csv --method {} --scalar {} --horizon-s {} --budget-steps {} "
+                     "--out replayed.csv",
+                     source.replayInputArguments(), o.method, o.scalar, o.horizon_s, o.budget_steps);
 }
 
 int runLive(const RunOptions& o) {
   // Usage first (exit 2), before any file or socket is touched.
+  if (o.port.empty() && o.imu.empty()) {
+    fmt::print(stderr, "irbnav run: give --port (a GX3-35) or --imu (a recording released in real time)\n");
+    return 2;
+  }
   if (o.solution_format == "nmea") {
     if (o.nmea_origin.size() != 3) {
       fmt::print(stderr, "irbnav run: --solution-format nmea needs --nmea-origin LAT,LON,H (the ENU frame's origin)\n");
@@ -202,24 +178,21 @@ int runLive(const RunOptions& o) {
     out.format = o.solution_format;
     if (o.solution_format == "nmea") out.origin = {o.nmea_origin[0], o.nmea_origin[1], o.nmea_origin[2]};
   }
-  std::unique_ptr<platform::replay::TimestampedCaptureWriter> capture;
   if (!o.record.empty()) {
     std::error_code ec;
     std::filesystem::create_directories(o.record, ec);
     const std::string d = o.record + "/";
-    capture = std::make_unique<platform::replay::TimestampedCaptureWriter>();
-    const std::vector<std::string> header = {"format=irbnav-capture", "version=1",
-                                             std::string("tool=irbnav ") + IRBNAV_VERSION + " run",
-                                             "port=" + o.port, "baud=" + std::to_string(o.baud)};
-    if (ec || !capture->open(d + "capture.irbcap", header, err) || !out.solution.open(d + "solution.csv", err) ||
-        !out.fixes.open(d + "fixes.csv", err) || !out.datagrams.open(d + "datagrams.csv", err)) {
+    if (ec || !out.solution.open(d + "solution.csv", err) || !out.fixes.open(d + "fixes.csv", err) ||
+        !out.datagrams.open(d + "datagrams.csv", err)) {
       fmt::print(stderr, "irbnav run: --record {}: {}\n", o.record, ec ? ec.message() : err);
       return 1;
     }
     writeHeader(out.solution,
                 fmt::format("irbnav {} run: the live solution, one row per IMU sample; times: seconds on the IMU's "
-                            "time base (the GX3-35's internal timestamp, unwrapped, 0 at the first AHRS packet)",
-                            IRBNAV_VERSION),
+                            "time base ({})",
+                            IRBNAV_VERSION,
+                            o.imu.empty() ? "the GX3-35's internal timestamp, unwrapped, 0 at the first AHRS packet"
+                                          : "the recording's own"),
                 kTrajectoryHeader);
     writeHeader(out.fixes,
                 "the fixes as delivered to the navigator, on the IMU's time base, exact (replay: session.txt)",
@@ -228,22 +201,21 @@ int runLive(const RunOptions& o) {
                 "t_rx_mono_s,verdict,length,hex");
   }
 
-  px::SerialPort port;
-  if (!port.open(o.port, o.baud)) {
-    fmt::print(stderr, "irbnav run: {}\n", port.error());
-    return 1;
+  LiveSourceOptions so;
+  so.port = o.port;
+  so.baud = o.baud;
+  so.rate_hz = o.rate_hz;
+  so.increments = o.increments;
+  so.imu = o.imu;
+  so.imu_format = o.imu_format;
+  so.record_dir = o.record;
+  std::unique_ptr<LiveSource> source = makeLiveSource(so, err);
+  if (source == nullptr) {
+    fmt::print(stderr, "irbnav run: {}\n", err);
+    return 2;
   }
   LiveNavigator live(cfg, auth, out);
-  TeeSink tee(live, capture.get());
-  platform::replay::RecordingByteStream rec(port, tee, hal::monotonicNow);
-  Quiet quiet;
-  gx3::Gx3DeviceConfig dcfg;
-  dcfg.decoder.packet_timeout_us = gx3::mipPacketTimeoutUs(o.baud);
-  gx3::Gx3Device dev(rec, hal::monotonicNow, quiet, dcfg);
-  auto configure = [&]() {
-    return startStreaming(dev, StreamSetup{o.rate_hz, 0, o.increments}, o.port, o.baud, "irbnav run");
-  };
-  if (!configure()) return 1;
+  if (!source->start(live)) return 1;
 
   px::installInterruptHandler();
   px::tightenTimerSlack();
@@ -257,9 +229,10 @@ int runLive(const RunOptions& o) {
   const hal::TimeUs t0 = hal::monotonicNow();
   const hal::TimeUs end = o.duration_s > 0 ? t0 + hal::secondsToDuration(o.duration_s) : INT64_MAX;
   DurationHistogram lateness, work, fix_latency;
-  std::uint64_t overruns = 0, skipped_ticks = 0, reconnects = 0, seq = 0;
-  hal::TimeUs next_tick = t0, next_solution = t0, next_status = t0, next_retry = 0;
-  std::uint64_t applied_seen = 0;
+  std::uint64_t overruns = 0, skipped_ticks = 0, seq = 0;
+  hal::TimeUs next_tick = t0, next_solution = t0, next_status = t0;
+  bool source_ended = false;
+  std::uint64_t applied_seen = 0, resolved_seen = 0;
   std::vector<hal::TimeUs> pending_arrivals;  // rig-clock arrivals of delivered fixes not applied yet
   std::array<std::uint8_t, 512> buf{};
   auto fixes_rejected = [&]() { return live.ingest().rejected(); };
@@ -274,15 +247,14 @@ int runLive(const RunOptions& o) {
         "worst replay {} steps{}",
         span, span > 0 ? static_cast<double>(s.samples) / span : 0.0, live.latest().status, s.applied,
         fixes_rejected() + fc.before_imu + fc.refused_as_read, age, lateness.maxUs(), overruns, s.replay_steps_max,
-        reconnects ? fmt::format("  {} reconnects", reconnects) : std::string());
+        source->reconnects() ? fmt::format("  {} reconnects", source->reconnects()) : std::string());
     if (tty && !final_line) {
       fmt::print(stderr, "\r{}\033[K", line);
     } else {
       fmt::print(stderr, "{}{}\n", tty ? "\r" : "", line);
     }
   };
-  bool link_down = false;
-  while (!px::interruptRequested() && hal::monotonicNow() < end) {
+  while (!px::interruptRequested() && hal::monotonicNow() < end && !source_ended) {
     // Until the tick: fix datagrams, stamped as they arrive.
     for (;;) {
       const hal::TimeUs now = hal::monotonicNow();
@@ -302,36 +274,23 @@ int runLive(const RunOptions& o) {
     }
     const hal::TimeUs tick_start = hal::monotonicNow();
     lateness.add(tick_start - next_tick);
-    // The device: everything that arrived since the last tick.
-    if (!link_down) {
-      for (int k = 0; k < 64; ++k) {
-        const hal::Status st = dev.pump(0);
-        if (st == hal::Status::kTimeout) break;
-        if (st == hal::Status::kDisconnected || st == hal::Status::kIoError) {
-          fmt::print(stderr, "\nirbnav run: {}: retrying every 0.5 s (Ctrl-C to stop)\n", port.error());
-          link_down = true;
-          next_retry = tick_start;
-          break;
-        }
-      }
-    } else if (tick_start >= next_retry) {
-      next_retry = tick_start + 500'000;
-      if (port.reconnect()) {
-        ++reconnects;
-        fmt::print(stderr, "irbnav run: {} is back\n", o.port);
-        tee.event(hal::Status::kOk, "reconnected", hal::monotonicNow());
-        link_down = !configure();
-      }
-    }
-    // A fix applied: the corrected solution leaves at once.
+    // The samples: everything that arrived (or is due) since the last tick.
+    source_ended = !source->poll(live, tick_start);
+    // A fix applied: the corrected solution leaves at once. Fixes leave the pipeline in arrival order (the
+    // queue is FIFO): each one resolved (applied or refused) takes its arrival off the pending list.
     const ReplaySummary s = live.summary();
     const bool corrected = s.applied != applied_seen;
-    if (corrected) {
+    std::uint64_t resolved = s.applied + s.nav_too_old + s.nav_duplicate;
+    for (std::size_t v = 1; v < s.queue_verdicts.size(); ++v) resolved += s.queue_verdicts[v];
+    if (resolved != resolved_seen) {
       const hal::TimeUs now = hal::monotonicNow();
-      for (std::uint64_t k = applied_seen; k < s.applied && !pending_arrivals.empty(); ++k) {
-        fix_latency.add(now - pending_arrivals.front());
+      const std::uint64_t newly = resolved - resolved_seen;
+      const std::uint64_t applied = s.applied - applied_seen;
+      for (std::uint64_t k = 0; k < newly && !pending_arrivals.empty(); ++k) {
+        if (k + applied >= newly) fix_latency.add(now - pending_arrivals.front());  // the newest are the applied
         pending_arrivals.erase(pending_arrivals.begin());
       }
+      resolved_seen = resolved;
       applied_seen = s.applied;
     }
     if ((corrected || tick_start >= next_solution) && live.haveImu()) {
@@ -362,25 +321,23 @@ int runLive(const RunOptions& o) {
     }
   }
   // The stop: everything read is navigated, every file closed, the summary printed.
-  for (int k = 0; k < 1024 && !link_down && dev.pump(0) == hal::Status::kOk; ++k) {
-  }
-  live.finish();
-  if (!o.quiet) status_line(true);
   bool ok = true;
+  if (!source->finish(live, err)) {
+    fmt::print(stderr, "irbnav run: {}\n", err);
+    ok = false;
+  }
+  if (!o.quiet) status_line(true);
   for (TextWriter* w : {&out.solution, &out.fixes, &out.datagrams}) {
     if (w->isOpen() && !w->close(err)) {
       fmt::print(stderr, "irbnav run: {}\n", err);
       ok = false;
     }
   }
-  if (capture != nullptr && !capture->error().empty()) {
-    fmt::print(stderr, "irbnav run: capture: {}\n", capture->error());
-    ok = false;
-  }
   const ReplaySummary s = live.summary();
   const double wall_s = hal::durationToSeconds(hal::monotonicNow() - t0);
-  fmt::print("irbnav run: {} at {} baud, method {}, {:.1f} s{}\n", o.port, o.baud, o.method, wall_s,
-             px::interruptRequested() ? ", stopped by the user" : "");
+  fmt::print("irbnav run: {}, method {}, {:.1f} s{}\n", source->describe(), o.method, wall_s,
+             px::interruptRequested() ? ", stopped by the user" : (source_ended ? ", the recording ended" : ""));
+  if (!source->report().empty()) fmt::print("  {}\n", source->report());
   for (const std::string& line : summaryLines(s, 0.0)) fmt::print("  {}\n", line);
   std::string verdicts;
   for (int v = 0; v < static_cast<int>(fl::IngestVerdict::kCount); ++v) {
@@ -406,7 +363,7 @@ int runLive(const RunOptions& o) {
              static_cast<double>(px::peakResidentBytes()) / (1024.0 * 1024.0));
   if (!o.record.empty()) {
     const std::string text = fmt::format("# irbnav {} run, recorded\nreplay: (cd {} && {})\n", IRBNAV_VERSION,
-                                         o.record, replayCommand(o));
+                                         o.record, replayCommand(o, *source));
     if (!writeTextFile(o.record + "/session.txt", text, err)) {
       fmt::print(stderr, "irbnav run: {}\n", err);
       ok = false;
@@ -421,7 +378,17 @@ int runLive(const RunOptions& o) {
 CommandAction addRunCommand(CLI::App& app) {
   auto o = std::make_shared<RunOptions>();
   CLI::App* cmd = app.add_subcommand("run", "Navigate live: a GX3-35, fixes from the fix link, the solution published (docs/live.md)");
-  addStreamingPortOptions(cmd, o->port, o->baud, o->rate_hz, "The GX3-35's serial port (/dev/ttyACM0, ...)");
+  CLI::Option* port =
+      addStreamingPortOptions(cmd, o->port, o->baud, o->rate_hz, "The GX3-35's serial port (/dev/ttyACM0, ...)", false);
+  CLI::Option* imu = cmd->add_option("--imu", o->imu,
+                                     "Instead of --port: a phone recording or irbnav IMU CSV, released in real time "
+                                     "(the phone stand-in; Sensor Logger: its accelerometer and gyroscope files)")
+                         ->expected(1, 2)
+                         ->excludes(port);
+  port->excludes(imu);
+  cmd->add_option("--format", o->imu_format, "With --imu: the recording's format")
+      ->check(CLI::IsMember(inputFormatNames()))
+      ->capture_default_str();
   cmd->add_flag("--increments", o->increments, "Stream and integrate Δθ/Δv instead of accel/gyro");
   cmd->add_option("--key", o->key, "The fix link's pre-shared key: a file of hex digits, mode 0600 (docs/formats.md)")
       ->required();
@@ -462,7 +429,7 @@ CommandAction addRunCommand(CLI::App& app) {
   cmd->add_flag("--quiet", o->quiet, "No status line");
   cmd->add_option("--realtime", o->realtime, "Run the loop SCHED_FIFO at this priority with memory locked (needs CAP_SYS_NICE)")
       ->check(CLI::Range(1, 99));
-  cmd->footer("Ctrl-C or SIGTERM stops cleanly: what was read is navigated, the record closed, the summary printed.\n"
+  cmd->footer("One of --port and --imu is required. Ctrl-C or SIGTERM stops cleanly: what was read is navigated, the record closed, the summary printed.\n"
               "Exit codes: 0 stopped by duration or signal; 1 a port, device, key, socket or file error; 2 bad usage.");
   return [o]() { return runLive(*o); };
 }

@@ -3,6 +3,7 @@
 // with forged, replayed and malformed datagrams on request (the bench test's attacks).
 #include <chrono>
 #include <cmath>
+#include <limits>
 #include <memory>
 #include <string>
 #include <thread>
@@ -30,6 +31,7 @@ struct SendFixOptions {
   std::string key;
   std::string to = "127.0.0.1:5600";
   std::int64_t t0_mono_us = INT64_MIN;
+  double start_at_s = std::numeric_limits<double>::quiet_NaN();
   double clock_offset_s = 0.0;
   double clock_skew_ppm = 0.0;
   std::uint64_t first_sequence = 1;
@@ -64,8 +66,11 @@ int runSendFix(const SendFixOptions& o) {
     fmt::print(stderr, "irbnav send-fix: {}: no fix to send\n", o.fixes);
     return 1;
   }
-  // The CSV's t = 0 on this machine's monotonic clock: given, or such that the first fix goes at once.
-  const hal::TimeUs t0 = o.t0_mono_us != INT64_MIN ? o.t0_mono_us : hal::monotonicNow() - fixes.front().t_rx_us;
+  // The CSV's t = 0 on this machine's monotonic clock: given; or such that the CSV's --start-at-s is now; or
+  // such that the first fix goes at once.
+  hal::TimeUs t0 = hal::monotonicNow() - fixes.front().t_rx_us;
+  if (o.t0_mono_us != INT64_MIN) t0 = o.t0_mono_us;
+  if (std::isfinite(o.start_at_s)) t0 = hal::monotonicNow() - hal::secondsToDuration(o.start_at_s);
   const auto sender = [&](hal::TimeUs mono_us) {
     const double drift = static_cast<double>(mono_us - t0) * o.clock_skew_ppm * 1e-6;
     return mono_us + hal::secondsToDuration(o.clock_offset_s) + static_cast<hal::TimeUs>(std::llround(drift));
@@ -148,6 +153,8 @@ CommandAction addSendFixCommand(CLI::App& app) {
   cmd->add_option("--to", o->to, "Where to send: HOST:PORT or unix:PATH")->capture_default_str();
   cmd->add_option("--t0-mono-us", o->t0_mono_us,
                   "This machine's CLOCK_MONOTONIC, µs, at the CSV's t = 0 (default: the first fix goes at once)");
+  cmd->add_option("--start-at-s", o->start_at_s, "The CSV's time that is now, s (e.g. 0: its t = 0 is when send-fix starts)")
+      ->excludes("--t0-mono-us");
   cmd->add_option("--clock-offset-s", o->clock_offset_s, "The sender clock's offset from the monotonic clock, s")
       ->capture_default_str();
   cmd->add_option("--clock-skew-ppm", o->clock_skew_ppm, "... and its drift, ppm")->capture_default_str();

@@ -31,6 +31,11 @@ void LiveNavigator::onDeviceBytes(std::span<const std::uint8_t> bytes, hal::Time
   decoder_.feed(bytes, hal::kTimeUnknownUs, *this);  // the replay's time base: receive times ignored
 }
 
+void LiveNavigator::onImuSample(const hal::ImuSample& sample, hal::TimeUs t_rx_host_us) {
+  chunk_rx_host_us_ = t_rx_host_us;
+  onImu(sample);
+}
+
 void LiveNavigator::finish() { decoder_.finish(*this); }
 
 void LiveNavigator::onImu(const hal::ImuSample& s) {

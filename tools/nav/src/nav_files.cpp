@@ -290,6 +290,11 @@ std::string formatTrajectoryRow(const TrajectoryRow& r) {
   return out;
 }
 
+std::string formatImuRowExact(const hal::ImuSample& s) {
+  return fmt::format("{},{},{},{},{},{},{}", seconds(s.t_meas_us), s.f_b_mps2[0], s.f_b_mps2[1], s.f_b_mps2[2],
+                     s.omega_b_radps[0], s.omega_b_radps[1], s.omega_b_radps[2]);
+}
+
 std::string formatImuRow(const hal::ImuSample& s) {
   std::array<double, 3> f = s.f_b_mps2, w = s.omega_b_radps;
   if (s.kind == hal::ImuKind::kIncrement && s.dt_us > 0) {

@@ -4,9 +4,9 @@
 /// datagrams in, each with its arrival time on the rig's monotonic clock; the real-time solution out. It
 /// reads no clock and no device, so a test drives it exactly as the live loop does.
 ///
-/// Time bases (docs/live.md, "Clock domains"). The navigator runs on the IMU's clock, decoded exactly as
-/// `irbnav replay --format mip` decodes a capture (host receive times ignored, t = 0 at the first AHRS
-/// packet). The rig↔IMU offset is estimated from the bytes' arrival times (DeviceTimeMapper: the lower
+/// Time bases (docs/live.md, "Clock domains"). The navigator runs on the IMU's clock: for the GX3-35's bytes
+/// decoded exactly as `irbnav replay --format mip` decodes a capture (host receive times ignored, t = 0 at
+/// the first AHRS packet); for samples given one by one (onImuSample), their own times. The rig↔IMU offset is estimated from the bytes' arrival times (DeviceTimeMapper: the lower
 /// envelope of arrival − device time). A fix's times come from FixIngest on the rig's clock (the sender's
 /// offset estimated there) and are mapped onto the IMU's; its arrival is moved after the newest sample
 /// and after the previous fix if need be, so the fix is seen at the same sample when the record is replayed.
@@ -68,6 +68,9 @@ class LiveNavigator final : private drivers::gx3::Gx3Listener {
 
   /// Device bytes, in the order the capture records them, received at t_rx_host_us (rig clock).
   void onDeviceBytes(std::span<const std::uint8_t> bytes, hal::TimeUs t_rx_host_us);
+  /// One IMU sample from a source that is not the GX3-35's bytes (a phone recording paced in real time),
+  /// made available at t_rx_host_us (rig clock), on the source's own time base.
+  void onImuSample(const hal::ImuSample& sample, hal::TimeUs t_rx_host_us);
   /// One datagram from the fix link (true_length > bytes.size() when it was cut to the buffer).
   drivers::fixlink::IngestVerdict onFixDatagram(std::span<const std::uint8_t> bytes, std::size_t true_length,
                                                 hal::TimeUs t_rx_host_us);

@@ -96,5 +96,7 @@ inline constexpr const char* kImuCsvHeader = "t_s,ax_mps2,ay_mps2,az_mps2,gx_rad
 std::string formatTrajectoryRow(const TrajectoryRow& r);
 /// A rate sample as an IMU CSV row (increments are divided by their dt).
 std::string formatImuRow(const hal::ImuSample& s);
+/// A rate sample with the shortest text that reads back to the same doubles (a live run's record).
+std::string formatImuRowExact(const hal::ImuSample& s);
 
 }  // namespace irbnav::tools

@@ -1,0 +1,49 @@
+#!/usr/bin/env bash
+# run_recording.sh IRBNAV...: `irbnav run` with a recording as its IMU source (the phone stand-in, released
+# in real time) on a simulated walk, fixes from `irbnav send-fix` over a Unix socket; the run must apply
+# them, stop at --duration with its summary, and its record (imu.csv, fixes.csv) must replay through
+# `irbnav replay` to the live solution, byte for byte. Then SIGTERM stops a run cleanly, its record closed.
+# IRBNAV may be prefixed by an emulator (qemu-aarch64).
+set -u
+dir=$(mktemp -d)
+pids=()
+trap 'for p in "${pids[@]}"; do kill "$p" 2>/dev/null; done; wait 2>/dev/null; rm -rf "$dir"' EXIT
+fail() { echo "run_recording.sh: FAILED: $*"; for f in "$dir"/*.log; do echo "--- $f"; cat "$f"; done; exit 1; }
+
+(umask 077; echo 00112233445566778899aabbccddeeff > "$dir/fix.key")
+"$@" sim --duration 20 --out "$dir/walk" > "$dir/sim.log" 2>&1 || fail "irbnav sim failed"
+# Fixes from 2 s, every second, 1 s late: all arrive within the 8 s run.
+"$@" fixes --truth "$dir/walk/truth.csv" --interval 1 --first 2 --latency 1 --out "$dir/all.csv" > /dev/null 2>&1 \
+  || fail "irbnav fixes failed"
+awk -F, '/^#/ || $1 == "t_capture_s" || $2 < 7' "$dir/all.csv" > "$dir/fixes.csv"
+
+"$@" run --imu "$dir/walk/imu.csv" --key "$dir/fix.key" --fix-listen "" --fix-socket "unix:$dir/fix.sock" \
+  --method eskf --duration 8 --record "$dir/rec" --quiet > "$dir/run.log" 2>&1 &
+run_pid=$!
+pids+=($run_pid)
+for _ in $(seq 200); do [ -S "$dir/fix.sock" ] && break; sleep 0.05; done
+[ -S "$dir/fix.sock" ] || fail "irbnav run did not open its fix socket"
+"$@" send-fix --fixes "$dir/fixes.csv" --key "$dir/fix.key" --to "unix:$dir/fix.sock" --start-at-s 0 --quiet \
+  > "$dir/send.log" 2>&1 || fail "irbnav send-fix failed"
+wait "$run_pid" || fail "irbnav run failed"
+grep -q "paced in real time" "$dir/run.log" || fail "the run does not say where its samples came from"
+applied=$(sed -nE 's/^  fixes: [0-9]+ in the file, ([0-9]+) applied.*/\1/p' "$dir/run.log")
+[ "${applied:-0}" -ge 3 ] || fail "only ${applied:-0} fixes applied"
+(cd "$dir/rec" && "$@" replay --imu imu.csv --format csv --fixes fixes.csv --method eskf --out replayed.csv --quiet \
+  > ../replay.log 2>&1) || fail "the replay of the record failed"
+cmp <(grep -v '^#' "$dir/rec/solution.csv") <(grep -v '^#' "$dir/rec/replayed.csv") \
+  || fail "the record does not replay to the live solution"
+rows=$(grep -vc '^#' "$dir/rec/solution.csv")
+[ "$rows" -ge 700 ] || fail "only $rows solution rows in 8 s at 100 Hz"
+
+# SIGTERM: a clean stop, the summary printed, the record complete and replayable.
+"$@" run --imu "$dir/walk/imu.csv" --key "$dir/fix.key" --fix-listen "" --record "$dir/rec2" --quiet \
+  > "$dir/run2.log" 2>&1 &
+run_pid=$!
+pids+=($run_pid)
+sleep 3
+kill -TERM "$run_pid"
+wait "$run_pid" || fail "irbnav run did not stop cleanly on SIGTERM"
+grep -q "stopped by the user" "$dir/run2.log" || fail "no summary after SIGTERM"
+grep -q "^replay: " "$dir/rec2/session.txt" || fail "the record has no session.txt after SIGTERM"
+echo "run_recording.sh: ok: $applied fixes applied, the record's $rows rows replay bit for bit; SIGTERM stops cleanly"

@@ -1,0 +1,227 @@
+// The live run's IMU sources (live_sources.hpp).
+#include "live_sources.hpp"
+
+#include <fmt/format.h>
+
+#include "gx3_streaming.hpp"
+#include "irbnav/hal/clock.hpp"
+#include "irbnav/platform/posix/serial_port.hpp"
+#include "irbnav/platform/replay/capture_writer.hpp"
+#include "irbnav/platform/replay/recording_byte_stream.hpp"
+
+namespace irbnav::tools {
+
+namespace {
+
+namespace gx3 = drivers::gx3;
+
+struct Quiet final : gx3::Gx3Listener {};
+
+// The recording decorator's sink: the capture file (if recording) and, in the same order, the navigator.
+class TeeSink final : public platform::replay::CaptureSink {
+ public:
+  TeeSink(LiveNavigator& live, platform::replay::CaptureSink* file) : live_(live), file_(file) {}
+  bool received(std::span<const std::uint8_t> bytes, hal::TimeUs t_rx_us) override {
+    live_.onDeviceBytes(bytes, t_rx_us);
+    return file_ == nullptr || file_->received(bytes, t_rx_us);
+  }
+  bool sent(std::span<const std::uint8_t> bytes, hal::TimeUs t_us) override {
+    return file_ == nullptr || file_->sent(bytes, t_us);
+  }
+  bool event(hal::Status status, const std::string& note, hal::TimeUs t_us) override {
+    return file_ == nullptr || file_->event(status, note, t_us);
+  }
+  const std::string& error() const override { return file_ != nullptr ? file_->error() : none_; }
+  std::uint64_t bytesWritten() const override { return file_ != nullptr ? file_->bytesWritten() : 0; }
+
+ private:
+  LiveNavigator& live_;
+  platform::replay::CaptureSink* file_;
+  std::string none_;
+};
+
+class Gx3Source final : public LiveSource {
+ public:
+  explicit Gx3Source(const LiveSourceOptions& o) : o_(o) {}
+
+  bool start(LiveNavigator& live) override {
+    std::string err;
+    if (!o_.record_dir.empty()) {
+      capture_ = std::make_unique<platform::replay::TimestampedCaptureWriter>();
+      const std::vector<std::string> header = {"format=irbnav-capture", "version=1",
+                                               std::string("tool=irbnav ") + IRBNAV_VERSION + " run",
+                                               "port=" + o_.port, "baud=" + std::to_string(o_.baud)};
+      if (!capture_->open(o_.record_dir + "/capture.irbcap", header, err)) {
+        fmt::print(stderr, "irbnav run: --record: {}\n", err);
+        return false;
+      }
+    }
+    if (!port_.open(o_.port, o_.baud)) {
+      fmt::print(stderr, "irbnav run: {}\n", port_.error());
+      return false;
+    }
+    tee_ = std::make_unique<TeeSink>(live, capture_.get());
+    rec_ = std::make_unique<platform::replay::RecordingByteStream>(port_, *tee_, hal::monotonicNow);
+    gx3::Gx3DeviceConfig dcfg;
+    dcfg.decoder.packet_timeout_us = gx3::mipPacketTimeoutUs(o_.baud);
+    dev_ = std::make_unique<gx3::Gx3Device>(*rec_, hal::monotonicNow, quiet_, dcfg);
+    return configure();
+  }
+
+  bool poll(LiveNavigator& /*live*/, hal::TimeUs now) override {
+    if (!link_down_) {
+      for (int k = 0; k < 64; ++k) {  // everything that arrived since the last tick, bounded
+        const hal::Status st = dev_->pump(0);
+        if (st == hal::Status::kTimeout) break;
+        if (st == hal::Status::kDisconnected || st == hal::Status::kIoError) {
+          fmt::print(stderr, "\nirbnav run: {}: retrying every 0.5 s (Ctrl-C to stop)\n", port_.error());
+          link_down_ = true;
+          next_retry_ = now;
+          break;
+        }
+      }
+    } else if (now >= next_retry_) {
+      next_retry_ = now + 500'000;
+      if (port_.reconnect()) {
+        ++reconnects_;
+        fmt::print(stderr, "irbnav run: {} is back\n", o_.port);
+        tee_->event(hal::Status::kOk, "reconnected", hal::monotonicNow());
+        link_down_ = !configure();
+      }
+    }
+    return true;
+  }
+
+  bool finish(LiveNavigator& live, std::string& error) override {
+    for (int k = 0; k < 1024 && !link_down_ && dev_->pump(0) == hal::Status::kOk; ++k) {
+    }
+    live.finish();
+    if (capture_ != nullptr && !capture_->error().empty()) {
+      error = "capture: " + capture_->error();
+      return false;
+    }
+    return true;
+  }
+
+  std::string describe() const override { return fmt::format("the GX3-35 on {} at {} baud", o_.port, o_.baud); }
+  std::string replayInputArguments() const override {
+    return std::string("--imu capture.irbcap --format mip") + (o_.increments ? " --increments" : "");
+  }
+  std::uint64_t reconnects() const override { return reconnects_; }
+
+ private:
+  bool configure() {
+    return startStreaming(*dev_, StreamSetup{o_.rate_hz, 0, o_.increments}, o_.port, o_.baud, "irbnav run");
+  }
+
+  LiveSourceOptions o_;
+  platform::posix::SerialPort port_;
+  std::unique_ptr<platform::replay::TimestampedCaptureWriter> capture_;
+  std::unique_ptr<TeeSink> tee_;
+  std::unique_ptr<platform::replay::RecordingByteStream> rec_;
+  Quiet quiet_;
+  std::unique_ptr<gx3::Gx3Device> dev_;
+  bool link_down_ = false;
+  hal::TimeUs next_retry_ = 0;
+  std::uint64_t reconnects_ = 0;
+};
+
+// A recording released in real time: sample k goes to the navigator when the rig's clock has advanced by
+// its time since the first sample. The record keeps the samples as irbnav IMU CSV, exact.
+class RecordingSource final : public LiveSource {
+ public:
+  explicit RecordingSource(const LiveSourceOptions& o) : o_(o) {}
+
+  bool start(LiveNavigator& /*live*/) override {
+    std::string err;
+    if (!o_.record_dir.empty()) {
+      if (!imu_out_.open(o_.record_dir + "/imu.csv", err)) {
+        fmt::print(stderr, "irbnav run: --record: {}\n", err);
+        return false;
+      }
+    }
+    input_ = openImuInput(InputOptions{o_.imu, o_.imu_format, false}, err);
+    if (input_ == nullptr) {
+      fmt::print(stderr, "irbnav run: {}\n", err);
+      return false;
+    }
+    if (input_->formatName() == "mip") {
+      fmt::print(stderr, "irbnav run: --imu takes a phone recording or irbnav IMU CSV; to stream a GX3-35 capture "
+                         "live, serve it with `irbnav emulate --capture` and run on its port\n");
+      return false;
+    }
+    writeHeader(imu_out_,
+                fmt::format("irbnav {} run: the IMU samples of {} as navigated, exact; times on the recording's "
+                            "own time base",
+                            IRBNAV_VERSION, fmt::join(o_.imu, " ")),
+                kImuCsvHeader);
+    have_next_ = nextSample();
+    return true;
+  }
+
+  bool poll(LiveNavigator& live, hal::TimeUs now) override {
+    while (have_next_) {
+      if (t_start_ == hal::kTimeUnknownUs) {
+        t_start_ = now;
+        t_first_ = next_.t_meas_us;
+      }
+      if (now - t_start_ < next_.t_meas_us - t_first_) break;
+      if (imu_out_.isOpen()) imu_out_.line(formatImuRowExact(next_));
+      live.onImuSample(next_, now);
+      ++released_;
+      have_next_ = nextSample();
+    }
+    return have_next_;
+  }
+
+  bool finish(LiveNavigator& live, std::string& error) override {
+    live.finish();
+    if (!input_->error().empty()) {
+      error = input_->error();
+      return false;
+    }
+    return !imu_out_.isOpen() || imu_out_.close(error);
+  }
+
+  std::string describe() const override {
+    return fmt::format("{} ({}), paced in real time", fmt::join(o_.imu, " "), input_ ? input_->formatName() : "?");
+  }
+  std::string replayInputArguments() const override { return "--imu imu.csv --format csv"; }
+  std::string report() const override {
+    return fmt::format("recording: {} samples released{}", released_, have_next_ ? "" : ", to its end");
+  }
+
+ private:
+  // The next rate sample (device attitudes do not come from these formats).
+  bool nextSample() {
+    InputEvent e;
+    while (input_->next(e)) {
+      if (e.kind == InputEvent::Kind::kImu) {
+        next_ = e.imu;
+        return true;
+      }
+    }
+    return false;
+  }
+
+  LiveSourceOptions o_;
+  std::unique_ptr<ImuInput> input_;
+  TextWriter imu_out_;
+  hal::ImuSample next_{};
+  bool have_next_ = false;
+  hal::TimeUs t_start_ = hal::kTimeUnknownUs, t_first_ = 0;
+  std::uint64_t released_ = 0;
+};
+
+}  // namespace
+
+std::unique_ptr<LiveSource> makeLiveSource(const LiveSourceOptions& o, std::string& error) {
+  if (o.port.empty() == o.imu.empty()) {
+    error = "give either --port (a GX3-35) or --imu (a recording paced in real time)";
+    return nullptr;
+  }
+  if (!o.port.empty()) return std::make_unique<Gx3Source>(o);
+  return std::make_unique<RecordingSource>(o);
+}
+
+}  // namespace irbnav::tools
