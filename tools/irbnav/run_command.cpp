@@ -34,12 +34,7 @@ namespace fl = drivers::fixlink;
 namespace px = platform::posix;
 
 struct RunOptions {
-  std::string port;
-  std::vector<std::string> imu;
-  std::string imu_format = "auto";
-  std::uint32_t baud = 115200;
-  std::uint16_t rate_hz = 0;
-  bool increments = false;
+  LiveSourceOptions src;  ///< --port, --baud, --rate, --increments, or --imu, --format
   std::string key;
   std::string fix_listen = "127.0.0.1:5600";
   std::string fix_socket;
@@ -121,7 +116,7 @@ std::string replayCommand(const RunOptions& o, const LiveSource& source) {
 
 int runLive(const RunOptions& o) {
   // Usage first (exit 2), before any file or socket is touched.
-  if (o.port.empty() && o.imu.empty()) {
+  if (o.src.port.empty() && o.src.imu.empty()) {
     fmt::print(stderr, "irbnav run: give --port (a GX3-35) or --imu (a recording released in real time)\n");
     return 2;
   }
@@ -163,7 +158,7 @@ int runLive(const RunOptions& o) {
   cfg.replay.use_float = o.scalar == "float";
   cfg.replay.horizon_us = hal::secondsToDuration(o.horizon_s);
   cfg.replay.loop.budget_replay_steps = o.budget_steps;
-  cfg.prefer_increments = o.increments;
+  cfg.prefer_increments = o.src.increments;
   cfg.ingest.clock = o.sender_clock == "fixed" ? fl::SenderClock::kFixed : fl::SenderClock::kEstimate;
   cfg.ingest.clock_offset_us = hal::secondsToDuration(o.clock_offset_s);
 
@@ -191,7 +186,7 @@ int runLive(const RunOptions& o) {
                 fmt::format("irbnav {} run: the live solution, one row per IMU sample; times: seconds on the IMU's "
                             "time base ({})",
                             IRBNAV_VERSION,
-                            o.imu.empty() ? "the GX3-35's internal timestamp, unwrapped, 0 at the first AHRS packet"
+                            o.src.imu.empty() ? "the GX3-35's internal timestamp, unwrapped, 0 at the first AHRS packet"
                                           : "the recording's own"),
                 kTrajectoryHeader);
     writeHeader(out.fixes,
@@ -201,13 +196,7 @@ int runLive(const RunOptions& o) {
                 "t_rx_mono_s,verdict,length,hex");
   }
 
-  LiveSourceOptions so;
-  so.port = o.port;
-  so.baud = o.baud;
-  so.rate_hz = o.rate_hz;
-  so.increments = o.increments;
-  so.imu = o.imu;
-  so.imu_format = o.imu_format;
+  LiveSourceOptions so = o.src;
   so.record_dir = o.record;
   std::unique_ptr<LiveSource> source = makeLiveSource(so, err);
   if (source == nullptr) {
@@ -379,17 +368,17 @@ CommandAction addRunCommand(CLI::App& app) {
   auto o = std::make_shared<RunOptions>();
   CLI::App* cmd = app.add_subcommand("run", "Navigate live: a GX3-35, fixes from the fix link, the solution published (docs/live.md)");
   CLI::Option* port =
-      addStreamingPortOptions(cmd, o->port, o->baud, o->rate_hz, "The GX3-35's serial port (/dev/ttyACM0, ...)", false);
-  CLI::Option* imu = cmd->add_option("--imu", o->imu,
+      addStreamingPortOptions(cmd, o->src.port, o->src.baud, o->src.rate_hz, "The GX3-35's serial port (/dev/ttyACM0, ...)", false);
+  CLI::Option* imu = cmd->add_option("--imu", o->src.imu,
                                      "Instead of --port: a phone recording or irbnav IMU CSV, released in real time "
                                      "(the phone stand-in; Sensor Logger: its accelerometer and gyroscope files)")
                          ->expected(1, 2)
                          ->excludes(port);
   port->excludes(imu);
-  cmd->add_option("--format", o->imu_format, "With --imu: the recording's format")
+  cmd->add_option("--format", o->src.imu_format, "With --imu: the recording's format")
       ->check(CLI::IsMember(inputFormatNames()))
       ->capture_default_str();
-  cmd->add_flag("--increments", o->increments, "Stream and integrate Δθ/Δv instead of accel/gyro");
+  cmd->add_flag("--increments", o->src.increments, "Stream and integrate Δθ/Δv instead of accel/gyro");
   cmd->add_option("--key", o->key, "The fix link's pre-shared key: a file of hex digits, mode 0600 (docs/formats.md)")
       ->required();
   cmd->add_option("--fix-listen", o->fix_listen, "UDP endpoint the fixes arrive on (loopback unless --allow-remote); empty: none")
