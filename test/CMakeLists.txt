@@ -89,7 +89,7 @@ if(IRBNAV_BUILD_TOOLS AND NOT CMAKE_CROSSCOMPILING AND CMAKE_BUILD_TYPE STREQUAL
   set_tests_properties(irbnav_accuracy_tests PROPERTIES LABELS "accuracy")
 endif()
 irbnav_add_test_binary(irbnav_phone_mems_tests
-  SOURCES unit/drivers/phone_mems/phone_decode_test.cpp
+  SOURCES unit/drivers/phone_mems/phone_decode_test.cpp unit/drivers/phone_mems/phone_stream_decoder_test.cpp
   LIBS irbnav_drv_phone_mems)
 
 if(IRBNAV_BUILD_TOOLS)

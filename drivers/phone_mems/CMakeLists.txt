@@ -4,6 +4,7 @@ add_library(irbnav_drv_phone_mems STATIC
   src/imu_stream_merger.cpp
   src/phone_format.cpp
   src/phone_row.cpp
+  src/phone_stream_decoder.cpp
   src/text_fields.cpp
 )
 add_library(irbnav::drv_phone_mems ALIAS irbnav_drv_phone_mems)

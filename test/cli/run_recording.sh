@@ -1,6 +1,7 @@
 #!/usr/bin/env bash
 # run_recording.sh IRBNAV...: `irbnav run` with a recording as its IMU source (the phone stand-in, released
-# in real time) on a simulated walk, fixes from `irbnav send-fix` over a Unix socket; the run must apply
+# in real time), then with the live phone link (`send-imu` streaming the walk as a phone would), on a
+# simulated walk, fixes from `irbnav send-fix` over a Unix socket; the run must apply
 # them, stop at --duration with its summary, and its record (imu.csv, fixes.csv) must replay through
 # `irbnav replay` to the live solution, byte for byte. Then SIGTERM stops a run cleanly, its record closed.
 # IRBNAV may be prefixed by an emulator (qemu-aarch64).
@@ -36,6 +37,31 @@ cmp <(grep -v '^#' "$dir/rec/solution.csv") <(grep -v '^#' "$dir/rec/replayed.cs
 rows=$(grep -vc '^#' "$dir/rec/solution.csv")
 [ "$rows" -ge 700 ] || fail "only $rows solution rows in 8 s at 100 Hz"
 
+# The live phone link: the walk streamed as a phone would (irbnav IMU CSV lines over a socket, a corrupt line
+# every 50 samples, the stream cut every 37 bytes across lines as a TCP relay would), navigated as it arrives; the corrupt lines counted and skipped; the record bit for bit.
+"$@" run --phone-listen "unix:$dir/phone.sock" --key "$dir/fix.key" --fix-listen "" --fix-socket "unix:$dir/fix2.sock" \
+  --method eskf --duration 6 --record "$dir/rec3" --quiet > "$dir/run3.log" 2>&1 &
+run_pid=$!
+pids+=($run_pid)
+for _ in $(seq 200); do [ -S "$dir/phone.sock" ] && [ -S "$dir/fix2.sock" ] && break; sleep 0.05; done
+[ -S "$dir/phone.sock" ] || fail "irbnav run did not open its phone socket"
+"$@" send-imu --imu "$dir/walk/imu.csv" --to "unix:$dir/phone.sock" --corrupt-every 50 --chunk-bytes 37 --quiet > "$dir/send-imu.log" 2>&1 &
+imu_pid=$!
+pids+=($imu_pid)
+"$@" send-fix --fixes "$dir/fixes.csv" --key "$dir/fix.key" --to "unix:$dir/fix2.sock" --start-at-s 0 --quiet \
+  > "$dir/send2.log" 2>&1 || fail "irbnav send-fix failed"
+wait "$run_pid" || fail "irbnav run on the phone stream failed"
+kill "$imu_pid" 2>/dev/null
+grep -q "the phone stream on unix:" "$dir/run3.log" || fail "the run does not say where its samples came from"
+n3=$(sed -nE 's/^  phone stream: .* ([0-9]+) IMU samples;.*/\1/p' "$dir/run3.log")
+bad3=$(sed -nE 's/.* ([0-9]+) bad numbers.*/\1/p' "$dir/run3.log")
+[ "${n3:-0}" -ge 400 ] || fail "only ${n3:-0} samples from the phone stream in 6 s"
+[ "${bad3:-0}" -ge 5 ] || fail "the corrupt lines were not counted (${bad3:-0})"
+(cd "$dir/rec3" && "$@" replay --imu imu.csv --format csv --fixes fixes.csv --method eskf --out replayed.csv --quiet \
+  > ../replay3.log 2>&1) || fail "the replay of the phone stream's record failed"
+cmp <(grep -v '^#' "$dir/rec3/solution.csv") <(grep -v '^#' "$dir/rec3/replayed.csv") \
+  || fail "the phone stream's record does not replay to the live solution"
+
 # SIGTERM: a clean stop, the summary printed, the record complete and replayable.
 "$@" run --imu "$dir/walk/imu.csv" --key "$dir/fix.key" --fix-listen "" --record "$dir/rec2" --quiet \
   > "$dir/run2.log" 2>&1 &
@@ -46,4 +72,4 @@ kill -TERM "$run_pid"
 wait "$run_pid" || fail "irbnav run did not stop cleanly on SIGTERM"
 grep -q "stopped by the user" "$dir/run2.log" || fail "no summary after SIGTERM"
 grep -q "^replay: " "$dir/rec2/session.txt" || fail "the record has no session.txt after SIGTERM"
-echo "run_recording.sh: ok: $applied fixes applied, the record's $rows rows replay bit for bit; SIGTERM stops cleanly"
+echo "run_recording.sh: ok: $applied fixes applied, the record's $rows rows replay bit for bit; the phone stream's $n3 samples too ($bad3 corrupt lines skipped); SIGTERM stops cleanly"

@@ -16,6 +16,7 @@ add_executable(irbnav
   replay_command.cpp
   run_command.cpp
   send_fix_command.cpp
+  send_imu_command.cpp
   selfcheck_command.cpp
   sim_command.cpp
   table_command.cpp

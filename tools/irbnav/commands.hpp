@@ -60,6 +60,9 @@ CommandAction addRunCommand(CLI::App& app);
 /// `irbnav send-fix --fixes F --key K`: fixes as signed datagrams, paced (docs/live.md).
 CommandAction addSendFixCommand(CLI::App& app);
 
+/// `irbnav send-imu --imu F --to ADDR`: a recording streamed as a phone would (docs/live.md).
+CommandAction addSendImuCommand(CLI::App& app);
+
 /// `irbnav listen --from ADDR`: the solution stream received, counted, and measured against a truth.
 CommandAction addListenCommand(CLI::App& app);
 

@@ -1,10 +1,15 @@
 // The live run's IMU sources (live_sources.hpp).
 #include "live_sources.hpp"
 
+#include <array>
+#include <string_view>
+
 #include <fmt/format.h>
 
 #include "gx3_streaming.hpp"
+#include "irbnav/drivers/phone_mems/phone_stream_decoder.hpp"
 #include "irbnav/hal/clock.hpp"
+#include "irbnav/platform/posix/datagram_socket.hpp"
 #include "irbnav/platform/posix/serial_port.hpp"
 #include "irbnav/platform/replay/capture_writer.hpp"
 #include "irbnav/platform/replay/recording_byte_stream.hpp"
@@ -213,14 +218,118 @@ class RecordingSource final : public LiveSource {
   std::uint64_t released_ = 0;
 };
 
+// A phone streaming its app's text lines over UDP, the header first, cut into datagrams anywhere (a line
+// split across two is joined): the live phone link. Samples go to the navigator as they arrive, on the phone's time base; the record keeps them as
+// irbnav IMU CSV, exact. Bad lines are counted and skipped; a datagram cut to the buffer is counted too.
+class PhoneStreamSource final : public LiveSource {
+ public:
+  explicit PhoneStreamSource(const LiveSourceOptions& o) : o_(o), decoder_(request(o)) {}
+
+  bool start(LiveNavigator& /*live*/) override {
+    std::string err;
+    platform::posix::DatagramEndpoint at;
+    if (!platform::posix::parseDatagramEndpoint(o_.phone_listen, at, err) || !socket_.bind(at, o_.allow_remote, err)) {
+      fmt::print(stderr, "irbnav run: --phone-listen: {}\n", err);
+      return false;
+    }
+    if (!o_.record_dir.empty()) {
+      if (!imu_out_.open(o_.record_dir + "/imu.csv", err)) {
+        fmt::print(stderr, "irbnav run: --record: {}\n", err);
+        return false;
+      }
+      writeHeader(imu_out_,
+                  fmt::format("irbnav {} run: the IMU samples of the phone stream on {} as navigated, exact; times "
+                              "on the phone's time base",
+                              IRBNAV_VERSION, o_.phone_listen),
+                  kImuCsvHeader);
+    }
+    return true;
+  }
+
+  bool poll(LiveNavigator& live, hal::TimeUs now) override {
+    for (int k = 0; k < 256; ++k) {  // drain, bounded
+      const platform::posix::DatagramReceive r = socket_.receive(buf_);
+      if (r.status != platform::posix::DatagramReceive::Status::kDatagram) break;
+      ++datagrams_;
+      if (r.truncated) {
+        ++truncated_;
+        continue;
+      }
+      // A stream of lines, cut anywhere: a line split across datagrams (a TCP relay's chunks) is joined.
+      carry_.append(reinterpret_cast<const char*>(buf_.data()), r.length);
+      std::size_t start = 0;
+      for (std::size_t nl = carry_.find('\n'); nl != std::string::npos; nl = carry_.find('\n', start)) {
+        lineIn(std::string_view(carry_).substr(start, nl - start));
+        start = nl + 1;
+      }
+      carry_.erase(0, start);
+      if (carry_.size() > drivers::phone_mems::PhoneStreamDecoder::kMaxLineBytes) {
+        lineIn(carry_);  // too long: counted and skipped by the decoder
+        carry_.clear();
+      }
+      hal::ImuSample s;
+      while (decoder_.pop(s)) {
+        if (imu_out_.isOpen()) imu_out_.line(formatImuRowExact(s));
+        live.onImuSample(s, now);
+      }
+    }
+    return true;
+  }
+
+  bool finish(LiveNavigator& live, std::string& error) override {
+    live.finish();
+    return !imu_out_.isOpen() || imu_out_.close(error);
+  }
+
+  std::string describe() const override { return "the phone stream on " + o_.phone_listen; }
+  std::string replayInputArguments() const override { return "--imu imu.csv --format csv"; }
+  std::string report() const override {
+    const auto& c = decoder_.counters();
+    const auto& m = decoder_.merged();
+    return fmt::format("phone stream: {} datagrams ({} too long), {} lines, {} rows, {} IMU samples; skipped: {} "
+                       "before a header, {} too short, {} bad numbers, {} bad times, {} too long; dropped by the "
+                       "merge: {} duplicate, {} backwards",
+                       datagrams_, truncated_, c.lines, c.rows, m.imu_out, c.before_header, c.too_short,
+                       c.bad_number, c.bad_time, c.too_long, m.accel_duplicates + m.gyro_duplicates,
+                       m.accel_backwards + m.gyro_backwards);
+  }
+
+ private:
+  void lineIn(std::string_view line) {
+    if (decoder_.line(line) == drivers::phone_mems::StreamLine::kBadHeader && !warned_) {
+      fmt::print(stderr, "\nirbnav run: the phone stream's first line is not a header of a known format "
+                         "(waiting for one; --format names it)\n");
+      warned_ = true;
+    }
+  }
+
+  static drivers::phone_mems::PlanRequest request(const LiveSourceOptions& o) {
+    drivers::phone_mems::PlanRequest r;
+    const std::string name = o.imu_format == "csv" ? "irbnav" : o.imu_format;
+    if (!drivers::phone_mems::phoneFormatFromName(name, r.format)) r.format = drivers::phone_mems::PhoneFormat::kAuto;
+    return r;
+  }
+
+  LiveSourceOptions o_;
+  platform::posix::DatagramSocket socket_;
+  drivers::phone_mems::PhoneStreamDecoder decoder_;
+  std::array<std::uint8_t, 65536> buf_{};
+  TextWriter imu_out_;
+  std::string carry_;  // the last datagram's incomplete line
+  std::uint64_t datagrams_ = 0, truncated_ = 0;
+  bool warned_ = false;
+};
+
 }  // namespace
 
 std::unique_ptr<LiveSource> makeLiveSource(const LiveSourceOptions& o, std::string& error) {
-  if (o.port.empty() == o.imu.empty()) {
-    error = "give either --port (a GX3-35) or --imu (a recording paced in real time)";
+  const int given = int(!o.port.empty()) + int(!o.imu.empty()) + int(!o.phone_listen.empty());
+  if (given != 1) {
+    error = "give one of --port (a GX3-35), --phone-listen (a phone's stream) or --imu (a recording in real time)";
     return nullptr;
   }
   if (!o.port.empty()) return std::make_unique<Gx3Source>(o);
+  if (!o.phone_listen.empty()) return std::make_unique<PhoneStreamSource>(o);
   return std::make_unique<RecordingSource>(o);
 }
 

@@ -1,7 +1,8 @@
 #pragma once
 // Where `irbnav run` gets its IMU samples (docs/live.md): a GX3-35 on a serial port (brought up, read
-// through the recording decorator, reconnected after an unplug), or a recording (a phone app's file or
-// irbnav IMU CSV) released in real time, the phone stand-in of the bench. Each feeds the LiveNavigator
+// through the recording decorator, reconnected after an unplug); a phone streaming its app's text lines
+// over UDP (the live phone link); or a recording (a phone app's file or irbnav IMU CSV) released in real
+// time, the phone's stand-in on the bench. Each feeds the LiveNavigator
 // and, when recording, writes what `irbnav replay` needs to give the same solution again.
 #include <cstdint>
 #include <memory>
@@ -19,8 +20,10 @@ struct LiveSourceOptions {
   std::uint32_t baud = 115200;
   std::uint16_t rate_hz = 0;
   bool increments = false;
-  std::vector<std::string> imu;  ///< ... or a recording, paced in real time.
-  std::string imu_format = "auto";
+  std::vector<std::string> imu;  ///< ... or a recording, paced in real time ...
+  std::string imu_format = "auto";  ///< (also the phone stream's format)
+  std::string phone_listen;      ///< ... or a phone's text stream on this UDP endpoint.
+  bool allow_remote = false;     ///< The phone stream from a non-loopback address.
   std::string record_dir;        ///< Empty: no record.
 };
 
@@ -42,7 +45,8 @@ class LiveSource {
   virtual std::string report() const { return std::string(); }
 };
 
-/// The GX3-35 (options.port) or the recording (options.imu); nullptr with `error` when neither or both.
+/// The GX3-35 (options.port), the phone stream (phone_listen) or the recording (imu); nullptr with `error`
+/// unless exactly one is given.
 std::unique_ptr<LiveSource> makeLiveSource(const LiveSourceOptions& options, std::string& error);
 
 }  // namespace irbnav::tools

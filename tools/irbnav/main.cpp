@@ -35,6 +35,7 @@ int main(int argc, char** argv) {
   irbnav::tools::CommandAction run = irbnav::tools::addRunCommand(app);
   irbnav::tools::CommandAction send_fix = irbnav::tools::addSendFixCommand(app);
   irbnav::tools::CommandAction listen = irbnav::tools::addListenCommand(app);
+  irbnav::tools::CommandAction send_imu = irbnav::tools::addSendImuCommand(app);
 
   try {
     app.parse(argc, argv);
@@ -62,6 +63,7 @@ int main(int argc, char** argv) {
   if (app.got_subcommand("run")) return run();
   if (app.got_subcommand("send-fix")) return send_fix();
   if (app.got_subcommand("listen")) return listen();
+  if (app.got_subcommand("send-imu")) return send_imu();
   std::fprintf(stderr, "irbnav: no command given (try --help)\n");
   return 2;
 }

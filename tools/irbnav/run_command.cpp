@@ -116,8 +116,9 @@ std::string replayCommand(const RunOptions& o, const LiveSource& source) {
 
 int runLive(const RunOptions& o) {
   // Usage first (exit 2), before any file or socket is touched.
-  if (o.src.port.empty() && o.src.imu.empty()) {
-    fmt::print(stderr, "irbnav run: give --port (a GX3-35) or --imu (a recording released in real time)\n");
+  if (int(!o.src.port.empty()) + int(!o.src.imu.empty()) + int(!o.src.phone_listen.empty()) != 1) {
+    fmt::print(stderr, "irbnav run: give one of --port (a GX3-35), --phone-listen (a phone's stream) or --imu (a "
+                       "recording released in real time)\n");
     return 2;
   }
   if (o.solution_format == "nmea") {
@@ -186,8 +187,8 @@ int runLive(const RunOptions& o) {
                 fmt::format("irbnav {} run: the live solution, one row per IMU sample; times: seconds on the IMU's "
                             "time base ({})",
                             IRBNAV_VERSION,
-                            o.src.imu.empty() ? "the GX3-35's internal timestamp, unwrapped, 0 at the first AHRS packet"
-                                          : "the recording's own"),
+                            !o.src.port.empty() ? "the GX3-35's internal timestamp, unwrapped, 0 at the first AHRS packet"
+                                                : "the recording's or the phone's own"),
                 kTrajectoryHeader);
     writeHeader(out.fixes,
                 "the fixes as delivered to the navigator, on the IMU's time base, exact (replay: session.txt)",
@@ -198,6 +199,7 @@ int runLive(const RunOptions& o) {
 
   LiveSourceOptions so = o.src;
   so.record_dir = o.record;
+  so.allow_remote = o.allow_remote;
   std::unique_ptr<LiveSource> source = makeLiveSource(so, err);
   if (source == nullptr) {
     fmt::print(stderr, "irbnav run: {}\n", err);
@@ -374,8 +376,15 @@ CommandAction addRunCommand(CLI::App& app) {
                                      "(the phone stand-in; Sensor Logger: its accelerometer and gyroscope files)")
                          ->expected(1, 2)
                          ->excludes(port);
+  CLI::Option* phone = cmd->add_option("--phone-listen", o->src.phone_listen,
+                                       "Instead of --port: a phone streaming its app's text lines (header first) "
+                                       "to this UDP endpoint (loopback unless --allow-remote)")
+                           ->excludes(port)
+                           ->excludes(imu);
   port->excludes(imu);
-  cmd->add_option("--format", o->src.imu_format, "With --imu: the recording's format")
+  port->excludes(phone);
+  imu->excludes(phone);
+  cmd->add_option("--format", o->src.imu_format, "With --imu or --phone-listen: the format (auto: from the header)")
       ->check(CLI::IsMember(inputFormatNames()))
       ->capture_default_str();
   cmd->add_flag("--increments", o->src.increments, "Stream and integrate Δθ/Δv instead of accel/gyro");
@@ -384,7 +393,7 @@ CommandAction addRunCommand(CLI::App& app) {
   cmd->add_option("--fix-listen", o->fix_listen, "UDP endpoint the fixes arrive on (loopback unless --allow-remote); empty: none")
       ->capture_default_str();
   cmd->add_option("--fix-socket", o->fix_socket, "Also a Unix datagram socket for fixes: unix:PATH (mode 0600)");
-  cmd->add_flag("--allow-remote", o->allow_remote, "Allow --fix-listen on a non-loopback address");
+  cmd->add_flag("--allow-remote", o->allow_remote, "Allow --fix-listen and --phone-listen on a non-loopback address");
   cmd->add_option("--sender-clock", o->sender_clock, "estimate: the sender clock's offset from the send times; fixed: --clock-offset-s")
       ->check(CLI::IsMember({"estimate", "fixed"}))
       ->capture_default_str();
@@ -418,7 +427,7 @@ CommandAction addRunCommand(CLI::App& app) {
   cmd->add_flag("--quiet", o->quiet, "No status line");
   cmd->add_option("--realtime", o->realtime, "Run the loop SCHED_FIFO at this priority with memory locked (needs CAP_SYS_NICE)")
       ->check(CLI::Range(1, 99));
-  cmd->footer("One of --port and --imu is required. Ctrl-C or SIGTERM stops cleanly: what was read is navigated, the record closed, the summary printed.\n"
+  cmd->footer("One of --port, --phone-listen and --imu is required. Ctrl-C or SIGTERM stops cleanly: what was read is navigated, the record closed, the summary printed.\n"
               "Exit codes: 0 stopped by duration or signal; 1 a port, device, key, socket or file error; 2 bad usage.");
   return [o]() { return runLive(*o); };
 }
