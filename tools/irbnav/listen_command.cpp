@@ -112,7 +112,8 @@ int runListen(const ListenOptions& o) {
       bool valid = false, corrected = false;
       Eigen::Vector3d p = Eigen::Vector3d::Zero();
       const std::span<const std::uint8_t> bytes(buf.data(), r.length);
-      if (r.length >= 4 && std::memcmp(buf.data(), "IRBS", 4) == 0) {  // the binary form
+      const bool binary = r.length >= 4 && std::memcmp(buf.data(), "IRBS", 4) == 0;
+      if (binary) {  // the binary form
         SolutionMessage m;
         if (!decodeSolutionBinary(bytes, m)) {
           ++malformed;
@@ -152,7 +153,7 @@ int runListen(const ListenOptions& o) {
           ++outside_truth;
         }
       }
-      if (o.print && binary_n == 0) std::fwrite(buf.data(), 1, r.length, stdout);
+      if (o.print && !binary) std::fwrite(buf.data(), 1, r.length, stdout);  // JSON lines as text
       if (out.isOpen()) {
         out.line(fmt::format("{:.6f},{},{},{},{},{},{},{}", static_cast<double>(t_mono) * 1e-6, seq, valid ? 1 : 0,
                              valid ? fmt::format("{:.6f}", p.x()) : "", valid ? fmt::format("{:.6f}", p.y()) : "",
