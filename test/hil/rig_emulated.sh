@@ -34,7 +34,6 @@ count() { grep -oE "[0-9]+ $1" "$2" | head -1 | cut -d' ' -f1; }
 
 (umask 077; echo 000102030405060708090a0b0c0d0e0f101112131415161718191a1b1c1d1e1f > "$dir/fix.key")
 "${cmd[@]}" emulate --link "$link" --baud "$baud" --motion courtyard --duration $((walk_s + 30)) \
-  --hangup-at $((walk_s + 8)) --hangup-for 0.5 \
   --truth-out "$dir/truth.csv" --origin-out "$dir/origin.txt" > "$dir/emulate.log" 2>&1 &
 pids+=($!)
 for _ in $(seq 200); do [ -s "$dir/origin.txt" ] && [ -L "$link" ] && break; sleep 0.05; done
@@ -46,8 +45,10 @@ t0=$(cat "$dir/origin.txt")
   --sigma-att-deg 1 --seed 3 --out "$dir/all-fixes.csv" > "$dir/fixes.log" 2>&1 || fail "irbnav fixes failed"
 awk -F, -v end=$((walk_s - 3)) '/^#/ || NR == 1 || $1 == "t_capture_s" || $2 < end' "$dir/all-fixes.csv" > "$dir/fixes.csv"
 
+# The bounds: 0.6-0.7 m mean and 1.4-1.7 m p95 on an idle machine; 2.0 m p95 with every core saturated (fixes
+# stamped later); a run whose fixes are lost or misapplied is off by tens of metres.
 "${cmd[@]}" listen --from "unix:$dir/solution.sock" --duration $((walk_s + 4)) --truth "$dir/truth.csv" \
-  --t0-mono-us "$t0" --settle-s 7 --max-p95-m 2.0 --max-error-m 3.0 --out "$dir/listened.csv" > "$dir/listen.log" 2>&1 &
+  --t0-mono-us "$t0" --settle-s 7 --max-p95-m 2.5 --max-error-m 3.5 --out "$dir/listened.csv" > "$dir/listen.log" 2>&1 &
 listen_pid=$!
 pids+=($listen_pid)
 for _ in $(seq 100); do [ -S "$dir/solution.sock" ] && break; sleep 0.05; done
@@ -88,13 +89,22 @@ rows=$(grep -vc '^#' "$dir/rec/solution.csv")
 
 # The loop at 1 kHz (issue 9 §5): the device at 1,000 Hz, the loop ticking at 1 kHz, for 10 s; the emulator
 # hangs up for 0.5 s in the middle (an unplug): the run must see it, reconnect, bring the device up again.
+# A second emulator, started just before this run, so that its hang-up (timed from its own start) falls
+# inside the run however long the first part took (a slow build, e.g. ASan, once put it before the run).
 if [ "$baud" = 921600 ]; then
+  kill "${pids[0]}" 2>/dev/null  # the first emulator's walk is no longer needed
+  link1k="$dir/gx3-1k"
+  "${cmd[@]}" emulate --link "$link1k" --baud "$baud" --motion courtyard --duration 30 \
+    --hangup-at 5 --hangup-for 0.5 > "$dir/emulate1k.log" 2>&1 &
+  pids+=($!)
+  for _ in $(seq 200); do [ -L "$link1k" ] && break; sleep 0.05; done
+  [ -L "$link1k" ] || fail "the second emulator made no link"
   # The stream in its binary form this time, read by the listener.
   "${cmd[@]}" listen --from "unix:$dir/binary.sock" --duration 13 > "$dir/listen1k.log" 2>&1 &
   listen_pid=$!
   pids+=($listen_pid)
   for _ in $(seq 100); do [ -S "$dir/binary.sock" ] && break; sleep 0.05; done
-  "${run_cmd[@]}" run --port "/dev/../../..$link" --baud "$baud" --rate 1000 --loop-hz 1000 --key "$dir/fix.key" \
+  "${run_cmd[@]}" run --port "/dev/../../..$link1k" --baud "$baud" --rate 1000 --loop-hz 1000 --key "$dir/fix.key" \
     --fix-listen "" --method eskf-ped --duration 10 --solution-to "unix:$dir/binary.sock" --solution-format binary \
     --solution-rate 50 --quiet > "$dir/run1k.log" 2>&1 || fail "irbnav run at 1 kHz failed"
   wait "$listen_pid" || fail "no binary solution received"
