@@ -1,6 +1,6 @@
 #!/usr/bin/env bash
 # cli_emulated.sh IRBNAV SHIM [CAPTURE]: the bench workflow of docs/decisions/0005 through the command line (label
-# hil-emulated): `irbnav emulate` on a pty, then `irbnav info`, `irbnav capture` at 500 Hz for 2 s with the
+# hil-emulated): `irbnav emulate` on a pty, then `irbnav info`, `irbnav capture` at 500 Hz for 4 s with the
 # emulator hanging up once, and `irbnav decode` of the capture. Fails on any non-zero exit, a missing reconnect,
 # a checksum failure or a wrong device. Then: an emulated GX3-45 must be refused by `irbnav info`, and with
 # CAPTURE (the real mip_data.bin, when ../shared/data is there) the emulator must stream that capture's values.
@@ -13,14 +13,26 @@ cleanup() { [ -n "$emu_pid" ] && kill "$emu_pid" 2>/dev/null; wait 2>/dev/null; 
 trap cleanup EXIT
 fail() { echo "cli_emulated: $*"; for f in "$dir"/*.log; do echo "--- $f"; cat "$f"; done; exit 1; }
 
-"$irbnav" emulate --link "$link" --baud 921600 --duration 20 --hangup-at 3 --hangup-for 0.5 > "$dir/emulate.log" 2>&1 &
-emu_pid=$!
-for _ in $(seq 100); do [ -L "$link" ] && break; sleep 0.05; done
-[ -L "$link" ] || fail "the emulator did not create $link"
+# emulate LOG ARGS...: an emulator on $link, waited for.
+emulate() {
+  local log=$1; shift
+  rm -f "$link"
+  "$irbnav" emulate --link "$link" --baud 921600 "$@" > "$dir/$log.log" 2>&1 &
+  emu_pid=$!
+  for _ in $(seq 100); do [ -L "$link" ] && break; sleep 0.05; done
+  [ -L "$link" ] || fail "the emulator did not create $link"
+}
+stop_emulator() { kill "$emu_pid"; wait "$emu_pid" 2>/dev/null; emu_pid=; }
 port="/dev/../../..$link"
 
+emulate emulate --duration 10
 LD_PRELOAD=$shim "$irbnav" info --port "$port" --baud 921600 > "$dir/info.log" 2>&1 || fail "irbnav info failed"
 grep -q "model number 6225-4220" "$dir/info.log" || fail "irbnav info did not identify the GX3-35"
+stop_emulator
+
+# A fresh emulator for the capture, so its hang-up (timed from its own start) falls inside the capture
+# however slow the build is.
+emulate emulate_hangup --duration 20 --hangup-at 1.5 --hangup-for 0.5
 
 LD_PRELOAD=$shim "$irbnav" capture --port "$port" --baud 921600 --rate 500 --duration 4 --out "$dir/c.irbcap" \
   > "$dir/capture.log" 2>&1 || fail "irbnav capture failed"
@@ -32,21 +44,16 @@ grep -qE "link events" "$dir/decode.log" || fail "the capture holds no link even
 n=$(sed -nE 's/^decode: ([0-9]+) AHRS.*/\1/p' "$dir/decode.log")
 [ "${n:-0}" -ge 1200 ] || fail "only ${n:-0} AHRS packets in 4 s at 500 Hz with a 0.5 s hang-up"
 cat "$dir/decode.log"
-kill "$emu_pid"; wait "$emu_pid" 2>/dev/null; emu_pid=
+stop_emulator
 
 # A device that is not a GX3-35 is refused with a clear message.
-"$irbnav" emulate --link "$link" --baud 921600 --duration 10 --model-number 6228-4220 > "$dir/emulate45.log" 2>&1 &
-emu_pid=$!
-for _ in $(seq 100); do [ -L "$link" ] && break; sleep 0.05; done
+emulate emulate45 --duration 10 --model-number 6228-4220
 LD_PRELOAD=$shim "$irbnav" info --port "$port" --baud 921600 > "$dir/info45.log" 2>&1 && fail "a GX3-45 was accepted"
 grep -q "is not a 3DM-GX3-35" "$dir/info45.log" || fail "no clear message for a GX3-45"
-kill "$emu_pid"; wait "$emu_pid" 2>/dev/null; emu_pid=
+stop_emulator
 
 if [ -n "$capture" ] && [ -f "$capture" ]; then
-  rm -f "$link"
-  "$irbnav" emulate --link "$link" --baud 921600 --duration 10 --capture "$capture" > "$dir/emulate_cap.log" 2>&1 &
-  emu_pid=$!
-  for _ in $(seq 100); do [ -L "$link" ] && break; sleep 0.05; done
+  emulate emulate_cap --duration 10 --capture "$capture"
   LD_PRELOAD=$shim "$irbnav" capture --port "$port" --baud 921600 --rate 100 --duration 1 --out "$dir/cap.irbcap" \
     > "$dir/capture_cap.log" 2>&1 || fail "capture from the capture-fed emulator failed"
   "$irbnav" decode "$dir/cap.irbcap" --csv "$dir/cap.csv" > "$dir/decode_cap.log" 2>&1 || fail "decode failed"
