@@ -77,7 +77,7 @@ if(IRBNAV_BUILD_TOOLS)
   irbnav_add_test_binary(irbnav_tools_tests
     SOURCES unit/tools/nav_files_test.cpp unit/tools/error_stats_test.cpp unit/tools/fix_generator_test.cpp
             unit/tools/replay_runner_test.cpp unit/tools/imu_denoise_test.cpp unit/tools/noise_analysis_test.cpp
-            unit/tools/live_navigator_test.cpp unit/tools/solution_stream_test.cpp
+            unit/tools/live_navigator_test.cpp unit/tools/solution_stream_test.cpp unit/tools/stream_lags_test.cpp
     LIBS irbnav_tool_nav irbnav_plat_posix nlohmann_json::nlohmann_json)
   target_compile_definitions(irbnav_tools_tests PRIVATE IRBNAV_SHARED_DATA_DIR="${PROJECT_SOURCE_DIR}/../shared/data")
 endif()
@@ -136,6 +136,8 @@ if(IRBNAV_BUILD_TOOLS)
   # The live rig's refusals (docs/live.md): each with its reason and exit code.
   irbnav_cli_expect(irbnav_cli_run_key_too_open 1 "its group or others may access it"
                     run --port /dev/null --fix-listen 127.0.0.1:0 --key ${PROJECT_SOURCE_DIR}/README.md)
+  irbnav_cli_expect(irbnav_cli_run_lags_on_port 2 "--accel-lag-ms and --gyro-lag-ms apply to a phone's samples"
+                    run --port /dev/null --key ${PROJECT_SOURCE_DIR}/README.md --gyro-lag-ms 5)
   irbnav_cli_expect(irbnav_cli_run_remote_refused 1 "not a loopback address.+accepted only when asked \\(--allow-remote\\)"
                     run --port /dev/null --key /no/such.key --fix-listen 0.0.0.0:5600)
   irbnav_cli_expect(irbnav_cli_run_no_name_lookup 1 "'localhost': expected a numeric IPv4 or IPv6 address"
@@ -160,6 +162,16 @@ if(IRBNAV_BUILD_TOOLS)
   irbnav_cli_expect(irbnav_cli_import_tyrex REQUIRE ${tyrex} 0 "7175 frames of 'Nexus5-Handler' \\(25 dropouts"
                     import-tyrex ${tyrex}/ios/Thibaud_iPhone5_NoDist_Texting
                     ${tyrex}/qualisys/Thibaud_iPhone5_NoDist_Texting.mat --out ${CMAKE_CURRENT_BINARY_DIR}/tyrex-texting)
+  irbnav_cli_expect(irbnav_cli_import_tyrex_stream_lags REQUIRE ${tyrex} 0
+                    "stream lags taken off: accelerometer 1[0-9][.][0-9] ms \\(r 0[.]9.+gyroscope 2[0-9][.][0-9] ms"
+                    import-tyrex ${tyrex}/ios/Thibaud_iPhone5_NoDist_Texting
+                    ${tyrex}/qualisys/Thibaud_iPhone5_NoDist_Texting.mat --stream-lags estimate
+                    --out ${CMAKE_CURRENT_BINARY_DIR}/tyrex-texting-lags)
+  irbnav_cli_expect(irbnav_cli_stream_lags_no_truth REQUIRE ${sensorlog} 1 "/no/such/truth.csv: cannot open"
+                    stream-lags --imu ${sensorlog} --truth /no/such/truth.csv)
+  irbnav_cli_expect(irbnav_cli_stream_lags_on_mip REQUIRE ${mip_capture} 1
+                    "stream lags apply to a phone's recording: a GX3-35 capture's streams share one device clock"
+                    stream-lags --imu ${mip_capture} --truth ${PROJECT_SOURCE_DIR}/README.md --gyro-lag-ms 20)
   irbnav_cli_expect(irbnav_cli_import_tyrex_not_mocap REQUIRE ${tyrex} 1 "README.md:[0-9]+: expected the header 't_s,x_mm"
                     import-tyrex ${tyrex}/ios/Thibaud_iPhone5_NoDist_Texting ${PROJECT_SOURCE_DIR}/README.md
                     --out ${CMAKE_CURRENT_BINARY_DIR}/tyrex-bad)

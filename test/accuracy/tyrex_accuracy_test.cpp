@@ -59,11 +59,12 @@ std::string scratchFor(const char* walk) {
   return std::filesystem::temp_directory_path().string() + "/irbnav-accuracy-" + walk;
 }
 
-bool importWalk(const std::string& root, const char* platform, const char* walk, tools::TyrexImport& w) {
+bool importWalk(const std::string& root, const char* platform, const char* walk, tools::TyrexImport& w,
+                bool estimate_lags = false) {
   std::string err;
-  const std::string out = scratchFor(walk);
+  const std::string out = scratchFor(walk) + (estimate_lags ? "-lags" : "");
   const bool ok = tools::importTyrex(root + platform + "/" + walk, root + "qualisys/" + walk + ".mat", out,
-                                     platform::phone::TyrexGyro::kRaw, w, err);
+                                     platform::phone::TyrexGyro::kRaw, w, err, estimate_lags);
   CHECK_TRUE_TEXT(ok, err.c_str());
   return ok;
 }
@@ -204,5 +205,45 @@ TEST(TyrexAccuracy, ThePapersMethodOnTheThreeRealWalksMeetsTheDocumentedFigures)
     CHECK(e1.horizontal.mean_m * 3 < hold.horizontal.mean_m);  // the IMU buys a factor of three at least
     CHECK(e1.rows_used > 10'000);
     std::filesystem::remove_all(out);
+  }
+}
+
+// Each stream's lag behind the motion (method-notes.md: 10-25 ms on an aligned clock), estimated against the
+// motion capture and taken off at import: the lags must be found with a high correlation, and taking them off
+// must improve the paper's method by a quarter at least at 1 and 2 s (docs/accuracy.md: by a third to two
+// thirds) without making the pedestrian filter worse.
+TEST(TyrexAccuracy, TakingEachStreamsLagOffImprovesThePapersMethodOnEveryWalk) {
+  const std::string root = std::string(IRBNAV_SHARED_DATA_DIR) + "/tyrex/";
+  if (!std::filesystem::exists(root)) {
+    std::printf("\nSKIPPED TyrexAccuracy: %s not found (../shared/data is absent)\n", root.c_str());
+    return;
+  }
+  for (const Bounds& b : kWalks) {
+    tools::TyrexImport plain, lagged;
+    if (!importWalk(root, b.platform, b.walk, plain) || !importWalk(root, b.platform, b.walk, lagged, true)) continue;
+    CHECK(lagged.lags_estimated);
+    const tools::LagEstimate& a = lagged.lags.accel;
+    const tools::LagEstimate& g = lagged.lags.gyro;
+    std::printf("\n%s: lags accelerometer %s, gyroscope %s\n", b.walk, tools::describeLag(a).c_str(),
+                tools::describeLag(g).c_str());
+    CHECK(a.ok && g.ok);
+    CHECK(a.lag_us >= 5'000 && a.lag_us <= 40'000);
+    CHECK(g.lag_us >= 5'000 && g.lag_us <= 40'000);
+    CHECK(a.r > 0.9 && g.r > 0.9);
+    tools::EvalResult p1, p2, l1, l2, ped_p, ped_l;
+    replayWalk(plain, tools::ReplayMethod::kImu, 1.0, 0.0, p1);
+    replayWalk(plain, tools::ReplayMethod::kImu, 2.0, 0.0, p2);
+    replayWalk(lagged, tools::ReplayMethod::kImu, 1.0, 0.0, l1);
+    replayWalk(lagged, tools::ReplayMethod::kImu, 2.0, 0.0, l2);
+    replayWalk(plain, tools::ReplayMethod::kEskfPed, 1.0, 0.0, ped_p);
+    replayWalk(lagged, tools::ReplayMethod::kEskfPed, 1.0, 0.0, ped_l);
+    std::printf("  the paper's method, 2D mean: %.3f -> %.3f m (1 s), %.3f -> %.3f m (2 s); eskf-ped %.3f -> %.3f m (1 s)\n",
+                p1.horizontal.mean_m, l1.horizontal.mean_m, p2.horizontal.mean_m, l2.horizontal.mean_m,
+                ped_p.horizontal.mean_m, ped_l.horizontal.mean_m);
+    CHECK(l1.horizontal.mean_m < 0.75 * p1.horizontal.mean_m);
+    CHECK(l2.horizontal.mean_m < 0.75 * p2.horizontal.mean_m);
+    CHECK(ped_l.horizontal.mean_m < 1.02 * ped_p.horizontal.mean_m);
+    std::filesystem::remove_all(scratchFor(b.walk));
+    std::filesystem::remove_all(scratchFor(b.walk) + "-lags");
   }
 }

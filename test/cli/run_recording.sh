@@ -38,9 +38,10 @@ rows=$(grep -vc '^#' "$dir/rec/solution.csv")
 [ "$rows" -ge 700 ] || fail "only $rows solution rows in 8 s at 100 Hz"
 
 # The live phone link: the walk streamed as a phone would (irbnav IMU CSV lines over a socket, a corrupt line
-# every 50 samples, the stream cut every 37 bytes across lines as a TCP relay would), navigated as it arrives; the corrupt lines counted and skipped; the record bit for bit.
+# every 50 samples, the stream cut every 37 bytes across lines as a TCP relay would), navigated as it arrives
+# with stream lags taken off; the corrupt lines counted and skipped; the record bit for bit.
 "$@" run --phone-listen "unix:$dir/phone.sock" --key "$dir/fix.key" --fix-listen "" --fix-socket "unix:$dir/fix2.sock" \
-  --method eskf --duration 6 --record "$dir/rec3" --quiet > "$dir/run3.log" 2>&1 &
+  --accel-lag-ms 15 --gyro-lag-ms 20 --method eskf --duration 6 --record "$dir/rec3" --quiet > "$dir/run3.log" 2>&1 &
 run_pid=$!
 pids+=($run_pid)
 for _ in $(seq 200); do [ -S "$dir/phone.sock" ] && [ -S "$dir/fix2.sock" ] && break; sleep 0.05; done
@@ -53,6 +54,8 @@ pids+=($imu_pid)
 wait "$run_pid" || fail "irbnav run on the phone stream failed"
 kill "$imu_pid" 2>/dev/null
 grep -q "the phone stream on unix:" "$dir/run3.log" || fail "the run does not say where its samples came from"
+grep -q "stream lags taken off: accelerometer 15.0 ms, gyroscope 20.0 ms" "$dir/run3.log" \
+  || fail "the run does not say which stream lags it took off"
 n3=$(sed -nE 's/^  phone stream: .* ([0-9]+) IMU samples;.*/\1/p' "$dir/run3.log")
 bad3=$(sed -nE 's/.* ([0-9]+) bad numbers.*/\1/p' "$dir/run3.log")
 [ "${n3:-0}" -ge 400 ] || fail "only ${n3:-0} samples from the phone stream in 6 s"

@@ -69,4 +69,7 @@ CommandAction addListenCommand(CLI::App& app);
 /// `irbnav noise --imu F`: RMS and Allan deviation of a static recording.
 CommandAction addNoiseCommand(CLI::App& app);
 
+/// `irbnav stream-lags --imu F --truth REF`: a phone's per-stream time lags against a reference.
+CommandAction addStreamLagsCommand(CLI::App& app);
+
 }  // namespace irbnav::tools

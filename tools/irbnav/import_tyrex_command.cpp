@@ -15,6 +15,7 @@ namespace {
 struct ImportOptions {
   std::string run_dir, mocap, out;
   bool calibrated_gyro = false;
+  std::string stream_lags = "none";
 };
 
 int run(const ImportOptions& o) {
@@ -22,7 +23,7 @@ int run(const ImportOptions& o) {
   std::string err;
   if (!importTyrex(o.run_dir, o.mocap, o.out,
                    o.calibrated_gyro ? platform::phone::TyrexGyro::kCalibrated : platform::phone::TyrexGyro::kRaw, r,
-                   err)) {
+                   err, o.stream_lags == "estimate")) {
     fmt::print(stderr, "irbnav import-tyrex: {}\n", err);
     return 1;
   }
@@ -31,6 +32,10 @@ int run(const ImportOptions& o) {
              r.imu_first_s, r.imu_last_s);
   fmt::print("  {}: {} frames of '{}' ({} dropouts left out), to {:.3f} s\n", r.truth_csv,
              r.mocap_frames - r.dropouts, r.body, r.dropouts, r.truth_last_s);
+  if (r.lags_estimated) {
+    fmt::print("  stream lags taken off: accelerometer {}; gyroscope {}\n", describeLag(r.lags.accel),
+               describeLag(r.lags.gyro));
+  }
   return 0;
 }
 
@@ -43,7 +48,13 @@ CommandAction addImportTyrexCommand(CLI::App& app) {
   cmd->add_option("mocap", o->mocap, "Its Qualisys export: the .mat, or the derived qualisys-csv/*.csv")->required();
   cmd->add_option("--out", o->out, "Folder to write")->required();
   cmd->add_flag("--calibrated-gyro", o->calibrated_gyro, "Android: gyroscope-calibrated.txt instead of the raw one");
-  cmd->footer("Exit codes: 0 written; 1 unreadable input or a write failure; 2 bad usage.");
+  cmd->add_option("--stream-lags", o->stream_lags,
+                  "none: the recording's own alignment; estimate: each stream's lag behind the motion capture "
+                  "estimated and taken off (see stream-lags)")
+      ->check(CLI::IsMember({"none", "estimate"}))
+      ->capture_default_str();
+  cmd->footer("Exit codes: 0 written; 1 unreadable input, a lag that cannot be estimated, or a write failure; 2 bad "
+              "usage.");
   return [o]() { return run(*o); };
 }
 

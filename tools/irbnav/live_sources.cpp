@@ -18,6 +18,13 @@ namespace irbnav::tools {
 
 namespace {
 
+/// ", stream lags taken off: accelerometer 12.9 ms, gyroscope 25.6 ms", or nothing.
+std::string lagText(const LiveSourceOptions& o) {
+  if (o.accel_lag_us == 0 && o.gyro_lag_us == 0) return std::string();
+  return fmt::format(", stream lags taken off: accelerometer {:.1f} ms, gyroscope {:.1f} ms",
+                     static_cast<double>(o.accel_lag_us) / 1000.0, static_cast<double>(o.gyro_lag_us) / 1000.0);
+}
+
 namespace gx3 = drivers::gx3;
 
 struct Quiet final : gx3::Gx3Listener {};
@@ -145,7 +152,7 @@ class RecordingSource final : public LiveSource {
         return false;
       }
     }
-    input_ = openImuInput(InputOptions{o_.imu, o_.imu_format, false}, err);
+    input_ = openImuInput(InputOptions{o_.imu, o_.imu_format, false, o_.accel_lag_us, o_.gyro_lag_us}, err);
     if (input_ == nullptr) {
       fmt::print(stderr, "irbnav run: {}\n", err);
       return false;
@@ -189,7 +196,8 @@ class RecordingSource final : public LiveSource {
   }
 
   std::string describe() const override {
-    return fmt::format("{} ({}), paced in real time", fmt::join(o_.imu, " "), input_ ? input_->formatName() : "?");
+    return fmt::format("{} ({}), paced in real time{}", fmt::join(o_.imu, " "), input_ ? input_->formatName() : "?",
+                       lagText(o_));
   }
   std::string replayInputArguments() const override { return "--imu imu.csv --format csv"; }
   std::string report() const override {
@@ -223,7 +231,9 @@ class RecordingSource final : public LiveSource {
 // irbnav IMU CSV, exact. Bad lines are counted and skipped; a datagram cut to the buffer is counted too.
 class PhoneStreamSource final : public LiveSource {
  public:
-  explicit PhoneStreamSource(const LiveSourceOptions& o) : o_(o), decoder_(request(o)) {}
+  explicit PhoneStreamSource(const LiveSourceOptions& o) : o_(o), decoder_(request(o)) {
+    decoder_.setStreamLags(o.accel_lag_us, o.gyro_lag_us);
+  }
 
   bool start(LiveNavigator& /*live*/) override {
     std::string err;
@@ -281,7 +291,7 @@ class PhoneStreamSource final : public LiveSource {
     return !imu_out_.isOpen() || imu_out_.close(error);
   }
 
-  std::string describe() const override { return "the phone stream on " + o_.phone_listen; }
+  std::string describe() const override { return "the phone stream on " + o_.phone_listen + lagText(o_); }
   std::string replayInputArguments() const override { return "--imu imu.csv --format csv"; }
   std::string report() const override {
     const auto& c = decoder_.counters();

@@ -24,6 +24,8 @@ struct LiveSourceOptions {
   std::string imu_format = "auto";  ///< (also the phone stream's format)
   std::string phone_listen;      ///< ... or a phone's text stream on this UDP endpoint.
   bool allow_remote = false;     ///< The phone stream from a non-loopback address.
+  /// Phone stream or recording only (run refuses them with a port): each stream's lag, taken off.
+  hal::DurationUs accel_lag_us = 0, gyro_lag_us = 0;
   std::string record_dir;        ///< Empty: no record.
 };
 

@@ -32,6 +32,7 @@ int main(int argc, char** argv) {
   irbnav::tools::CommandAction import_tyrex = irbnav::tools::addImportTyrexCommand(app);
   irbnav::tools::CommandAction denoise = irbnav::tools::addDenoiseCommand(app);
   irbnav::tools::CommandAction noise = irbnav::tools::addNoiseCommand(app);
+  irbnav::tools::CommandAction stream_lags = irbnav::tools::addStreamLagsCommand(app);
   irbnav::tools::CommandAction run = irbnav::tools::addRunCommand(app);
   irbnav::tools::CommandAction send_fix = irbnav::tools::addSendFixCommand(app);
   irbnav::tools::CommandAction listen = irbnav::tools::addListenCommand(app);
@@ -60,6 +61,7 @@ int main(int argc, char** argv) {
   if (app.got_subcommand("import-tyrex")) return import_tyrex();
   if (app.got_subcommand("denoise")) return denoise();
   if (app.got_subcommand("noise")) return noise();
+  if (app.got_subcommand("stream-lags")) return stream_lags();
   if (app.got_subcommand("run")) return run();
   if (app.got_subcommand("send-fix")) return send_fix();
   if (app.got_subcommand("listen")) return listen();

@@ -8,6 +8,7 @@
 #include <fmt/format.h>
 
 #include "commands.hpp"
+#include "stream_lag_options.hpp"
 #include "filter_options.hpp"
 #include "progress.hpp"
 #include "irbnav/platform/posix/process_stats.hpp"
@@ -33,6 +34,7 @@ struct ReplayOptions {
   bool increments = false;
   bool quiet = false;
   FilterOptions filter;
+  InputOptions lags;  ///< Its stream lags only (--accel-lag-ms, --gyro-lag-ms).
 };
 
 int run(const ReplayOptions& o) {
@@ -48,7 +50,7 @@ int run(const ReplayOptions& o) {
     fmt::print(stderr, "irbnav replay: {}\n", err);
     return 1;
   }
-  InputOptions in_opts{o.imu, o.format, o.increments};
+  InputOptions in_opts{o.imu, o.format, o.increments, o.lags.accel_lag_us, o.lags.gyro_lag_us};
   std::unique_ptr<ImuInput> input = openImuInput(in_opts, err);
   if (!input) {
     fmt::print(stderr, "irbnav replay: {}\n", err);
@@ -77,7 +79,11 @@ int run(const ReplayOptions& o) {
                             o.drift, o.denoise, o.scalar,
                             input->formatName() == "mip"
                                 ? " (the GX3-35's internal timestamp, unwrapped, 0 at the capture's first AHRS packet)"
-                                : ""),
+                                : in_opts.accel_lag_us != 0 || in_opts.gyro_lag_us != 0
+                                      ? fmt::format(", with stream lags taken off: accelerometer {:.1f} ms, gyroscope "
+                                                    "{:.1f} ms", static_cast<double>(in_opts.accel_lag_us) / 1000.0,
+                                                    static_cast<double>(in_opts.gyro_lag_us) / 1000.0)
+                                      : std::string()),
                 kTrajectoryHeader);
   }
   // --denoise: the whole recording is read and denoised first (offline, as the paper did: imu_denoise.hpp).
@@ -142,6 +148,7 @@ CommandAction addReplayCommand(CLI::App& app) {
   cmd->add_option("--format", o->format, "The recording's format")
       ->check(CLI::IsMember(inputFormatNames()))
       ->capture_default_str();
+  addStreamLagOptions(cmd, o->lags);
   cmd->add_option("--fixes", o->fixes, "Fixes CSV (docs/formats.md)")->required();
   cmd->add_option("--method", o->method, "dabove (or imu): the paper's method; eskf: the error-state filter; eskf-ped: with pedestrian constraints; hold, constant-velocity: baselines without the IMU")
       ->check(CLI::IsMember({"dabove", "imu", "eskf", "eskf-ped", "hold", "constant-velocity"}))

@@ -13,6 +13,7 @@
 #include <fmt/format.h>
 
 #include "commands.hpp"
+#include "stream_lag_options.hpp"
 #include "filter_options.hpp"
 #include "gx3_streaming.hpp"
 #include "live_sources.hpp"
@@ -119,6 +120,11 @@ int runLive(const RunOptions& o) {
   if (int(!o.src.port.empty()) + int(!o.src.imu.empty()) + int(!o.src.phone_listen.empty()) != 1) {
     fmt::print(stderr, "irbnav run: give one of --port (a GX3-35), --phone-listen (a phone's stream) or --imu (a "
                        "recording released in real time)\n");
+    return 2;
+  }
+  if (!o.src.port.empty() && (o.src.accel_lag_us != 0 || o.src.gyro_lag_us != 0)) {
+    fmt::print(stderr, "irbnav run: --accel-lag-ms and --gyro-lag-ms apply to a phone's samples: the GX3-35's "
+                       "streams share one device clock\n");
     return 2;
   }
   if (o.solution_format == "nmea") {
@@ -387,6 +393,7 @@ CommandAction addRunCommand(CLI::App& app) {
   cmd->add_option("--format", o->src.imu_format, "With --imu or --phone-listen: the format (auto: from the header)")
       ->check(CLI::IsMember(inputFormatNames()))
       ->capture_default_str();
+  addStreamLagOptions(cmd, o->src.accel_lag_us, o->src.gyro_lag_us);
   cmd->add_flag("--increments", o->src.increments, "Stream and integrate Δθ/Δv instead of accel/gyro");
   cmd->add_option("--key", o->key, "The fix link's pre-shared key: a file of hex digits, mode 0600 (docs/formats.md)")
       ->required();

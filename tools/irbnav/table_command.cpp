@@ -6,6 +6,7 @@
 #include <fmt/core.h>
 
 #include "commands.hpp"
+#include "stream_lag_options.hpp"
 #include "filter_options.hpp"
 #include "fix_options.hpp"
 #include "progress.hpp"
@@ -57,6 +58,7 @@ CommandAction addTableCommand(CLI::App& app) {
   cmd->add_option("--format", o->spec.input.format, "The recording's format")
       ->check(CLI::IsMember(inputFormatNames()))
       ->capture_default_str();
+  addStreamLagOptions(cmd, o->spec.input);
   cmd->add_option("--truth", o->spec.truth_path, "Reference trajectory CSV (fixes are sampled from it)")->required();
   cmd->add_option("--methods", o->spec.case_ids,
                   "Cases to run, in order (default all): table-3 ... table-7, eskf, eskf-ped, hold, constant-velocity")

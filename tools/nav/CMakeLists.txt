@@ -13,6 +13,7 @@ add_library(irbnav_tool_nav STATIC
   src/replay_runner.cpp
   src/simulated_imu_source.cpp
   src/solution_stream.cpp
+  src/stream_lags.cpp
   src/tyrex_import.cpp
   src/svg_plot.cpp
   src/walk_simulator.cpp

@@ -35,7 +35,11 @@ StreamLine PhoneStreamDecoder::line(std::string_view text) {
   }
   ++counters_.rows;
   counters_.no_value += r.no_value;
-  for (std::size_t i = 0; i < r.count; ++i) merger_.push(r.samples[i]);
+  for (std::size_t i = 0; i < r.count; ++i) {
+    SensorSample s = r.samples[i];
+    s.t_us -= s.sensor == PhoneSensor::kAccelerometer ? accel_lag_us_ : gyro_lag_us_;
+    merger_.push(s);
+  }
   return StreamLine::kRow;
 }
 

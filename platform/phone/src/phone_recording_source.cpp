@@ -193,7 +193,7 @@ bool PhoneRecordingSource::readNext(File& f) {
       }
       f.last_t_us[k] = s.t_us;
       pm::SensorSample b = s;
-      b.t_us += config_.time_offset_us;
+      b.t_us += config_.time_offset_us - (k == 0 ? config_.accel_lag_us : config_.gyro_lag_us);
       const auto& r = config_.r_body_phone;
       for (std::size_t i = 0; i < 3; ++i) b.v[i] = r[3 * i] * s.v[0] + r[3 * i + 1] * s.v[1] + r[3 * i + 2] * s.v[2];
       f.pushBack(b);

@@ -143,6 +143,33 @@ TEST(PhoneRecording, IrbnavCsvRoundTrip) {
   std::remove(path.c_str());
 }
 
+TEST(PhoneRecording, EachStreamsLagIsTakenOffItsOwnTimes) {
+  // The accelerometer ramps 1 m/s² per 10 ms, the gyro 0.1 rad/s per 10 ms, both stamped on one row.
+  std::string text = "t_s,ax_mps2,ay_mps2,az_mps2,gx_radps,gy_radps,gz_radps\n";
+  for (int i = 0; i <= 20; ++i) text += std::to_string(0.01 * i) + "," + std::to_string(i) + ",0,9.8," +
+                                        std::to_string(0.1 * i) + ",0,0\n";
+  const std::string path = tempFile("lags.csv", text);
+  pp::PhoneRecordingSource s;
+  pp::PhoneSourceConfig c;
+  c.files = {path};
+  c.accel_lag_us = 25'000;  // readings true 25 ms before their stamps
+  c.gyro_lag_us = 10'000;
+  CHECK(s.open(c));
+  irbnav::hal::ImuSample x;
+  std::size_t n = 0;
+  while (s.poll(x) == irbnav::hal::Status::kOk) {
+    // The output is on the gyro's corrected times: stamped t_g = t + 10 ms, so i_g = t / 10 ms + 1; the
+    // accelerometer at t was stamped t + 25 ms, so its ramp value is t / 10 ms + 2.5.
+    const double i_g = static_cast<double>(x.t_meas_us) / 10'000.0 + 1.0;
+    DOUBLES_EQUAL(0.1 * i_g, x.omega_b_radps[0], 1e-9);
+    DOUBLES_EQUAL(i_g + 1.5, x.f_b_mps2[0], 1e-9);
+    ++n;
+  }
+  // Gyro times -10..190 ms; the accelerometer's -25..175 ms brackets the gyro's from -10 to 170 ms: 19 samples.
+  CHECK_EQUAL(19u, n);
+  std::remove(path.c_str());
+}
+
 TEST(PhoneRecording, MalformedFilesGetFileLineColumnAndExpectation) {
   const char* header = "t_s,ax_mps2,ay_mps2,az_mps2,gx_radps,gy_radps,gz_radps\n";
   struct Case {

@@ -145,6 +145,11 @@ class PhoneInput final : public ImuInput {
                             m.unmatched_gyro));
     r.push_back(fmt::format("merged: {} IMU samples ({} interpolated); gaps: {} accelerometer, {} gyroscope", m.imu_out,
                             m.interpolated, m.accel_gaps, m.gyro_gaps));
+    if (cfg_.accel_lag_us != 0 || cfg_.gyro_lag_us != 0) {
+      r.push_back(fmt::format("stream lags taken off: accelerometer {:.1f} ms, gyroscope {:.1f} ms",
+                              static_cast<double>(cfg_.accel_lag_us) / 1000.0,
+                              static_cast<double>(cfg_.gyro_lag_us) / 1000.0));
+    }
     return r;
   }
 
@@ -194,6 +199,10 @@ std::unique_ptr<ImuInput> openImuInput(const InputOptions& o, std::string& error
   }
   const bool mip = o.format == "mip" || (o.format == "auto" && o.files.size() == 1 && looksLikeMip(o.files[0]));
   if (mip) {
+    if (o.accel_lag_us != 0 || o.gyro_lag_us != 0) {
+      error = "stream lags apply to a phone's recording: a GX3-35 capture's streams share one device clock";
+      return nullptr;
+    }
     if (o.files.size() != 1) {
       error = "a MIP capture is one file";
       return nullptr;
@@ -204,6 +213,8 @@ std::unique_ptr<ImuInput> openImuInput(const InputOptions& o, std::string& error
   }
   platform::phone::PhoneSourceConfig cfg;
   cfg.files = o.files;
+  cfg.accel_lag_us = o.accel_lag_us;
+  cfg.gyro_lag_us = o.gyro_lag_us;
   const std::string name = o.format == "csv" ? "irbnav" : o.format;
   if (!pm::phoneFormatFromName(name, cfg.format)) {
     error = fmt::format("unknown format '{}' (one of {})", o.format, fmt::join(inputFormatNames(), ", "));

@@ -66,3 +66,21 @@ TEST(PhoneStreamDecoder, NoRowIsReadBeforeAHeaderOfAKnownFormat) {
   CHECK(StreamLine::kSkipped == d.line(std::string(PhoneStreamDecoder::kMaxLineBytes + 1, '1')));
   CHECK_EQUAL(1u, d.counters().too_long);
 }
+
+TEST(PhoneStreamDecoder, EachStreamsLagIsTakenOffBeforeTheMerge) {
+  PhoneStreamDecoder d;
+  d.setStreamLags(30'000, 10'000);  // accelerometer readings true 30 ms before their stamps, the gyro's 10 ms
+  CHECK(StreamLine::kHeader == d.line("t_s,ax_mps2,ay_mps2,az_mps2,gx_radps,gy_radps,gz_radps"));
+  for (int k = 0; k < 50; ++k) CHECK(StreamLine::kRow == d.line(row(k)));
+  irbnav::hal::ImuSample s;
+  int n = 0;
+  while (d.pop(s)) {
+    // At true time t the gyro was stamped t + 10 ms (0.01 k with k = (t + 10 ms) / 10 ms), the accelerometer
+    // t + 30 ms (0.1 k with k = (t + 30 ms) / 10 ms).
+    const double t_s = static_cast<double>(s.t_meas_us) * 1e-6;
+    DOUBLES_EQUAL(t_s + 0.01, s.omega_b_radps[2], 1e-9);
+    DOUBLES_EQUAL(10.0 * (t_s + 0.03), s.f_b_mps2[0], 1e-9);
+    ++n;
+  }
+  CHECK(n >= 45);
+}

@@ -48,6 +48,9 @@ struct InputOptions {
   std::vector<std::string> files;  ///< One file (Sensor Logger: accelerometer and gyroscope files).
   std::string format = "auto";     ///< auto|mip|csv|androsensor|sensorlog|sensorlogger|phyphox
   bool prefer_increments = false;  ///< mip: use Δθ/Δv when a packet has both pairs.
+  /// Phone formats: each stream's lag behind the motion, taken off its times (PhoneSourceConfig; estimate
+  /// them with `irbnav stream-lags`). A MIP capture is on one device clock: non-zero lags are refused.
+  hal::DurationUs accel_lag_us = 0, gyro_lag_us = 0;
 };
 
 /// The format names `--format` accepts.

@@ -42,6 +42,12 @@ class PhoneStreamDecoder {
 
   /// One line, without its end of line (a trailing '\r' is ignored).
   StreamLine line(std::string_view text);
+  /// Each stream's lag behind the motion, taken off its times before the merge: a reading stamped t was true
+  /// at t − lag (docs/phone-formats.md, "Each stream's lag behind the motion").
+  void setStreamLags(std::int64_t accel_lag_us, std::int64_t gyro_lag_us) {
+    accel_lag_us_ = accel_lag_us;
+    gyro_lag_us_ = gyro_lag_us;
+  }
   /// The next merged sample.
   bool pop(hal::ImuSample& out) { return merger_.pop(out); }
 
@@ -58,6 +64,7 @@ class PhoneStreamDecoder {
   bool have_plan_ = false;
   ImuStreamMerger merger_;
   PhoneStreamCounters counters_{};
+  std::int64_t accel_lag_us_ = 0, gyro_lag_us_ = 0;
 };
 
 }  // namespace irbnav::drivers::phone_mems

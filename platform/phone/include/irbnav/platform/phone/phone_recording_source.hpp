@@ -34,6 +34,10 @@ struct PhoneSourceConfig {
   std::vector<drivers::phone_mems::RowPlan> plans;
   /// Added to every time (a recording's alignment to another time base, e.g. Tyrex's motion capture).
   std::int64_t time_offset_us = 0;
+  /// Each stream's lag behind the motion (method-notes.md: a phone's accelerometer and gyroscope are each
+  /// 10-25 ms late even on an aligned clock): a reading stamped t (after time_offset_us) was true at t - lag.
+  /// Estimate them against a reference with `irbnav stream-lags` (tools/nav/stream_lags.hpp).
+  std::int64_t accel_lag_us = 0, gyro_lag_us = 0;
   /// Phone axes → body axes, row-major (v_b = R · v_phone); identity by default (docs/phone-formats.md).
   std::array<double, 9> r_body_phone{1, 0, 0, 0, 1, 0, 0, 0, 1};
 };
