@@ -1,7 +1,8 @@
 #!/usr/bin/env bash
 # Regenerates the tables of docs/accuracy.md from the real walks (../shared/data/tyrex): imports each walk
 # (irbnav import-tyrex), runs `irbnav table` for fix latencies 0 and 2 s with exact and IRB-like
-# (0.3 m, 1 deg) fixes at intervals of 1, 2 and 5 s, and formats the figures as Markdown. With --update-doc
+# (0.3 m, 1 deg) fixes at intervals of 1, 2 and 5 s, then again for the paper's method and eskf-ped with each
+# stream's lag taken off (import-tyrex --stream-lags estimate), and formats the figures as Markdown. With --update-doc
 # it rewrites the part of docs/accuracy.md between its "tables" markers; otherwise it prints the Markdown.
 # Everything it writes goes to build/accuracy/.
 set -euo pipefail
@@ -25,6 +26,12 @@ for w in $walks; do
     "$irbnav" table --imu "$out/$n/imu.csv" --truth "$out/$n/truth.csv" --latency "$lat" --sigma-pos 0.3 \
       --sigma-att-deg 1 --seed 1 --csv "$out/$n/irb-$lat.csv" > /dev/null
   done
+  # The same walk with each stream's lag behind the motion estimated and taken off (method-notes.md).
+  "$irbnav" import-tyrex "$data/$w" "$data/qualisys/$n.mat" --out "$out/$n-lags" --stream-lags estimate > /dev/null
+  "$irbnav" table --imu "$out/$n-lags/imu.csv" --truth "$out/$n-lags/truth.csv" --latency 0 \
+    --methods table-4,eskf-ped --csv "$out/$n-lags/exact-0.csv" > /dev/null
+  "$irbnav" table --imu "$out/$n-lags/imu.csv" --truth "$out/$n-lags/truth.csv" --latency 2 --sigma-pos 0.3 \
+    --sigma-att-deg 1 --seed 1 --methods table-4,eskf-ped --csv "$out/$n-lags/irb-2.csv" > /dev/null
 done
 /usr/bin/python3 scripts/accuracy_tables.py "$out" $walks > "$out/tables.md"
 if [ "$update" = 1 ]; then
