@@ -55,6 +55,14 @@ double replayWalk(const tools::TyrexImport& w, tools::ReplayMethod method, doubl
   return ev.horizontal.mean_m;
 }
 
+// The walks' folder; false (the test says it is skipped) when ../shared/data is absent.
+bool tyrexRoot(std::string& root) {
+  root = std::string(IRBNAV_SHARED_DATA_DIR) + "/tyrex/";
+  if (std::filesystem::exists(root)) return true;
+  std::printf("\nSKIPPED TyrexAccuracy: %s not found (../shared/data is absent)\n", root.c_str());
+  return false;
+}
+
 std::string scratchFor(const char* walk) {
   return std::filesystem::temp_directory_path().string() + "/irbnav-accuracy-" + walk;
 }
@@ -89,11 +97,8 @@ constexpr FilterBounds kFilterWalks[] = {
 TEST_GROUP(TyrexAccuracy){};
 
 TEST(TyrexAccuracy, TheErrorStateFilterOnTheRealWalksMeetsItsDocumentedFigures) {
-  const std::string root = std::string(IRBNAV_SHARED_DATA_DIR) + "/tyrex/";
-  if (!std::filesystem::exists(root)) {
-    std::printf("\nSKIPPED TyrexAccuracy: %s not found (../shared/data is absent)\n", root.c_str());
-    return;
-  }
+  std::string root;
+  if (!tyrexRoot(root)) return;
   const double att = 3.14159265358979323846 / 180.0;
   for (const FilterBounds& b : kFilterWalks) {
     tools::TyrexImport w;
@@ -131,11 +136,8 @@ TEST(TyrexAccuracy, TheErrorStateFilterOnTheRealWalksMeetsItsDocumentedFigures) 
 // three walks, at fix intervals of 1 / 2 / 5 s, for IRB-like fixes (0.3 m, 1°) 2 s late, exact fixes on
 // time, and exact fixes 2 s late (docs/accuracy.md, "against issue 8's targets").
 TEST(TyrexAccuracy, ThePedestrianFilterMeetsIssue8sTargetsOnTheMedianWalk) {
-  const std::string root = std::string(IRBNAV_SHARED_DATA_DIR) + "/tyrex/";
-  if (!std::filesystem::exists(root)) {
-    std::printf("\nSKIPPED TyrexAccuracy: %s not found (../shared/data is absent)\n", root.c_str());
-    return;
-  }
+  std::string root;
+  if (!tyrexRoot(root)) return;
   struct Setting {
     const char* name;
     double latency_s, sigma_pos_m, sigma_att_deg;
@@ -177,11 +179,8 @@ TEST(TyrexAccuracy, ThePedestrianFilterMeetsIssue8sTargetsOnTheMedianWalk) {
 }
 
 TEST(TyrexAccuracy, ThePapersMethodOnTheThreeRealWalksMeetsTheDocumentedFigures) {
-  const std::string root = std::string(IRBNAV_SHARED_DATA_DIR) + "/tyrex/";
-  if (!std::filesystem::exists(root)) {
-    std::printf("\nSKIPPED TyrexAccuracy: %s not found (../shared/data is absent)\n", root.c_str());
-    return;
-  }
+  std::string root;
+  if (!tyrexRoot(root)) return;
   for (const Bounds& b : kWalks) {
     tools::TyrexImport w;
     std::string err;
@@ -213,11 +212,8 @@ TEST(TyrexAccuracy, ThePapersMethodOnTheThreeRealWalksMeetsTheDocumentedFigures)
 // must improve the paper's method by a quarter at least at 1 and 2 s (docs/accuracy.md: by a third to two
 // thirds) without making the pedestrian filter worse.
 TEST(TyrexAccuracy, TakingEachStreamsLagOffImprovesThePapersMethodOnEveryWalk) {
-  const std::string root = std::string(IRBNAV_SHARED_DATA_DIR) + "/tyrex/";
-  if (!std::filesystem::exists(root)) {
-    std::printf("\nSKIPPED TyrexAccuracy: %s not found (../shared/data is absent)\n", root.c_str());
-    return;
-  }
+  std::string root;
+  if (!tyrexRoot(root)) return;
   for (const Bounds& b : kWalks) {
     tools::TyrexImport plain, lagged;
     if (!importWalk(root, b.platform, b.walk, plain) || !importWalk(root, b.platform, b.walk, lagged, true)) continue;
