@@ -14,6 +14,7 @@
 //   Δs = Δv_k Δt/2 + (Δθ_k × Δv_k) Δt/6
 #include "irbnav/core/strapdown.hpp"
 
+#include <algorithm>
 #include <cmath>
 
 #include "irbnav/core/so3.hpp"
@@ -174,7 +175,6 @@ hal::Status Strapdown<S>::step(const hal::ImuSample& sample) {
   }
   if (sample.t_meas_us < state_.t_us) return hal::Status::kTimeNotIncreasing;
   const hal::Status st = integrate(sample, sample.t_meas_us);
-  if (st == hal::Status::kGap) state_.t_us = sample.t_meas_us;  // held, not integrated across
   if (st == hal::Status::kOk || st == hal::Status::kGap) remember(sample);
   return st;
 }
@@ -203,12 +203,12 @@ hal::Status Strapdown<S>::integrateRate(const hal::ImuSample& next, hal::TimeUs 
   Vec3<S> accel0 = accel_n;
   if (has_prev_ && prev_kind_ == hal::ImuKind::kRate && prev_t_us_ <= t0) {
     const hal::DurationUs span = tn - prev_t_us_;
-    if (span > config_.max_gap_us) return hal::Status::kGap;
+    if (span > config_.max_gap_us) return coastAcrossGap(t_end_us);
     const double r = static_cast<double>(t0 - prev_t_us_) / static_cast<double>(span);
     gyro0 = lerp(prev_gyro_, gyro_n, r);
     accel0 = lerp(prev_accel_, accel_n, r);
   } else if (tn - t0 > config_.max_gap_us) {
-    return hal::Status::kGap;
+    return coastAcrossGap(t_end_us);
   }
   Vec3<S> gyro1 = gyro_n;
   Vec3<S> accel1 = accel_n;
@@ -242,7 +242,7 @@ template <typename S>
 hal::Status Strapdown<S>::integrateIncrement(const hal::ImuSample& next, hal::TimeUs t_end_us) {
   const hal::TimeUs t0 = state_.t_us;
   const hal::TimeUs t_start = next.t_meas_us - next.dt_us;
-  if (t_start - t0 > config_.max_gap_us) return hal::Status::kGap;
+  if (t_start - t0 > config_.max_gap_us) return coastAcrossGap(t_end_us);
   // Constant rate over the sample's interval: any sub-interval's increment is rate × length. Time before
   // the sample's interval (a reset earlier than t_start, within max_gap) is covered by the same rate.
   const double len_s = hal::durationToSeconds(t_end_us - t0);
@@ -278,6 +278,20 @@ hal::Status Strapdown<S>::integrateIncrement(const hal::ImuSample& next, hal::Ti
   }
   state_ = propagate<S>(state_, inc, g_n_mps2_, config_.position, t_end_us);
   return hal::Status::kOk;
+}
+
+template <typename S>
+hal::Status Strapdown<S>::coastAcrossGap(hal::TimeUs t_end_us) {
+  // p += v Δt over the coasted part (no specific force is known: no Δv); the sensitivity to the bias
+  // follows the same model (dp/db += dv/db Δt).
+  const hal::DurationUs coast_us = std::min<hal::DurationUs>(t_end_us - state_.t_us, config_.max_coast_us);
+  if (coast_us > 0 && outputs_ != StrapdownOutputs::kAttitudeOnly) {
+    const S dt_s = static_cast<S>(hal::durationToSeconds(coast_us));
+    state_.p_n_m += state_.v_n_mps * dt_s;
+    if (outputs_ == StrapdownOutputs::kBiasSensitivity) advanceSensitivity(Mat3<S>::Zero(), Mat3<S>::Zero(), dt_s);
+  }
+  state_.t_us = t_end_us;
+  return hal::Status::kGap;
 }
 
 template <typename S>

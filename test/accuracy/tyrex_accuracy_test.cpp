@@ -243,3 +243,62 @@ TEST(TyrexAccuracy, TakingEachStreamsLagOffImprovesThePapersMethodOnEveryWalk) {
     std::filesystem::remove_all(scratchFor(b.walk) + "-lags");
   }
 }
+
+// Unplugs: 1 s of IMU cut out every 10 s (from 15 s) of each walk. Across such a gap the strapdown coasts
+// at the last velocity (StrapdownConfig::max_coast_us); holding the position instead (max_coast_us = 0)
+// leaves it a walker's second behind until the next fix. Fixes every 2 s, on time: coasting must beat holding
+// for the paper's method and for eskf-ped on every walk.
+namespace {
+
+double replayWithUnplugs(const tools::TyrexImport& w, tools::ReplayMethod method, hal::DurationUs max_coast_us,
+                         std::size_t& gaps) {
+  std::vector<tools::ReferencePose> truth;
+  std::string err;
+  CHECK_TRUE_TEXT(tools::readReference(w.truth_csv, truth, err), err.c_str());
+  auto in = tools::openImuInput(tools::InputOptions{{w.imu_csv}, "csv", false}, err);
+  CHECK_TEXT(in != nullptr, err.c_str());
+  std::vector<tools::InputEvent> all, kept;
+  CHECK_TRUE_TEXT(tools::readAllEvents(*in, all, err), err.c_str());
+  for (const tools::InputEvent& e : all) {
+    const hal::TimeUs t = e.imu.t_meas_us;
+    if (t >= 15 * hal::kUsPerS && (t - 15 * hal::kUsPerS) % (10 * hal::kUsPerS) < hal::kUsPerS) continue;
+    kept.push_back(e);
+  }
+  tools::FixPlan plan;
+  plan.interval_s = 2.0;
+  tools::ReplayConfig cfg;
+  cfg.method = method;
+  cfg.nav.strapdown.max_coast_us = max_coast_us;
+  cfg.filter.filter.strapdown.max_coast_us = max_coast_us;
+  tools::ReplayRunner runner(cfg, tools::generateFixes(truth, plan));
+  tools::MemoryImuInput mem(kept);
+  std::vector<tools::TrajectoryRow> rows;
+  CHECK_TRUE_TEXT(tools::replayInput(mem, runner, nullptr, &rows, nullptr, err), err.c_str());
+  tools::EvalResult ev;
+  CHECK_TRUE_TEXT(tools::evaluate(truth, rows, truth.front().t_us, ev, err), err.c_str());
+  gaps = all.size() - kept.size();
+  return ev.horizontal.mean_m;
+}
+
+}  // namespace
+
+TEST(TyrexAccuracy, AcrossUnplugsCoastingBeatsHoldingThePosition) {
+  std::string root;
+  if (!tyrexRoot(root)) return;
+  for (const Bounds& b : kWalks) {
+    tools::TyrexImport w;
+    if (!importWalk(root, b.platform, b.walk, w)) continue;
+    std::size_t cut = 0;
+    const double paper_hold = replayWithUnplugs(w, tools::ReplayMethod::kImu, 0, cut);
+    const double paper_coast = replayWithUnplugs(w, tools::ReplayMethod::kImu, 2 * hal::kUsPerS, cut);
+    const double ped_hold = replayWithUnplugs(w, tools::ReplayMethod::kEskfPed, 0, cut);
+    const double ped_coast = replayWithUnplugs(w, tools::ReplayMethod::kEskfPed, 2 * hal::kUsPerS, cut);
+    std::printf("\n%s, 1 s unplugs every 10 s (%zu samples cut), fixes every 2 s: 2D mean, the paper's method "
+                "%.3f m held -> %.3f m coasted; eskf-ped %.3f -> %.3f m\n",
+                b.walk, cut, paper_hold, paper_coast, ped_hold, ped_coast);
+    CHECK(cut > 500u);
+    CHECK(paper_coast < paper_hold);
+    CHECK(ped_coast < ped_hold);
+    std::filesystem::remove_all(scratchFor(b.walk));
+  }
+}

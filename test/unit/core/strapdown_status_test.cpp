@@ -82,6 +82,52 @@ TEST(StrapdownStatus, GapIsNotIntegratedAcross) {
   CHECK(sd.step(still(510'000)) == Status::kOk);    // and integration resumes from the new sample
 }
 
+TEST(StrapdownStatus, AcrossAGapThePositionCoastsAtTheLastVelocityThenHolds) {
+  NavState<double> s0;
+  s0.t_us = 0;
+  s0.v_n_mps = {1.2, -0.5, 0.0};  // walking
+  sd.reset(s0);
+  sd.step(still(0));
+  CHECK(sd.step(still(10'000)) == Status::kOk);
+  const NavState<double> before = sd.state();
+  CHECK(sd.step(still(510'000)) == Status::kGap);  // a 0.5 s unplug
+  CHECK_EQUAL(510'000, sd.state().t_us);
+  CHECK((sd.state().p_n_m - (before.p_n_m + before.v_n_mps * 0.5)).norm() < 1e-12);  // coasted
+  CHECK((sd.state().v_n_mps - before.v_n_mps).norm() < 1e-12);                      // velocity held
+  CHECK(sd.state().q_nb.isApprox(before.q_nb));                                       // attitude held
+  // A gap longer than max_coast_us (2 s): coasts 2 s, holds the rest.
+  const NavState<double> before_long = sd.state();
+  CHECK(sd.step(still(10'510'000)) == Status::kGap);
+  CHECK((sd.state().p_n_m - (before_long.p_n_m + before_long.v_n_mps * 2.0)).norm() < 1e-12);
+  CHECK(sd.step(still(10'520'000)) == Status::kOk);  // integration resumes
+}
+
+TEST(StrapdownStatus, AFixTimeInsideAGapIsReachedByCoasting) {
+  NavState<double> s0;
+  s0.t_us = 0;
+  s0.v_n_mps = {1.0, 0.0, 0.0};
+  sd.reset(s0);
+  sd.step(still(0));
+  CHECK(sd.stepTo(still(600'000), 250'000) == Status::kGap);  // stop inside the gap, at a fix's capture time
+  CHECK_EQUAL(250'000, sd.state().t_us);
+  DOUBLES_EQUAL(0.25, sd.state().p_n_m.x(), 1e-12);
+  CHECK(sd.step(still(600'000)) == Status::kGap);  // the rest of the gap
+  DOUBLES_EQUAL(0.6, sd.state().p_n_m.x(), 1e-12);
+}
+
+TEST(StrapdownStatus, WithNoCoastingAGapIsHeld) {
+  irbnav::core::StrapdownConfig c;
+  c.max_coast_us = 0;
+  Strapdown<float> f(c);
+  NavState<float> s0;
+  s0.t_us = 0;
+  s0.v_n_mps = {1.0F, 0.0F, 0.0F};
+  f.reset(s0);
+  f.step(still(0));
+  CHECK(f.step(still(500'000)) == Status::kGap);
+  DOUBLES_EQUAL(0.0, f.state().p_n_m.x(), 0.0);
+}
+
 TEST(StrapdownStatus, StepToOutsideTheIntervalIsRejected) {
   sd.step(still(0));
   CHECK(sd.stepTo(still(10'000), 20'000) == Status::kTimeNotIncreasing);

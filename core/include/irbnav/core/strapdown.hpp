@@ -37,6 +37,10 @@ struct StrapdownConfig {
   GravityConfig gravity{};
   PositionIntegration position = PositionIntegration::kPolynomial;
   hal::DurationUs max_gap_us = 200'000;  ///< Longer sample spacing is a gap: not integrated across.
+  /// Across a gap (an unplug, a dropped stretch) the position coasts at the last velocity for up to this
+  /// long, attitude and velocity held; the rest of a longer gap is held. 0: held throughout. A walker's
+  /// velocity changes little over a second or two; beyond that, coasting can run further off than holding.
+  hal::DurationUs max_coast_us = 2'000'000;
 };
 
 /// Motion of the body over one interval, expressed in the body frame at the interval's start.
@@ -103,7 +107,7 @@ class Strapdown {
   /// Propagates to sample.t_meas_us and remembers the sample. Returns kOk; kPrimed when the sample only
   /// seeded the memory (first sample, or one at the state's own time); kTimeNotIncreasing (ignored);
   /// kInvalidSample (ignored); kGap (not integrated across: the state time jumps to the sample's, the
-  /// state is held, and the caller counts it).
+  /// position coasts at the last velocity for up to max_coast_us, the rest is held, and the caller counts it).
   hal::Status step(const hal::ImuSample& sample);
 
   /// Propagates to t_end_us in (state time, next.t_meas_us], interpolating between the remembered sample
@@ -122,6 +126,7 @@ class Strapdown {
   hal::Status integrateIncrement(const hal::ImuSample& next, hal::TimeUs t_end_us);
   void remember(const hal::ImuSample& sample);
   void advanceSensitivity(const Mat3<S>& j_dv, const Mat3<S>& j_ds, S dt_s);
+  hal::Status coastAcrossGap(hal::TimeUs t_end_us);
 
   StrapdownConfig config_;
   StrapdownOutputs outputs_ = StrapdownOutputs::kFull;
