@@ -123,6 +123,13 @@ void ErrorStateFilter<S>::accumulate(const NavState<S>& before, hal::Status st, 
   // only (Δv_n unknown: 0).
   if (st == hal::Status::kOk) block_dv_n_ += sd_.state().v_n_mps - before.v_n_mps - sd_.gravityN() * dt;
   block_us_ += dt_us;
+  if (st == hal::Status::kGap) {
+    flushBlock();  // the coasted position's growth from the velocity error, then the unmeasured motion's
+    const double dv = config_.gap_accel_mps2 * hal::durationToSeconds(dt_us);
+    const double dth = config_.gap_rate_radps * hal::durationToSeconds(dt_us);
+    p_.diagonal().template segment<3>(kV).array() += static_cast<S>(dv * dv);
+    p_.diagonal().template segment<3>(kTh).array() += static_cast<S>(dth * dth);
+  }
   if (block_us_ >= config_.covariance_period_us) flushBlock();
   const PedestrianConfig& pc = config_.pedestrian;
   if (!(pc.level_walking || pc.walking_speed)) return;

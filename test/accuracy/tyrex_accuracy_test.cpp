@@ -247,7 +247,7 @@ TEST(TyrexAccuracy, TakingEachStreamsLagOffImprovesThePapersMethodOnEveryWalk) {
 // Unplugs: 1 s of IMU cut out every 10 s (from 15 s) of each walk. Across such a gap the strapdown coasts
 // at the last velocity (StrapdownConfig::max_coast_us); holding the position instead (max_coast_us = 0)
 // leaves it a walker's second behind until the next fix. Fixes every 2 s, on time: coasting must beat holding
-// for the paper's method and for eskf-ped on every walk.
+// for the paper's method and for eskf-ped on every walk, and eskf-ped stay within 0.8 m.
 namespace {
 
 double replayWithUnplugs(const tools::TyrexImport& w, tools::ReplayMethod method, hal::DurationUs max_coast_us,
@@ -299,6 +299,9 @@ TEST(TyrexAccuracy, AcrossUnplugsCoastingBeatsHoldingThePosition) {
     CHECK(cut > 500u);
     CHECK(paper_coast < paper_hold);
     CHECK(ped_coast < ped_hold);
+    // The filter's variances grow by the unmeasured motion across a gap, so the next fix is fused, not
+    // gated: 0.25-0.46 m (before that growth, the swinging walk was 5.7 m with fixes gated).
+    CHECK(ped_coast < 0.8);
     std::filesystem::remove_all(scratchFor(b.walk));
   }
 }

@@ -377,3 +377,34 @@ TEST(ErrorStateFilter, ProcessNoiseFromAGradeUsesItsDensities) {
   const irbnav::core::ProcessNoise n2 = irbnav::core::processNoiseFromGrade(*g, 3.0);
   DOUBLES_EQUAL(3.0 * n.gyro_bias_walk_radps_per_sqrt_s, n2.gyro_bias_walk_radps_per_sqrt_s, 1e-15);
 }
+
+// An IMU gap (an unplug): the strapdown coasts across it, and the filter's velocity and attitude variances
+// grow by the unmeasured motion, (gap_accel · Δt)² and (gap_rate · Δt)², so the first fix after it is fused,
+// not gated (on the real walks a gapped swinging walk went from 6 fixes gated and 5.7 m to none and 0.46 m:
+// docs/live.md).
+TEST(ErrorStateFilter, AGapGrowsTheVelocityAndAttitudeVariancesByTheUnmeasuredMotion) {
+  ErrorStateFilter<double> f;
+  irbnav::hal::ImuSample s;
+  s.kind = irbnav::hal::ImuKind::kRate;
+  s.f_b_mps2 = {0.0, 0.0, 9.80665};
+  s.t_meas_us = 0;
+  f.primeSample(s);
+  AbsoluteFix fx;
+  fx.t_meas_us = 0;
+  fx.has_attitude = true;
+  CHECK(f.initialise(fx) == irbnav::hal::Status::kOk);
+  for (int k = 1; k <= 10; ++k) {
+    s.t_meas_us = k * 10'000;
+    CHECK(f.predict(s) == irbnav::hal::Status::kOk);
+  }
+  const Mat15<double> before = f.covariance();
+  s.t_meas_us += 1'000'000;  // 1 s without samples
+  CHECK(f.predict(s) == irbnav::hal::Status::kGap);
+  const Mat15<double> after = f.covariance();
+  const FilterConfig& c = f.config();
+  for (int i = 0; i < 3; ++i) {
+    CHECK(after(3 + i, 3 + i) - before(3 + i, 3 + i) >= c.gap_accel_mps2 * c.gap_accel_mps2);  // velocity
+    CHECK(after(6 + i, 6 + i) - before(6 + i, 6 + i) >= c.gap_rate_radps * c.gap_rate_radps);  // attitude
+  }
+  CHECK(after(0, 0) > before(0, 0));  // the coasted position, from the velocity error over the gap
+}

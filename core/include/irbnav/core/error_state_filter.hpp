@@ -115,6 +115,11 @@ struct FilterConfig {
   /// After this many consecutive gated updates of one kind the next is fused regardless (counted as
   /// kForced): a filter whose own error grew past the gate would otherwise reject every fix from then on.
   int gate_lockout = 3;
+  /// The motion nobody measured during an IMU gap (an unplug): the strapdown coasts across it, so the velocity
+  /// and attitude errors grow by this acceleration and rate times the gap, (a Δt)² and (ω Δt)² on their
+  /// variances, besides the sensor noise. A hand-held phone: 2 m/s² and 1 rad/s.
+  double gap_accel_mps2 = 2.0;
+  double gap_rate_radps = 1.0;
   PedestrianConfig pedestrian{};
 };
 
