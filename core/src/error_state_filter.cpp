@@ -119,8 +119,8 @@ void ErrorStateFilter<S>::accumulate(const NavState<S>& before, hal::Status st, 
   if (dt_us <= 0 || (st != hal::Status::kOk && st != hal::Status::kGap)) return;
   const S dt = static_cast<S>(hal::durationToSeconds(dt_us));
   block_c_dt_ += before.q_nb.toRotationMatrix() * dt;
-  // A gap is not integrated (the strapdown coasts the position): its block grows the covariance by the noise
-  // only (Δv_n unknown: 0).
+  // A gap is not integrated (the strapdown coasts the position): its block has no Δv_n (unknown: 0), and
+  // the unmeasured motion's variance is added below.
   if (st == hal::Status::kOk) block_dv_n_ += sd_.state().v_n_mps - before.v_n_mps - sd_.gravityN() * dt;
   block_us_ += dt_us;
   if (st == hal::Status::kGap) {
