@@ -53,19 +53,28 @@ bool loadFixKeyFile(const std::string& path, FixKey& key, std::string& err) {
     err = "fix key file " + path + ": owned by uid " + std::to_string(st.st_uid) + ", not by this user";
     return false;
   }
-  char text[2 * kFixKeyMaxBytes + 4];
-  const ssize_t n = ::read(fd, text, sizeof text);
-  ::close(fd);
-  if (n < 0) {
-    err = "fix key file " + path + ": " + std::strerror(errno);
-    return false;
+  // Room for the longest key, its line end and a few bytes more, so that a longer file is seen as one.
+  char text[2 * kFixKeyMaxBytes + 8];
+  std::size_t len = 0;
+  while (len < sizeof text) {
+    const ssize_t n = ::read(fd, text + len, sizeof text - len);
+    if (n < 0 && errno == EINTR) continue;
+    if (n < 0) {
+      const int e = errno;
+      ::close(fd);
+      err = "fix key file " + path + ": " + std::strerror(e);
+      return false;
+    }
+    if (n == 0) break;
+    len += static_cast<std::size_t>(n);
   }
-  std::size_t len = static_cast<std::size_t>(n);
-  if (len == sizeof text) {
+  ::close(fd);
+  while (len > 0 && (text[len - 1] == '\n' || text[len - 1] == '\r')) --len;
+  // Every length is checked after the line end is stripped, and before a byte is written into the key.
+  if (len > 2 * kFixKeyMaxBytes) {
     err = "fix key file " + path + ": longer than " + std::to_string(2 * kFixKeyMaxBytes) + " hex digits";
     return false;
   }
-  while (len > 0 && (text[len - 1] == '\n' || text[len - 1] == '\r')) --len;
   if (len % 2 != 0 || len < 2 * kFixKeyMinBytes) {
     err = "fix key file " + path + ": expected " + std::to_string(2 * kFixKeyMinBytes) + "-" +
           std::to_string(2 * kFixKeyMaxBytes) + " hex digits (an even count), found " + std::to_string(len) +

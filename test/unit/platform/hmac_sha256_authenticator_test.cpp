@@ -123,3 +123,30 @@ TEST(HmacSha256Authenticator, MalformedKeyFilesAreRefusedWithTheReason) {
   std::filesystem::remove(link);
   CHECK_EQUAL(0u, key.size);  // nothing written by any refusal
 }
+
+TEST(HmacSha256Authenticator, EveryKeyLengthAroundTheLongestIsReadExactlyOrRefused) {
+  // The longest key is 128 hex digits; 130 once passed the read-size check and wrote past the key's bytes.
+  // Each length from 120 to 140, with and without a line end: the even ones up to 128 read back to exactly
+  // the file's bytes, every other is refused and leaves the key untouched.
+  for (std::size_t digits = 120; digits <= 140; ++digits) {
+    for (const char* end : {"", "\n", "\r\n"}) {
+      std::string text;
+      for (std::size_t i = 0; i < digits; ++i) text += "0123456789abcdef"[(i * 7 + 3) % 16];
+      const TempKeyFile f(text + end, 0600);
+      FixKey key;
+      key.bytes.fill(0x5a);
+      std::string err;
+      const bool ok = loadFixKeyFile(f.path, key, err);
+      const bool expected = digits % 2 == 0 && digits <= 128;
+      CHECK_EQUAL_TEXT(expected, ok, ("digits " + std::to_string(digits) + ": " + err).c_str());
+      if (ok) {
+        CHECK_EQUAL(digits / 2, key.size);
+        STRCMP_EQUAL(text.c_str(), hex(std::span<const std::uint8_t>(key.bytes.data(), key.size)).c_str());
+      } else {
+        CHECK_EQUAL(0u, key.size);
+        CHECK_EQUAL(0x5a, key.bytes[63]);
+        CHECK(err.find(digits > 128 ? "longer than 128 hex digits" : "an even count") != std::string::npos);
+      }
+    }
+  }
+}
