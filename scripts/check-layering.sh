@@ -10,7 +10,7 @@ cd "$root" || { echo "check-layering: cannot enter $root" >&2; exit 2; }
 std_common='cstdint|cstddef|array|span|type_traits|limits|utility|cstring|initializer_list|atomic|new'
 os_headers='unistd\.h|sys/.*|termios\.h|fcntl\.h|pthread\.h|pty\.h|poll\.h|signal\.h|dlfcn\.h|windows\.h|libudev\.h|time\.h|errno\.h'
 vendor_headers='libserialport\.h|libusb\.h|libusb-1\.0/libusb\.h'
-hal_types='irbnav/hal/(time|status|imu_sample|absolute_fix|attitude_sample)\.hpp'
+hal_types='irbnav/hal/(time|status|imu_sample|absolute_fix|attitude_sample|plausibility)\.hpp'
 
 violations=0
 fail() { echo "$1: $2"; violations=$((violations + 1)); }
@@ -48,7 +48,7 @@ check_deny() {  # layer, denied-regex, reason, files...
 }
 
 # hal: contracts only. No Eigen, no OS, nothing above it.
-check_allow "hal/" "$std_common|irbnav/hal/[a-z0-9_]+\.hpp" hal
+check_allow "hal/" "$std_common|cmath|irbnav/hal/[a-z0-9_]+\.hpp" hal
 # core: Eigen, the hal *types* (not the device interfaces, not the clock), the core itself, a few std
 # headers that never allocate or do I/O, and generated constant tables (`name.inc`, beside the source that
 # includes them: the wavelet filters of scripts/wavelet_oracle.py).

@@ -13,29 +13,33 @@ const char* fixVerdictName(FixVerdict v) {
     case FixVerdict::kTooOld: return "too-old";
     case FixVerdict::kDuplicate: return "duplicate";
     case FixVerdict::kQueueFull: return "queue-full";
+    case FixVerdict::kTimeOutOfRange: return "time-out-of-range";
+    case FixVerdict::kOutsideArea: return "outside-area";
+    case FixVerdict::kSigmaOutOfRange: return "sigma-out-of-range";
     case FixVerdict::kCount: break;
   }
   return "unknown";
 }
 
 FixVerdict FixQueueBase::validate(hal::AbsoluteFix& fix) {
-  for (double x : fix.p_n_m) {
-    if (!std::isfinite(x)) return FixVerdict::kNonFinite;
+  switch (hal::checkFix(fix, limits_)) {
+    case hal::FixCheck::kPlausible: break;
+    case hal::FixCheck::kNonFinite: return FixVerdict::kNonFinite;
+    case hal::FixCheck::kTimeOutOfRange: return FixVerdict::kTimeOutOfRange;
+    case hal::FixCheck::kOutsideArea: return FixVerdict::kOutsideArea;
+    case hal::FixCheck::kSigmaOutOfRange: return FixVerdict::kSigmaOutOfRange;
+    case hal::FixCheck::kBadQuaternion:
+    case hal::FixCheck::kCount: return FixVerdict::kBadQuaternion;
   }
-  if (!std::isfinite(fix.sigma_pos_m) || !std::isfinite(fix.sigma_att_rad)) return FixVerdict::kNonFinite;
   if (fix.has_attitude) {
-    double n2 = 0.0;
-    for (double x : fix.q_nb) {
-      if (!std::isfinite(x)) return FixVerdict::kNonFinite;
-      n2 += x * x;
-    }
-    const double n = std::sqrt(n2);
-    if (std::fabs(n - 1.0) > kQuatRejectTolerance) return FixVerdict::kBadQuaternion;
+    double n = 1.0;
+    hal::isUnitQuaternion(fix.q_nb, &n);
     if (n != 1.0) {
       for (double& x : fix.q_nb) x /= n;
       renormalised_.fetch_add(1, std::memory_order_relaxed);
     }
   }
+  // Both times are within ±2^52 µs (checkFix): the difference cannot overflow.
   if (fix.t_meas_us > fix.t_rx_us) return FixVerdict::kCaptureAfterArrival;
   if (fix.t_rx_us - fix.t_meas_us > horizon_us_) return FixVerdict::kTooOld;
   for (std::size_t i = 0; i < recent_count_; ++i) {

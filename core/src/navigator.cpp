@@ -5,6 +5,7 @@
 
 #include "irbnav/core/segment_runner.hpp"
 #include "irbnav/core/velocity_bias_estimator.hpp"
+#include "irbnav/hal/plausibility.hpp"
 
 namespace irbnav::core {
 
@@ -41,13 +42,8 @@ Navigator<S>::Navigator(const NavigatorConfig& config, SampleHistoryBase<S>& sam
 template <typename S>
 hal::Status Navigator<S>::onDeviceAttitude(const hal::AttitudeSample& sample) {
   if (device_ == nullptr) return hal::Status::kUnsupported;
-  double n2 = 0.0;
-  bool finite = true;
-  for (double x : sample.q_nb) {
-    finite = finite && std::isfinite(x);
-    n2 += x * x;
-  }
-  if (!finite || std::fabs(std::sqrt(n2) - 1.0) > 1e-2) {
+  // isUnitQuaternion is false for a non-finite quaternion too (its norm is then NaN or infinite).
+  if (!hal::isPlausibleTime(sample.t_meas_us) || !hal::isUnitQuaternion(sample.q_nb)) {
     ++diag_.device_attitudes_rejected;
     return hal::Status::kInvalidSample;
   }

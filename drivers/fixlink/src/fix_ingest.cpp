@@ -36,6 +36,7 @@ const char* ingestVerdictName(IngestVerdict v) {
     case IngestVerdict::kBeforeWindow: return "before-window";
     case IngestVerdict::kCaptureOutOfBounds: return "capture-out-of-bounds";
     case IngestVerdict::kRateLimited: return "rate-limited";
+    case IngestVerdict::kImplausible: return "implausible";
     case IngestVerdict::kCount: break;
   }
   return "unknown";
@@ -108,17 +109,20 @@ IngestVerdict FixIngest::onDatagram(std::span<const std::uint8_t> bytes, hal::Ti
   if (!sane || t_meas < t_rx_us - config_.max_age_us || t_meas > t_rx_us + config_.max_ahead_us) {
     return tally(IngestVerdict::kCaptureOutOfBounds);
   }
+  hal::AbsoluteFix f{};
+  f.t_meas_us = t_meas;
+  f.t_rx_us = t_rx_us;
+  f.p_n_m = d.p_n_m;
+  f.has_attitude = d.has_attitude;
+  for (std::size_t i = 0; i < 4; ++i) f.q_nb[i] = static_cast<double>(d.q_nb[i]);
+  f.sigma_pos_m = static_cast<double>(d.sigma_pos_m);
+  f.sigma_att_rad = f.has_attitude ? static_cast<double>(d.sigma_att_rad) : 0.0;
+  f.sequence = static_cast<std::uint32_t>(d.sequence);  // the low word: the queue's duplicate check is by time
+  // The one plausibility check of every fix door, on the values as the rig will use them.
+  if (hal::checkFix(f, config_.limits) != hal::FixCheck::kPlausible) return tally(IngestVerdict::kImplausible);
   if (!takeToken(t_rx_us)) return tally(IngestVerdict::kRateLimited);
   advanceWindow(d.sequence);
-  out = hal::AbsoluteFix{};
-  out.t_meas_us = t_meas;
-  out.t_rx_us = t_rx_us;
-  out.p_n_m = d.p_n_m;
-  out.has_attitude = d.has_attitude;
-  for (std::size_t i = 0; i < 4; ++i) out.q_nb[i] = static_cast<double>(d.q_nb[i]);
-  out.sigma_pos_m = static_cast<double>(d.sigma_pos_m);
-  out.sigma_att_rad = static_cast<double>(d.sigma_att_rad);
-  out.sequence = static_cast<std::uint32_t>(d.sequence);  // the low word: the queue's duplicate check is by time
+  out = f;
   return tally(IngestVerdict::kAccepted);
 }
 

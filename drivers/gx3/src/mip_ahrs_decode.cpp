@@ -3,6 +3,7 @@
 #include <cmath>
 
 #include "irbnav/drivers/gx3/mip_serialization.hpp"
+#include "irbnav/hal/plausibility.hpp"
 
 namespace irbnav::drivers::gx3 {
 
@@ -150,8 +151,8 @@ bool toAttitudeSample(const AhrsPacket& p, hal::TimeUs t_meas_us, hal::TimeUs t_
   } else {
     return false;
   }
-  const double n = std::sqrt(q[0] * q[0] + q[1] * q[1] + q[2] * q[2] + q[3] * q[3]);
-  if (!(std::fabs(n - 1.0) <= 0.01)) return false;  // also rejects a matrix that is not a rotation
+  double n = 0.0;
+  if (!hal::isUnitQuaternion(q, &n)) return false;  // also rejects a matrix that is not a rotation
   const double sign = q[0] < 0.0 ? -1.0 : 1.0;
   out = hal::AttitudeSample{};
   out.t_meas_us = t_meas_us;

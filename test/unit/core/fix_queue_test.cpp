@@ -74,6 +74,28 @@ TEST(FixQueue, QuaternionsAreRenormalisedOrRejected) {
   CHECK(q.push(f) == FixVerdict::kBadQuaternion);
 }
 
+TEST(FixQueue, ImplausibleFixesAreRejectedByReason) {
+  AbsoluteFix f = goodFix(1'000'000);
+  f.p_n_m[0] = 1e300;
+  CHECK(q.push(f) == FixVerdict::kOutsideArea);
+  f = goodFix(1'000'000);
+  f.sigma_pos_m = 1e160;
+  CHECK(q.push(f) == FixVerdict::kSigmaOutOfRange);
+  f = goodFix(1'000'000);
+  f.t_meas_us = INT64_MIN + 1;  // the latency would overflow
+  CHECK(q.push(f) == FixVerdict::kTimeOutOfRange);
+  irbnav::hal::FixLimits small;
+  small.max_position_m = 1.0;  // a working area of its own
+  q.setLimits(small);
+  CHECK(q.push(goodFix(1'000'000)) == FixVerdict::kOutsideArea);
+  CHECK_EQUAL(2u, q.count(FixVerdict::kOutsideArea));
+  CHECK_EQUAL(1u, q.count(FixVerdict::kSigmaOutOfRange));
+  CHECK_EQUAL(1u, q.count(FixVerdict::kTimeOutOfRange));
+  CHECK_EQUAL(0u, q.count(FixVerdict::kAccepted));
+  CHECK_EQUAL(4u, q.rejected());
+  STRCMP_EQUAL("outside-area", irbnav::core::fixVerdictName(FixVerdict::kOutsideArea));
+}
+
 TEST(FixQueue, CaptureAfterArrivalIsRejected) {
   AbsoluteFix f = goodFix(2'000'000);
   f.t_rx_us = 1'999'999;

@@ -64,9 +64,19 @@ TEST(NavFiles, FixErrorsNameFileLineColumnAndWhatWasExpected) {
   err = fixesError("partialq.csv", std::string(kFixHeader) + "1.0,3.0,1,2,3,1,0,,,0.1,\n");
   STRCMP_CONTAINS("partialq.csv:2: column 6 'qw': expected all four quaternion fields or none", err.c_str());
   err = fixesError("norm.csv", std::string(kFixHeader) + "1.0,3.0,1,2,3,1,1,0,0,,\n");
-  STRCMP_CONTAINS("expected a unit quaternion (w,x,y,z), found norm 1.414214", err.c_str());
+  STRCMP_CONTAINS("norm.csv:2: column 6 'qw': expected a unit quaternion (w,x,y,z) within 0.01 of norm 1, found "
+                  "norm 1.41421", err.c_str());
   err = fixesError("sigma.csv", std::string(kFixHeader) + "1.0,3.0,1,2,3,,,,,-1,\n");
-  STRCMP_CONTAINS("sigma.csv:2: column 10 'sigma_pos_m': expected a sigma of zero or more", err.c_str());
+  STRCMP_CONTAINS("sigma.csv:2: column 10 'sigma_pos_m': expected a position sigma of 0 (not given) or 0.001-1000 m, "
+                  "found -1", err.c_str());
+  err = fixesError("bigsigma.csv", std::string(kFixHeader) + "1.0,3.0,1,2,3,1,0,0,0,0.3,1e160\n");
+  STRCMP_CONTAINS("bigsigma.csv:2: column 11 'sigma_att_rad': expected an attitude sigma of 0 (not given) or "
+                  "0.000174533-1.5708 rad (0.01-90 deg), found 1e+160", err.c_str());
+  err = fixesError("far.csv", std::string(kFixHeader) + "1.0,3.0,1,1e300,3,,,,,,\n");
+  STRCMP_CONTAINS("far.csv:2: column 4 'n_m': expected a position within ±100000 m of the origin (the working "
+                  "area), found 1e+300", err.c_str());
+  err = fixesError("overflow.csv", std::string(kFixHeader) + "1.0,9000000000000,1,2,3,,,,,,\n");
+  STRCMP_CONTAINS("overflow.csv:2: column 2 't_arrival_s': expected a time within ±4503599627 s", err.c_str());
   err = fixesError("time.csv", std::string(kFixHeader) + "1.0s,3.0,1,2,3,,,,,,\n");
   STRCMP_CONTAINS("time.csv:2: column 1 't_capture_s': expected a time in seconds, found '1.0s'", err.c_str());
   err = fixesError("header.csv", "t_capture_s,t_arrival,e_m\n");

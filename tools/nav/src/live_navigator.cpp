@@ -66,7 +66,8 @@ fl::IngestVerdict LiveNavigator::onFixDatagram(std::span<const std::uint8_t> byt
   }
   hal::AbsoluteFix as_received = fix;  // the record keeps the values as received: a replay reads them as below
   std::string why;
-  if (!fixAsRead(fix, why)) {
+  std::size_t column = 0;
+  if (!fixAsRead(fix, config_.replay.fix_limits, column, why)) {
     ++fixes_.refused_as_read;
     return v;
   }

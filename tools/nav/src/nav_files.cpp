@@ -8,6 +8,7 @@
 
 #include <fmt/format.h>
 
+#include "irbnav/hal/plausibility.hpp"
 #include "irbnav/tools/csv_reader.hpp"
 
 namespace irbnav::tools {
@@ -52,26 +53,61 @@ std::string seconds(hal::TimeUs t_us) {
 }  // namespace
 
 bool unitQuaternionAsRead(Eigen::Vector4d& wxyz, std::string& why) {
-  if (std::abs(wxyz.norm() - 1.0) > 1e-3) {
-    why = fmt::format("expected a unit quaternion (w,x,y,z), found norm {:.6f}", wxyz.norm());
+  double n = 0.0;
+  if (!hal::isUnitQuaternion({wxyz(0), wxyz(1), wxyz(2), wxyz(3)}, &n)) {
+    why = fmt::format("expected a unit quaternion (w,x,y,z) within {:g} of norm 1, found norm {:.6g}",
+                      hal::kQuatNormTolerance, n);
     return false;
   }
-  wxyz.normalize();
+  wxyz /= n;
   return true;
 }
 
-bool fixAsRead(hal::AbsoluteFix& f, std::string& why) {
-  if (f.has_attitude) {
-    Eigen::Vector4d v(f.q_nb[0], f.q_nb[1], f.q_nb[2], f.q_nb[3]);
-    if (!unitQuaternionAsRead(v, why)) return false;
-    f.q_nb = {v(0), v(1), v(2), v(3)};
-  } else {
+bool fixAsRead(hal::AbsoluteFix& f, const hal::FixLimits& limits, std::size_t& column, std::string& why) {
+  if (!f.has_attitude) {
     f.q_nb = {1.0, 0.0, 0.0, 0.0};
     f.sigma_att_rad = 0.0;
   }
-  if (!(f.sigma_pos_m >= 0.0) || !(f.sigma_att_rad >= 0.0)) {
-    why = "expected a sigma of zero or more";
-    return false;
+  const hal::FixCheck c = hal::checkFix(f, limits);
+  switch (c) {
+    case hal::FixCheck::kPlausible: break;
+    case hal::FixCheck::kTimeOutOfRange:
+      column = hal::isPlausibleTime(f.t_meas_us) ? 1 : 0;
+      why = fmt::format("expected a time within ±{} s", hal::kTimeLimitUs / hal::kUsPerS);
+      return false;
+    case hal::FixCheck::kNonFinite:
+      column = 2;
+      why = "expected finite values";
+      return false;
+    case hal::FixCheck::kOutsideArea:
+      column = 2;
+      while (column < 4 && std::fabs(f.p_n_m[column - 2]) <= limits.max_position_m) ++column;
+      why = fmt::format("expected a position within ±{:g} m of the origin (the working area), found {:g}",
+                        limits.max_position_m, f.p_n_m[column - 2]);
+      return false;
+    case hal::FixCheck::kSigmaOutOfRange: {
+      const bool pos = !hal::sigmaInRange(f.sigma_pos_m, limits.min_sigma_pos_m, limits.max_sigma_pos_m);
+      column = pos ? 9 : 10;
+      why = pos ? fmt::format("expected a position sigma of 0 (not given) or {:g}-{:g} m, found {:g}",
+                              limits.min_sigma_pos_m, limits.max_sigma_pos_m, f.sigma_pos_m)
+                : fmt::format("expected an attitude sigma of 0 (not given) or {:g}-{:g} rad ({:g}-{:g} deg), found {:g}",
+                              limits.min_sigma_att_rad, limits.max_sigma_att_rad,
+                              limits.min_sigma_att_rad / hal::kRadPerDeg, limits.max_sigma_att_rad / hal::kRadPerDeg,
+                              f.sigma_att_rad);
+      return false;
+    }
+    case hal::FixCheck::kBadQuaternion:
+    case hal::FixCheck::kCount: {
+      column = 5;
+      Eigen::Vector4d v(f.q_nb[0], f.q_nb[1], f.q_nb[2], f.q_nb[3]);
+      unitQuaternionAsRead(v, why);
+      return false;
+    }
+  }
+  if (f.has_attitude) {
+    Eigen::Vector4d v(f.q_nb[0], f.q_nb[1], f.q_nb[2], f.q_nb[3]);
+    unitQuaternionAsRead(v, why);
+    f.q_nb = {v(0), v(1), v(2), v(3)};
   }
   return true;
 }
@@ -197,7 +233,8 @@ bool interpolateReference(const std::vector<ReferencePose>& ref, hal::TimeUs t_u
   return true;
 }
 
-bool readFixes(const std::string& path, std::vector<hal::AbsoluteFix>& out, std::string& error) {
+bool readFixes(const std::string& path, std::vector<hal::AbsoluteFix>& out, std::string& error,
+               const hal::FixLimits& limits) {
   CsvReader r;
   out.clear();
   if (!r.open(path, kFixColumns)) {
@@ -215,15 +252,17 @@ bool readFixes(const std::string& path, std::vector<hal::AbsoluteFix>& out, std:
       break;
     }
     if (q_empty == 0) {
-      Eigen::Quaterniond q;
-      if (!quaternion(r, 5, q)) break;
-      f.q_nb = {q.w(), q.x(), q.y(), q.z()};
+      Eigen::Vector4d q;
+      if (!numbers<4>(r, 5, q)) break;
+      f.q_nb = {q(0), q(1), q(2), q(3)};
       f.has_attitude = true;
     }
     if (!r.empty(9) && !r.number(9, f.sigma_pos_m)) break;
     if (!r.empty(10) && !r.number(10, f.sigma_att_rad)) break;
-    if (f.sigma_pos_m < 0.0 || f.sigma_att_rad < 0.0) {
-      r.fail(f.sigma_pos_m < 0.0 ? 9 : 10, "expected a sigma of zero or more");
+    std::size_t column = 0;
+    std::string why;
+    if (!fixAsRead(f, limits, column, why)) {
+      r.fail(column, why);
       break;
     }
     f.sequence = static_cast<std::uint32_t>(out.size());

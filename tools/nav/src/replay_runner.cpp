@@ -216,6 +216,7 @@ ReplayRunner::ReplayRunner(const ReplayConfig& config, std::vector<hal::Absolute
     return a.t_rx_us != b.t_rx_us ? a.t_rx_us < b.t_rx_us : a.t_meas_us < b.t_meas_us;
   });
   queue_->setHorizon(config.horizon_us);
+  queue_->setLimits(config.fix_limits);
   sum_.fixes_in_file = by_arrival_.size();
   if (config.method == ReplayMethod::kEskf || config.method == ReplayMethod::kEskfPed) {
     if (config.use_float) {

@@ -71,6 +71,7 @@ struct FilterNavigatorConfig {
 struct FilterNavigatorDiagnostics {
   std::uint64_t imu_samples = 0;
   std::uint64_t imu_rejected = 0;
+  std::uint64_t imu_implausible = 0;     ///< Of those: non-finite, beyond any sensor's range, or untimed.
   std::uint64_t imu_gaps = 0;
   std::uint32_t fixes_applied = 0;       ///< Accepted into the history (then fused or gated).
   std::uint32_t fixes_out_of_order = 0;

@@ -6,9 +6,11 @@
 /// Single producer, single consumer, lock-free (one atomic index per side, acquire/release), fixed capacity
 /// chosen at compile time. push() validates every fix and counts each rejection class; accepted fixes keep
 /// their order of arrival. Times: t_meas_us = capture, t_rx_us = arrival (hal/absolute_fix.hpp).
-/// Validation (docs/navigator.md, "Fix validation"):
-///  - any NaN or infinite field in use (position, sigmas, the quaternion if has_attitude) → kNonFinite;
-///  - | |q| - 1 | > kQuatRejectTolerance → kBadQuaternion; a smaller error is renormalised (counted);
+/// Validation (docs/navigator.md, "Fix validation"), in this order:
+///  - hal::checkFix (hal/plausibility.hpp, the one plausibility check of every fix door): a NaN or infinite
+///    field in use → kNonFinite; a time beyond ±2^52 µs → kTimeOutOfRange; a position outside the working
+///    area → kOutsideArea; a σ given outside its interval → kSigmaOutOfRange; | |q| - 1 | >
+///    hal::kQuatNormTolerance → kBadQuaternion (a smaller error is renormalised, counted);
 ///  - capture after arrival → kCaptureAfterArrival;
 ///  - latency (arrival - capture) beyond the history horizon → kTooOld (never clamped);
 ///  - the capture time of one of the last accepted fixes → kDuplicate;
@@ -22,6 +24,7 @@
 
 #include "irbnav/core/fixed_storage.hpp"
 #include "irbnav/hal/absolute_fix.hpp"
+#include "irbnav/hal/plausibility.hpp"
 #include "irbnav/hal/time.hpp"
 
 namespace irbnav::core {
@@ -34,18 +37,21 @@ enum class FixVerdict : std::uint8_t {
   kTooOld,
   kDuplicate,
   kQueueFull,
+  kTimeOutOfRange,
+  kOutsideArea,
+  kSigmaOutOfRange,
   kCount,  ///< Number of verdicts (array size).
 };
 
 const char* fixVerdictName(FixVerdict v);
 
-/// Quaternion norm errors up to this are renormalised; beyond it the fix is rejected.
-inline constexpr double kQuatRejectTolerance = 1e-2;
-
 class FixQueueBase {
  public:
   /// horizon_us: the longest latency the navigator's history can absorb (NavigatorConfig::horizon_us).
   void setHorizon(hal::DurationUs horizon_us) { horizon_us_ = horizon_us; }
+  /// The working area and the σ intervals (hal::FixLimits' defaults until set).
+  void setLimits(const hal::FixLimits& limits) { limits_ = limits; }
+  const hal::FixLimits& limits() const { return limits_; }
 
   /// Producer side.
   FixVerdict push(const hal::AbsoluteFix& fix);
@@ -79,6 +85,7 @@ class FixQueueBase {
   std::size_t recent_next_ = 0;
   std::size_t recent_count_ = 0;
   hal::DurationUs horizon_us_ = 10 * hal::kUsPerS;
+  hal::FixLimits limits_{};
   std::atomic<std::size_t> head_{0};  // next slot to write; written by the producer only
   std::atomic<std::size_t> tail_{0};  // next slot to read; written by the consumer only
   std::array<std::atomic<std::uint32_t>, static_cast<std::size_t>(FixVerdict::kCount)> counts_{};

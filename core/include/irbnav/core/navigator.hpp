@@ -94,6 +94,7 @@ FixOutcome admitFix(const SampleHistoryBase<S>& samples, const FixHistoryBase<S>
 struct NavigatorDiagnostics {
   std::uint64_t imu_samples = 0;
   std::uint64_t imu_rejected = 0;         ///< Invalid or non-increasing samples (not recorded).
+  std::uint64_t imu_implausible = 0;      ///< Of those: non-finite, beyond any sensor's range, or untimed.
   std::uint64_t imu_gaps = 0;             ///< Intervals longer than the strapdown's max gap (live).
   std::uint32_t fixes_applied = 0;
   std::uint32_t fixes_out_of_order = 0;   ///< Applied with a capture time before an applied one.
@@ -141,8 +142,8 @@ class Navigator {
   /// not the newest one of this history (the navigator is wired to another history) is refused:
   /// kInvalidSample, counted in imu_rejected.
   hal::Status onRecordedImu(const ImuRecord<S>& rec);
-  /// Records the device's own attitude (DriftMode::kDevice). Non-finite, |q| off by more than 1e-2, or not
-  /// after the previous one: kInvalidSample / kTimeNotIncreasing, counted. kUnsupported without a history.
+  /// Records the device's own attitude (DriftMode::kDevice). Non-finite, |q| off by more than
+  /// hal::kQuatNormTolerance, a time beyond ±2^52 µs, or not after the previous one: kInvalidSample / kTimeNotIncreasing, counted. kUnsupported without a history.
   hal::Status onDeviceAttitude(const hal::AttitudeSample& sample);
   /// Applies a validated fix (see FixQueue) with rewind and replay, all at once.
   FixOutcome onFix(const hal::AbsoluteFix& fix);

@@ -17,19 +17,27 @@
 #include "irbnav/core/nav_state.hpp"
 #include "irbnav/core/sample_history.hpp"
 #include "irbnav/core/strapdown.hpp"
+#include "irbnav/hal/plausibility.hpp"
 
 namespace irbnav::core {
 
+/// The core's own plausibility check of every sample it records: the widest range of any sensor irbnav reads,
+/// with the usual margin (hal/plausibility.hpp). The input doors check their own sensor's range first and count
+/// by reason; this is the last line of defence for a caller that feeds the core directly.
+inline constexpr hal::ImuLimits kCoreImuLimits = hal::withMargin(hal::kAnyImuRange, hal::kDefaultRangeMargin);
+
 /// The recording side of the same records, shared by both navigators' onImu() and by a history shared
-/// between navigators (shared_sample_feed.hpp): a valid sample (isValidSample) after the newest recorded
-/// one is pushed and returned in `rec` (kOk; the navigator that propagates it counts it); otherwise
-/// kInvalidSample or kTimeNotIncreasing, counted in diag.imu_rejected, and nothing is recorded.
+/// between navigators (shared_sample_feed.hpp): a plausible sample (hal::checkImuSample against
+/// kCoreImuLimits) after the newest recorded one is pushed and returned in `rec` (kOk; the navigator that
+/// propagates it counts it); otherwise kInvalidSample (also counted in diag.imu_implausible) or
+/// kTimeNotIncreasing, counted in diag.imu_rejected, and nothing is recorded.
 template <typename S, typename Diagnostics>
 hal::Status recordImuSample(SampleHistoryBase<S>& history, const hal::ImuSample& sample, Diagnostics& diag,
                             ImuRecord<S>& rec) {
   hal::Status st = hal::Status::kOk;
-  if (!isValidSample(sample)) {
+  if (hal::checkImuSample(sample, kCoreImuLimits) != hal::ImuCheck::kPlausible) {
     st = hal::Status::kInvalidSample;
+    ++diag.imu_implausible;
   } else if (!history.empty() && sample.t_meas_us <= history.newestTimeUs()) {
     st = hal::Status::kTimeNotIncreasing;
   }

@@ -24,6 +24,7 @@ namespace irbnav::core {
 struct SharedSampleFeedDiagnostics {
   std::uint64_t imu_recorded = 0;
   std::uint64_t imu_rejected = 0;  ///< Invalid, or not after the newest record: not recorded.
+  std::uint64_t imu_implausible = 0;  ///< Of those: non-finite, beyond any sensor's range, or untimed.
 };
 
 template <typename S>

@@ -1,4 +1,4 @@
-// The fix link's admission (issue 9 §2): an accepted datagram becomes a fix on the IMU's time base; a
+// The fix link's admission: an accepted datagram becomes a fix on the IMU's time base; a
 // replayed one, one older than the window, a capture time out of bounds, a flood beyond the rate and
 // every forgery are rejected and counted by reason, and none of them moves the replay window.
 #include "irbnav/drivers/fixlink/fix_ingest.hpp"
@@ -151,4 +151,27 @@ TEST(FixIngest, ForgeriesAreCountedByReasonAndChangeNothing) {
   for (int v = 0; v < static_cast<int>(IngestVerdict::kCount); ++v) sum += link.ingest.count(static_cast<IngestVerdict>(v));
   CHECK_EQUAL(link.ingest.received(), sum);
   STRCMP_EQUAL("bad-tag", irbnav::drivers::fixlink::ingestVerdictName(IngestVerdict::kBadTag));
+}
+
+TEST(FixIngest, SignedButImplausibleFixesAreRefusedAndLeaveTheWindowAlone) {
+  // A datagram with a valid tag may still carry what no IRB service produces: 1e300 m, a σ of 1e30 m.
+  Link link;
+  FixDatagram far;
+  far.sequence = 7;
+  far.t_capture_us = far.t_send_us = 10 * kS;
+  far.p_n_m = {1e300, 0.0, 0.0};
+  far.sigma_pos_m = 0.3f;
+  Datagram d{};
+  encodeFixDatagram(far, link.auth, d);
+  AbsoluteFix f;
+  f.sequence = 4242;
+  CHECK(IngestVerdict::kImplausible == link.ingest.onDatagram(d, 10 * kS, f));
+  far.p_n_m = {1.0, 2.0, 0.0};
+  far.sigma_pos_m = 1e30f;
+  encodeFixDatagram(far, link.auth, d);
+  CHECK(IngestVerdict::kImplausible == link.ingest.onDatagram(d, 10 * kS, f));
+  CHECK_EQUAL(4242u, f.sequence);  // nothing written
+  CHECK_EQUAL(2u, link.ingest.count(IngestVerdict::kImplausible));
+  CHECK(IngestVerdict::kAccepted == link.send(7, 10 * kS, 10 * kS));  // the window never saw 7
+  STRCMP_EQUAL("implausible", irbnav::drivers::fixlink::ingestVerdictName(IngestVerdict::kImplausible));
 }

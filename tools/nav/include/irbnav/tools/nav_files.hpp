@@ -14,6 +14,7 @@
 #include "irbnav/core/types.hpp"
 #include "irbnav/hal/absolute_fix.hpp"
 #include "irbnav/hal/imu_sample.hpp"
+#include "irbnav/hal/plausibility.hpp"
 
 namespace irbnav::tools {
 
@@ -24,7 +25,8 @@ struct ReferencePose {
   Eigen::Quaterniond q_nb = Eigen::Quaterniond::Identity();
 };
 
-/// Reads a reference; times must increase strictly, quaternions be within 1e-3 of unit norm (normalised).
+/// Reads a reference; times must increase strictly, quaternions be within hal::kQuatNormTolerance of unit norm
+/// (normalised).
 bool readReference(const std::string& path, std::vector<ReferencePose>& out, std::string& error);
 bool writeReference(const std::string& path, const std::vector<ReferencePose>& poses, const std::string& comment,
                     std::string& error);
@@ -34,10 +36,13 @@ bool interpolateReference(const std::vector<ReferencePose>& ref, hal::TimeUs t_u
                           std::size_t* hint = nullptr);
 
 /// Fixes: `t_capture_s,t_arrival_s,e_m,n_m,u_m,qw,qx,qy,qz,sigma_pos_m,sigma_att_rad`; the quaternion (all four
-/// or none) and the sigmas may be empty (position-only fix; sigma unknown = 0). Validation of times and
-/// quaternions is the fix queue's (core/fix_queue.hpp), which counts each rejection by reason; the reader
-/// only refuses what is not a fix at all. Sequence numbers are the row order.
-bool readFixes(const std::string& path, std::vector<hal::AbsoluteFix>& out, std::string& error);
+/// or none) and the sigmas may be empty (position-only fix; sigma not given = 0). Each fix is judged by the
+/// one plausibility check of every fix door (hal::checkFix against `limits`, through fixAsRead): a fix no IRB
+/// service can produce (outside the working area, an absurd sigma, a quaternion off unit norm) is an error
+/// naming the file, line and column, like a bad number. Arrival before capture, the latency and duplicates are
+/// the fix queue's to count (core/fix_queue.hpp). Sequence numbers are the row order.
+bool readFixes(const std::string& path, std::vector<hal::AbsoluteFix>& out, std::string& error,
+               const hal::FixLimits& limits = hal::FixLimits{});
 bool writeFixes(const std::string& path, const std::vector<hal::AbsoluteFix>& fixes, const std::string& comment,
                 std::string& error);
 inline constexpr const char* kFixesHeader = "t_capture_s,t_arrival_s,e_m,n_m,u_m,qw,qx,qy,qz,sigma_pos_m,sigma_att_rad";
@@ -45,10 +50,11 @@ inline constexpr const char* kFixesHeader = "t_capture_s,t_arrival_s,e_m,n_m,u_m
 /// text that reads back to the same doubles (a live run's record, replayed bit for bit).
 enum class FixPrecision : std::uint8_t { kPrinted, kExact };
 std::string formatFixRow(const hal::AbsoluteFix& f, FixPrecision precision);
-/// What readFixes makes of a fix's values: the quaternion checked (within 1e-3 of unit norm) and normalised;
-/// a position-only fix with the identity and no attitude σ; σ ≥ 0. False with `why` for what it refuses.
-/// A live run applies it to each fix before navigating, so its record replays to the same bits.
-bool fixAsRead(hal::AbsoluteFix& f, std::string& why);
+/// What readFixes makes of a fix's values: a position-only fix with the identity and no attitude σ; then
+/// hal::checkFix against `limits`; the quaternion normalised. False with the 0-based `column` of the fixes CSV
+/// and `why` (what was expected) for a refusal. A live run applies it to each fix before navigating, so its
+/// record replays to the same bits.
+bool fixAsRead(hal::AbsoluteFix& f, const hal::FixLimits& limits, std::size_t& column, std::string& why);
 /// The quaternion rule alone (w, x, y, z).
 bool unitQuaternionAsRead(Eigen::Vector4d& wxyz, std::string& why);
 

@@ -45,6 +45,7 @@ struct ReplayConfig {
   core::FilterNavigatorConfig filter{};  ///< For kEskf.
   core::NavLoopConfig loop{};
   hal::DurationUs horizon_us = 30 * hal::kUsPerS;  ///< Longest fix latency accepted by the queue.
+  hal::FixLimits fix_limits{};                      ///< The queue's working area and σ intervals.
   bool use_float = false;
 };
 

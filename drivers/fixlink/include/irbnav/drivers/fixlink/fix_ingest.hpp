@@ -1,7 +1,7 @@
 #pragma once
 /// @file
-/// FixIngest: the fix link's admission policy (issue 9 §2). Every received datagram gets exactly one
-/// verdict, and each verdict is counted; only kAccepted yields a hal::AbsoluteFix for the fix queue,
+/// FixIngest: the fix link's admission policy (docs/formats.md, "Fix datagrams"). Every received datagram
+/// gets exactly one verdict, and each verdict is counted; only kAccepted yields a hal::AbsoluteFix for the fix queue,
 /// whose own validation (core/fix_queue.hpp) follows.
 ///
 /// Checks, in order (each cheap one before the next):
@@ -12,8 +12,10 @@
 ///     (clock_offset_estimator.hpp; or a configured fixed offset), and its capture time, mapped to the local
 ///     clock, must lie within [t_rx - max_age_us, t_rx + max_ahead_us] of its arrival → kCaptureOutOfBounds
 ///     (times with |t| ≥ 2^62 µs too, before any sum can overflow);
-///  4. a token bucket on accepted fixes (rate_hz, burst) → kRateLimited.
-/// The window advances only for an accepted fix, so a fix rejected by 3 or 4 can be sent again.
+///  4. the fix's plausibility (hal::checkFix against `limits`, the one check of every fix door: the working
+///     area, the σ intervals, a unit quaternion) → kImplausible;
+///  5. a token bucket on accepted fixes (rate_hz, burst) → kRateLimited.
+/// The window advances only for an accepted fix, so a fix rejected by 3, 4 or 5 can be sent again.
 /// Time: int64 µs on the caller's local clock (the rig's monotonic clock): t_rx_us is the datagram's arrival,
 /// and an accepted fix's t_meas_us and t_rx_us are on that clock (the live loop maps them to the IMU's time
 /// base). Never allocates, never throws, never reads a clock. Single-threaded (the receiving thread).
@@ -26,6 +28,7 @@
 #include "irbnav/drivers/fixlink/fix_datagram.hpp"
 #include "irbnav/hal/absolute_fix.hpp"
 #include "irbnav/hal/message_authenticator.hpp"
+#include "irbnav/hal/plausibility.hpp"
 #include "irbnav/hal/time.hpp"
 
 namespace irbnav::drivers::fixlink {
@@ -42,6 +45,7 @@ enum class IngestVerdict : std::uint8_t {
   kBeforeWindow,
   kCaptureOutOfBounds,
   kRateLimited,
+  kImplausible,
   kCount,  ///< Number of verdicts.
 };
 
@@ -60,6 +64,7 @@ struct FixIngestConfig {
   hal::DurationUs max_ahead_us = 200'000;           ///< Capture at most this after arrival (clock error).
   std::int64_t rate_hz = 20;                        ///< Sustained accepted fixes per second.
   std::int64_t burst = 5;                           ///< Accepted at once after a quiet spell.
+  hal::FixLimits limits{};                          ///< Plausibility (hal/plausibility.hpp).
 };
 
 class FixIngest {
