@@ -175,15 +175,18 @@ int run(const DecodeOptions& o) {
                known ? "" : "  (not a GX3-35 field: skipped by length)");
   }
   fmt::print("decode: {} AHRS, {} GPS, {} reply packets accepted; {} rejected ({} malformed, {} non-finite, "
-             "{} out of range); {} unknown fields skipped; {} packets of unknown sets ignored\n",
-             dc.ahrs_packets, dc.gps_packets, dc.reply_packets, dc.malformed + dc.non_finite + dc.out_of_range,
-             dc.malformed, dc.non_finite, dc.out_of_range, dc.unknown_fields, dc.unknown_sets);
+             "{} out of range, {} beyond the sensor's range); {} unknown fields skipped; {} packets of unknown sets "
+             "ignored\n",
+             dc.ahrs_packets, dc.gps_packets, dc.reply_packets,
+             dc.malformed + dc.non_finite + dc.out_of_range + dc.accel_beyond_range + dc.gyro_beyond_range,
+             dc.malformed, dc.non_finite, dc.out_of_range, dc.accel_beyond_range + dc.gyro_beyond_range,
+             dc.unknown_fields, dc.unknown_sets);
   for (const auto& [key, n] : listener.nacks) {
     fmt::print("  NACKs of command 0x{:02X} 0x{:02X}: {}\n", key.first, key.second, n);
   }
   fmt::print("samples: {} IMU, {} attitude, {} GNSS fixes; {} AHRS packets without a device timestamp; "
-             "{} gaps in device time\n",
-             dc.imu_samples, dc.attitude_samples, dc.gnss_fixes, dc.untimed_ahrs, dc.ahrs_gaps);
+             "{} gaps in device time, {} steps back (re-anchored)\n",
+             dc.imu_samples, dc.attitude_samples, dc.gnss_fixes, dc.untimed_ahrs, dc.ahrs_gaps, dc.clock_steps_back);
   if (listener.first_ahrs_us != hal::kTimeUnknownUs && dc.ahrs_packets > dc.untimed_ahrs + 1) {
     const double span_s = hal::durationToSeconds(listener.last_ahrs_us - listener.first_ahrs_us);
     fmt::print("device time: {:.3f} s spanned, {} counter wraps, {:.1f} timed AHRS packets/s\n", span_s,

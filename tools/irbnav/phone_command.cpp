@@ -10,6 +10,7 @@
 #include "commands.hpp"
 #include "irbnav/platform/phone/phone_recording_source.hpp"
 #include "irbnav/platform/phone/tyrex_recording.hpp"
+#include "irbnav/tools/imu_input.hpp"
 #include "irbnav/tools/nav_files.hpp"
 
 namespace irbnav::tools {
@@ -90,6 +91,7 @@ int run(const PhoneOptions& o) {
              "unsorted rows, {} gyroscope readings without an accelerometer bracket, {} overflow\n",
              m.accel_duplicates, m.accel_backwards, m.gyro_duplicates, m.gyro_backwards, c.unsorted_dropped,
              m.unmatched_gyro, m.overflow);
+  fmt::print("{}\n", implausibleReadingsText(m, src.mergerLimits()));
   fmt::print("gaps over {:.0f} ms: {} accelerometer, {} gyroscope\n", o.max_gap_ms, m.accel_gaps, m.gyro_gaps);
   fmt::print("merged: {} IMU samples ({} with the accelerometer interpolated)", m.imu_out, m.interpolated);
   if (m.imu_out > 1) {

@@ -50,13 +50,29 @@ void Gx3StreamDecoder::onAhrsPacket(const MipPacketView& v, Gx3Listener& listene
     countRejected(st);
     return;
   }
+  const hal::DurationUs nominal = config_.nominal_ahrs_period_us;
+  switch (checkAhrsRange(p, nominal, config_.limits)) {
+    case hal::ImuCheck::kPlausible: break;
+    case hal::ImuCheck::kGyroBeyondRange: ++counters_.gyro_beyond_range; return;
+    default: ++counters_.accel_beyond_range; return;
+  }
   ++counters_.ahrs_packets;
   counters_.unknown_fields += p.unknown_fields;
-  const hal::DurationUs nominal = config_.nominal_ahrs_period_us;
   hal::TimeUs t_meas = v.t_rx_us;
   hal::DurationUs period = nominal;
   if (p.fields & kHasTimestamp) {
-    t_meas = time_map_.map(ticks_.unwrap(p.timestamp_ticks), v.t_rx_us);
+    hal::TimeUs t_device = ticks_.unwrap(p.timestamp_ticks) + reanchor_us_;
+    if (last_device_us_ != hal::kTimeUnknownUs && t_device <= last_device_us_) {
+      // The counter stepped back (a reset by 0x0C 0x36, or a corrupt count read as one): device time goes on
+      // one period after the last packet, so the samples stay in order; counted, and the next sample is
+      // flagged as after a gap (how long the device was really away is unknown).
+      reanchor_us_ += last_device_us_ + nominal - t_device;
+      t_device = last_device_us_ + nominal;
+      ++counters_.clock_steps_back;
+      gap_pending_ = true;
+    }
+    last_device_us_ = t_device;
+    t_meas = time_map_.map(t_device, v.t_rx_us);
     if (last_ahrs_us_ != hal::kTimeUnknownUs) {
       const hal::DurationUs step = t_meas - last_ahrs_us_;
       if (step > 0 && step <= 2 * nominal) period = step;

@@ -89,6 +89,28 @@ AhrsDecodeStatus decodeAhrs(const MipPacketView& packet, AhrsPacket& out) {
   return decodeDataFields(packet, kDataSetAhrs, out, expectedDataLength, decodeField);
 }
 
+hal::ImuCheck checkAhrsRange(const AhrsPacket& p, hal::DurationUs period_us, const hal::ImuLimits& limits) {
+  const auto si = [](const std::array<float, 3>& v, double scale) {
+    return std::array<double, 3>{static_cast<double>(v[0]) * scale, static_cast<double>(v[1]) * scale,
+                                 static_cast<double>(v[2]) * scale};
+  };
+  const double dt_s = hal::durationToSeconds(period_us);
+  if ((p.fields & kHasAccel) && !hal::withinRange(si(p.accel_g, kGx3GravityMps2), limits.accel_max_mps2)) {
+    return hal::ImuCheck::kAccelBeyondRange;
+  }
+  if ((p.fields & kHasGyro) && !hal::withinRange(si(p.gyro_radps, 1.0), limits.gyro_max_radps)) {
+    return hal::ImuCheck::kGyroBeyondRange;
+  }
+  if ((p.fields & kHasDeltaVelocity) &&
+      !hal::withinRange(si(p.delta_velocity_gs, kGx3GravityMps2), limits.accel_max_mps2 * dt_s)) {
+    return hal::ImuCheck::kAccelBeyondRange;
+  }
+  if ((p.fields & kHasDeltaTheta) && !hal::withinRange(si(p.delta_theta_rad, 1.0), limits.gyro_max_radps * dt_s)) {
+    return hal::ImuCheck::kGyroBeyondRange;
+  }
+  return hal::ImuCheck::kPlausible;
+}
+
 bool toImuSample(const AhrsPacket& p, hal::TimeUs t_meas_us, hal::TimeUs t_rx_us, hal::DurationUs period_us,
                  bool prefer_increments, hal::ImuSample& out) {
   const bool rates = (p.fields & kHasAccel) && (p.fields & kHasGyro);

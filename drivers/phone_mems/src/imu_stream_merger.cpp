@@ -11,6 +11,14 @@ void ImuStreamMerger::push(const SensorSample& s) {
   bool& have = accel ? have_accel_ : have_gyro_;
   std::int64_t& last = accel ? last_accel_us_ : last_gyro_us_;
   ++(accel ? counters_.accel_in : counters_.gyro_in);
+  if (!hal::isPlausibleTime(s.t_us)) {
+    ++counters_.time_out_of_range;
+    return;
+  }
+  if (!hal::withinRange(s.v, accel ? limits_.accel_max_mps2 : limits_.gyro_max_radps)) {
+    ++(accel ? counters_.accel_beyond_range : counters_.gyro_beyond_range);
+    return;
+  }
   if (have && s.t_us == last) {
     ++(accel ? counters_.accel_duplicates : counters_.gyro_duplicates);
     return;

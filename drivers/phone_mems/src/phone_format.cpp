@@ -83,6 +83,12 @@ const char* phoneFormatName(PhoneFormat f) {
   return "unknown";
 }
 
+hal::ImuLimits imuLimitsOf(PhoneFormat f) {
+  const hal::ImuLimits& range = f == PhoneFormat::kIrbnavCsv || f == PhoneFormat::kAuto ? hal::kAnyImuRange
+                                                                                          : hal::kPhoneImuRange;
+  return hal::withMargin(range, hal::kDefaultRangeMargin);
+}
+
 bool phoneFormatFromName(std::string_view name, PhoneFormat& out) {
   for (PhoneFormat f : {PhoneFormat::kAuto, PhoneFormat::kIrbnavCsv, PhoneFormat::kAndroSensor, PhoneFormat::kSensorLog,
                         PhoneFormat::kSensorLogger, PhoneFormat::kPhyphox}) {

@@ -142,6 +142,7 @@ bool PhoneRecordingSource::open(const PhoneSourceConfig& config) {
                       "Logger TotalAcceleration or AccelerometerUncalibrated)";
       return false;
     }
+    if (files_.empty()) merger_.setLimits(pm::imuLimitsOf(f->plan.format));
     files_.push_back(std::move(f));
   }
   return true;

@@ -3,6 +3,8 @@
 #include <cerrno>
 #include <cstring>
 
+#include "irbnav/hal/plausibility.hpp"
+
 namespace irbnav::platform::replay {
 
 namespace {
@@ -105,6 +107,12 @@ TimestampedCaptureReader::Next TimestampedCaptureReader::next(CaptureRecord& out
   out.kind = static_cast<RecordKind>(kind);
   out.status = static_cast<hal::Status>(h[1]);
   out.t_us = static_cast<hal::TimeUs>(getLe(h + 8, 8));
+  if (!hal::isPlausibleTime(out.t_us)) {
+    // No host clock gives such a time, and every sum with it downstream could overflow.
+    error = where + "record time " + std::to_string(out.t_us) + " µs (expected within ±2^52 µs)";
+    out.bytes.clear();
+    return Next::kCorrupt;
+  }
   out.bytes.resize(n);
   const std::size_t body = n == 0 ? 0 : std::fread(out.bytes.data(), 1, n, f_);
   if (body < n) {

@@ -63,9 +63,12 @@ class MipInput final : public ImuInput, private gx3::Gx3Listener {
     r.push_back(fmt::format("corrupt bytes skipped: {} checksum failures, {} bad field lengths, {} resyncs, {} bytes "
                             "skipped, {} truncated at the end",
                             f.checksum_failures, f.bad_field_lengths, f.resyncs, f.bytes_skipped, f.truncated));
-    r.push_back(fmt::format("AHRS packets rejected: {} malformed, {} non-finite, {} out of range; {} without the "
-                            "internal timestamp; {} gaps in the device clock",
-                            c.malformed, c.non_finite, c.out_of_range, c.untimed_ahrs, c.ahrs_gaps));
+    r.push_back(fmt::format("AHRS packets rejected: {} malformed, {} non-finite, {} out of range, {} accelerometer "
+                            "and {} gyro readings beyond the sensor's range (±{:.4g} m/s², ±{:.4g} rad/s); {} without "
+                            "the internal timestamp; {} gaps in the device clock, {} steps back (re-anchored)",
+                            c.malformed, c.non_finite, c.out_of_range, c.accel_beyond_range, c.gyro_beyond_range,
+                            decoder_.config().limits.accel_max_mps2, decoder_.config().limits.gyro_max_radps,
+                            c.untimed_ahrs, c.ahrs_gaps, c.clock_steps_back));
     r.push_back(fmt::format("decoded: {} IMU samples, {} device attitudes", c.imu_samples, c.attitude_samples));
     if (stream_.truncated()) r.push_back("the capture file ends inside a record (truncated): read up to the cut");
     return r;
@@ -143,6 +146,7 @@ class PhoneInput final : public ImuInput {
                             "gyroscope, {} gyroscope readings without an accelerometer bracket",
                             m.accel_duplicates, m.accel_backwards, m.gyro_duplicates, m.gyro_backwards,
                             m.unmatched_gyro));
+    r.push_back(implausibleReadingsText(m, src_.mergerLimits()));
     r.push_back(fmt::format("merged: {} IMU samples ({} interpolated); gaps: {} accelerometer, {} gyroscope", m.imu_out,
                             m.interpolated, m.accel_gaps, m.gyro_gaps));
     if (cfg_.accel_lag_us != 0 || cfg_.gyro_lag_us != 0) {
@@ -161,6 +165,13 @@ class PhoneInput final : public ImuInput {
 };
 
 }  // namespace
+
+std::string implausibleReadingsText(const pm::MergerCounters& m, const hal::ImuLimits& limits) {
+  return fmt::format("implausible readings skipped: {} accelerometer beyond ±{:.4g} m/s², {} gyroscope beyond "
+                     "±{:.4g} rad/s (or not finite), {} with a time beyond ±2^52 µs",
+                     m.accel_beyond_range, limits.accel_max_mps2, m.gyro_beyond_range, limits.gyro_max_radps,
+                     m.time_out_of_range);
+}
 
 bool MemoryImuInput::next(InputEvent& out) {
   if (i_ >= events_.size()) return false;

@@ -87,8 +87,8 @@ inline bool withinAbs(const std::array<double, 3>& v, double max) {
 }
 }  // namespace detail
 
-inline ImuCheck checkImuSample(const ImuSample& s, const ImuLimits& limits) {
-  if (!isPlausibleTime(s.t_meas_us)) return ImuCheck::kTimeOutOfRange;
+/// The values alone (a driver that counts untimed samples on its own).
+inline ImuCheck checkImuValues(const ImuSample& s, const ImuLimits& limits) {
   if (s.kind == ImuKind::kRate) {
     if (!detail::allFinite(s.f_b_mps2) || !detail::allFinite(s.omega_b_radps)) return ImuCheck::kNonFinite;
     if (!detail::withinAbs(s.f_b_mps2, limits.accel_max_mps2)) return ImuCheck::kAccelBeyondRange;
@@ -101,6 +101,17 @@ inline ImuCheck checkImuSample(const ImuSample& s, const ImuLimits& limits) {
   if (!detail::withinAbs(s.dv_b_mps, limits.accel_max_mps2 * dt_s)) return ImuCheck::kAccelBeyondRange;
   if (!detail::withinAbs(s.dtheta_b_rad, limits.gyro_max_radps * dt_s)) return ImuCheck::kGyroBeyondRange;
   return ImuCheck::kPlausible;
+}
+
+/// The time, then the values.
+inline ImuCheck checkImuSample(const ImuSample& s, const ImuLimits& limits) {
+  if (!isPlausibleTime(s.t_meas_us)) return ImuCheck::kTimeOutOfRange;
+  return checkImuValues(s, limits);
+}
+
+/// One reading of one sensor axis triple (a phone's accelerometer or gyroscope, before the merge).
+inline bool withinRange(const std::array<double, 3>& v, double max) {
+  return detail::allFinite(v) && detail::withinAbs(v, max);
 }
 
 /// Quaternion norms within this of 1 are renormalised; beyond it the quaternion is refused (fixes,

@@ -287,3 +287,44 @@ TEST(Gx3StreamDecoder, ANewPacketTimeoutKeepsTheCountsAndThePartialPacket) {
   d.feed(std::span<const std::uint8_t>(ping_ack.data() + 4, ping_ack.size() - 4), 20, r);
   CHECK_EQUAL(2u, d.framing().packets);
 }
+
+TEST(Gx3StreamDecoder, PacketsBeyondTheSensorsRangeAreDroppedWholeAndCounted) {
+  // Valid checksums and finite values a GX3-35 cannot produce (±3e38 g, 50 rad/s): corrupt all the same.
+  gx3::Gx3StreamDecoder d;
+  Recorder r;
+  const auto feed = [&](const Bytes& p) { d.feed(std::span<const std::uint8_t>(p), irbnav::hal::kTimeUnknownUs, r); };
+  feed(timedAccelGyro(0, 0.0f));
+  feed(timedAccelGyro(625, 3e38f));
+  feed(timedAccelGyro(1250, -3e38f));
+  feed(timedAccelGyro(1875, 19.0f));  // within ±18 g × 1.1 = 19.8 g: a reading
+  feed(timedAccelGyro(2500, 20.0f));  // beyond it
+  gx3::MipPacketBuilder b(gx3::kDataSetAhrs);
+  gx3::BeWriter& a = b.beginField(gx3::kFieldScaledAccel);
+  for (float x : {0.0f, 0.0f, -1.0f}) a.f32(x);
+  gx3::BeWriter& g = b.beginField(gx3::kFieldScaledGyro);
+  for (float x : {0.0f, 50.0f, 0.0f}) g.f32(x);
+  b.beginField(gx3::kFieldInternalTimestamp).u32(3125);
+  b.finish();
+  feed(toBytes(b.packet()));
+  CHECK_EQUAL(3u, d.counters().accel_beyond_range);
+  CHECK_EQUAL(1u, d.counters().gyro_beyond_range);
+  CHECK_EQUAL(2u, d.counters().ahrs_packets);
+  CHECK_EQUAL(2u, r.imu.size());
+  for (const auto& s : r.imu) CHECK(std::fabs(s.f_b_mps2[0]) < 20.0 * 9.80665);
+}
+
+TEST(Gx3StreamDecoder, ACounterThatStepsBackIsReanchoredSoDeviceTimeNeverGoesBackwards) {
+  // A jump of exactly 2^31 ticks reads as a step back (tick_unwrapper.hpp): the samples after it continue one
+  // period after the last one, counted and flagged, never 9.5 h in the past.
+  gx3::Gx3StreamDecoder d;
+  Recorder r;
+  for (std::uint32_t ticks : {0u, 625u, 1250u, 1250u + 0x80000000u, 1875u + 0x80000000u, 2500u + 0x80000000u}) {
+    const Bytes p = timedAccelGyro(ticks, 0.0f);
+    d.feed(std::span<const std::uint8_t>(p), irbnav::hal::kTimeUnknownUs, r);
+  }
+  CHECK_EQUAL(6u, r.imu.size());
+  CHECK_EQUAL(1u, d.counters().clock_steps_back);
+  for (std::size_t i = 1; i < r.imu.size(); ++i) CHECK_EQUAL(10'000, r.imu[i].t_meas_us - r.imu[i - 1].t_meas_us);
+  CHECK(r.imu[3].flags & irbnav::hal::kImuFlagAfterGap);
+  CHECK_FALSE(r.imu[4].flags & irbnav::hal::kImuFlagAfterGap);
+}

@@ -189,6 +189,29 @@ TEST(ImuStreamMerger, DuplicatesBackwardsGapsAndUnbracketedAreCounted) {
   CHECK_EQUAL(1u, m.counters().linear_refused);
 }
 
+TEST(ImuStreamMerger, ReadingsBeyondTheRangeAreDroppedByReasonAndInterpolatedAcross) {
+  pm::ImuStreamMerger m;
+  m.setLimits(pm::imuLimitsOf(pm::PhoneFormat::kSensorLog));  // a phone: ±16 g and ±35 rad/s, × 1.1
+  m.push(reading(pm::PhoneSensor::kAccelerometer, 0, 0.0));
+  m.push(reading(pm::PhoneSensor::kAccelerometer, 5'000, 1e6));   // a spike of 1e6 m/s²
+  m.push(reading(pm::PhoneSensor::kAccelerometer, 10'000, 1.0));
+  m.push(reading(pm::PhoneSensor::kGyroscope, 5'000, 20.0));       // 60 rad/s on z: beyond 38.5
+  m.push(reading(pm::PhoneSensor::kGyroscope, 6'000, 1.0));
+  m.push(reading(pm::PhoneSensor::kGyroscope, INT64_MAX, 1.0));    // a time no clock gives
+  m.push(reading(pm::PhoneSensor::kAccelerometer, 20'000, 50.0));  // 150 m/s² on z: within 172.6
+  m.finish();
+  irbnav::hal::ImuSample s;
+  CHECK(m.pop(s));
+  CHECK_EQUAL(6'000, s.t_meas_us);
+  DOUBLES_EQUAL(0.6, s.f_b_mps2[0], 1e-12);  // between the readings at 0 and 10 ms, not the spike
+  CHECK_FALSE(m.pop(s));
+  CHECK_EQUAL(1u, m.counters().accel_beyond_range);
+  CHECK_EQUAL(1u, m.counters().gyro_beyond_range);
+  CHECK_EQUAL(1u, m.counters().time_out_of_range);
+  DOUBLES_EQUAL(16.0 * 9.80665 * 1.1, m.limits().accel_max_mps2, 1e-9);
+  DOUBLES_EQUAL(18.0 * 9.80665 * 1.1, pm::imuLimitsOf(pm::PhoneFormat::kIrbnavCsv).accel_max_mps2, 1e-9);
+}
+
 TEST(ImuStreamMerger, InterpolationErrorOnASmoothSignalIsWithinTheDocumentedBound) {
   // f(t) = 2 sin(2π·2 t): |f''| ≤ 2 (4π)² ≈ 316 m/s⁴; accel at 10 ms, gyro at 10 ms offset by 3 ms.
   pm::ImuStreamMerger m;

@@ -18,6 +18,7 @@
 #include <string>
 #include <vector>
 
+#include "irbnav/drivers/phone_mems/imu_stream_merger.hpp"
 #include "irbnav/hal/attitude_sample.hpp"
 #include "irbnav/hal/imu_sample.hpp"
 
@@ -52,6 +53,10 @@ struct InputOptions {
   /// them with `irbnav stream-lags`). A MIP capture is on one device clock: non-zero lags are refused.
   hal::DurationUs accel_lag_us = 0, gyro_lag_us = 0;
 };
+
+/// "implausible readings skipped: …": a phone merge's readings beyond their sensor's range, by sensor, with the
+/// limits they were judged by (the summaries of `replay`, `phone` and the live phone link).
+std::string implausibleReadingsText(const drivers::phone_mems::MergerCounters& m, const hal::ImuLimits& limits);
 
 /// The format names `--format` accepts.
 const std::vector<std::string>& inputFormatNames();

@@ -9,11 +9,14 @@
 /// and its samples carry kImuFlagTimeFromRx. t_rx_us is always the receive time of the packet's first byte.
 /// Increment samples (0x07/0x08) span the time since the previous timed AHRS packet when that is within
 /// twice the nominal period, else the nominal period. A tick step over 1.5 periods flags the next sample
-/// kImuFlagAfterGap and counts a gap (the DCP's dropped-packet check, p. 78).
+/// kImuFlagAfterGap and counts a gap (the DCP's dropped-packet check, p. 78). A device time at or before the
+/// previous one (the counter reset by 0x0C 0x36, or a corrupt count that the unwrapper reads as a step back) is
+/// re-anchored one nominal period after the previous packet, so device time never goes backwards: counted
+/// (clock_steps_back), and the next sample flagged kImuFlagAfterGap.
 /// GPS fixes are put on the host time base through the AHRS GPS-correlation timestamp (0x12) when AHRS
 /// packets carry both 0x0E and 0x12; otherwise their t_meas_us is their receive time (counted).
-/// Rejected packets (any DataDecodeStatus but kOk, a malformed reply) are counted by reason and never
-/// reach the listener. Never allocates; single-threaded.
+/// Rejected packets (any DataDecodeStatus but kOk, a malformed reply, an AHRS packet with an inertial reading
+/// beyond the sensor's range) are counted by reason and never reach the listener. Never allocates; single-threaded.
 
 #include <cstdint>
 #include <span>
@@ -58,11 +61,14 @@ struct Gx3DecodeCounters {
   std::uint64_t malformed = 0;        ///< Rejected: a known field of the wrong length.
   std::uint64_t non_finite = 0;       ///< Rejected: NaN or infinity.
   std::uint64_t out_of_range = 0;     ///< Rejected: a value outside its documented range.
+  std::uint64_t accel_beyond_range = 0;  ///< Rejected AHRS packets: an accelerometer reading beyond the sensor's.
+  std::uint64_t gyro_beyond_range = 0;   ///< Rejected AHRS packets: a gyro reading beyond the sensor's range.
   std::uint64_t imu_samples = 0;
   std::uint64_t attitude_samples = 0;
   std::uint64_t gnss_fixes = 0;
   std::uint64_t untimed_ahrs = 0;     ///< AHRS packets without the internal timestamp.
   std::uint64_t ahrs_gaps = 0;        ///< Tick steps over 1.5 nominal periods (dropped packets).
+  std::uint64_t clock_steps_back = 0;  ///< Device times at or before the previous one: re-anchored (see the header).
   std::uint64_t gnss_time_from_rx = 0;  ///< GPS fixes timed by their receive time (no correlation yet).
 };
 
@@ -70,6 +76,9 @@ struct Gx3DecoderConfig {
   hal::DurationUs packet_timeout_us = mipPacketTimeoutUs(115200);
   hal::DurationUs nominal_ahrs_period_us = 10'000;  ///< The AHRS format's period (1000 Hz / decimation).
   bool prefer_increments = false;  ///< Emit Δθ/Δv samples when a packet has both pairs.
+  /// The sensor's range with its margin (hal/plausibility.hpp): an AHRS packet with an inertial reading beyond it
+  /// is dropped whole and counted (accel_beyond_range, gyro_beyond_range).
+  hal::ImuLimits limits = hal::withMargin(hal::kGx3ImuRange, hal::kDefaultRangeMargin);
 };
 
 class Gx3StreamDecoder {
@@ -87,6 +96,7 @@ class Gx3StreamDecoder {
   void setNominalAhrsPeriod(hal::DurationUs period_us) { config_.nominal_ahrs_period_us = period_us; }
   void setPacketTimeout(hal::DurationUs timeout_us) { parser_.setTimeout(timeout_us); }
 
+  const Gx3DecoderConfig& config() const { return config_; }
   const MipParserCounters& framing() const { return parser_.counters(); }
   const Gx3DecodeCounters& counters() const { return counters_; }
   const TickUnwrapper& ticks() const { return ticks_; }
@@ -103,6 +113,8 @@ class Gx3StreamDecoder {
   TickUnwrapper ticks_{kGx3TicksPerSecond};
   DeviceTimeMapper time_map_{};
   hal::TimeUs last_ahrs_us_ = hal::kTimeUnknownUs;
+  hal::TimeUs last_device_us_ = hal::kTimeUnknownUs;  ///< Unwrapped and re-anchored device time, µs.
+  hal::DurationUs reanchor_us_ = 0;                   ///< Added to the unwrapped time since steps back.
   bool gap_pending_ = false;
   bool have_gps_correlation_ = false;
   double correlation_gps_s_ = 0.0;  ///< week·604800 + time of week at the correlation point.

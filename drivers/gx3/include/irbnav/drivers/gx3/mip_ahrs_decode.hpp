@@ -24,6 +24,7 @@
 #include "irbnav/drivers/gx3/mip_parser.hpp"
 #include "irbnav/hal/attitude_sample.hpp"
 #include "irbnav/hal/imu_sample.hpp"
+#include "irbnav/hal/plausibility.hpp"
 #include "irbnav/hal/time.hpp"
 
 namespace irbnav::drivers::gx3 {
@@ -107,6 +108,12 @@ std::size_t ahrsFieldDataLength(std::uint8_t descriptor);
 
 /// Decodes an AHRS packet. kWrongSet for another descriptor set (the caller routes by set).
 AhrsDecodeStatus decodeAhrs(const MipPacketView& packet, AhrsPacket& out);
+
+/// Whether the packet's inertial fields are readings the sensor can have made (hal/plausibility.hpp): the
+/// scaled accelerometer and gyro (0x04, 0x05) within `limits`, the increments (0x07, 0x08) within them over
+/// `period_us`. A packet with a valid checksum and ±3e38 g is corrupt all the same: the stream decoder drops it
+/// whole and counts it by this reason.
+hal::ImuCheck checkAhrsRange(const AhrsPacket& p, hal::DurationUs period_us, const hal::ImuLimits& limits);
 
 /// The one conversion to SI: an IMU sample from an AHRS packet that has accel and gyro (kRate) or delta
 /// theta and delta velocity (kIncrement, prefer_increments or no rates; dt_us = the data period).

@@ -13,6 +13,9 @@
 /// both are dropped and counted. A gyro reading with no accelerometer bracket (before the first accel, after
 /// the last, or across an accelerometer gap) is dropped and counted. Linear acceleration (gravity removed)
 /// is not a specific force: it is refused and counted.
+/// A reading beyond its sensor's range (setLimits; hal/plausibility.hpp) or with a time beyond ±2^52 µs is not a
+/// reading the sensor can have made: dropped and counted by reason before anything else (the accelerometer
+/// is then interpolated across it).
 /// Input order: each sensor in its own time order; the two sensors interleaved roughly by time (a reader of
 /// two files interleaves by next time stamp). Fixed buffers; never allocates.
 
@@ -21,6 +24,7 @@
 
 #include "irbnav/drivers/phone_mems/phone_row.hpp"
 #include "irbnav/hal/imu_sample.hpp"
+#include "irbnav/hal/plausibility.hpp"
 
 namespace irbnav::drivers::phone_mems {
 
@@ -32,6 +36,8 @@ struct MergerCounters {
   std::uint64_t unmatched_gyro = 0;             ///< Gyro readings without an accelerometer bracket.
   std::uint64_t overflow = 0;                   ///< Readings dropped because the other sensor lagged too far.
   std::uint64_t linear_refused = 0;
+  std::uint64_t accel_beyond_range = 0, gyro_beyond_range = 0;  ///< Beyond the limits, or non-finite.
+  std::uint64_t time_out_of_range = 0;                           ///< A time beyond ±2^52 µs.
   std::uint64_t imu_out = 0, interpolated = 0;
 };
 
@@ -39,6 +45,10 @@ class ImuStreamMerger {
  public:
   static constexpr std::size_t kBuffer = 512;
   explicit ImuStreamMerger(std::int64_t max_gap_us = 100'000) : max_gap_us_(max_gap_us) {}
+
+  /// The sensor's range with its margin (default: any sensor's, hal::kAnyImuRange × 1.1).
+  void setLimits(const hal::ImuLimits& limits) { limits_ = limits; }
+  const hal::ImuLimits& limits() const { return limits_; }
 
   /// One reading (accelerometer or gyroscope, SI).
   void push(const SensorSample& s);
@@ -70,6 +80,7 @@ class ImuStreamMerger {
   };
 
   std::int64_t max_gap_us_;
+  hal::ImuLimits limits_ = hal::withMargin(hal::kAnyImuRange, hal::kDefaultRangeMargin);
   Ring<kBuffer> accel_{}, gyro_{};
   bool have_accel_ = false, have_gyro_ = false, finished_ = false;
   std::int64_t last_accel_us_ = 0, last_gyro_us_ = 0, last_out_us_ = 0;

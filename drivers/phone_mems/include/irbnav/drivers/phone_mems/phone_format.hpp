@@ -22,11 +22,15 @@
 #include <string_view>
 
 #include "irbnav/drivers/phone_mems/text_fields.hpp"
+#include "irbnav/hal/plausibility.hpp"
 
 namespace irbnav::drivers::phone_mems {
 
 enum class PhoneFormat : std::uint8_t { kAuto, kIrbnavCsv, kAndroSensor, kSensorLog, kSensorLogger, kPhyphox };
 const char* phoneFormatName(PhoneFormat f);
+/// The range its readings must lie in (hal/plausibility.hpp, with the default margin): a phone app's, a phone's
+/// MEMS; irbnav's IMU CSV names no sensor, so any sensor's.
+hal::ImuLimits imuLimitsOf(PhoneFormat f);
 /// "irbnav", "androsensor", "sensorlog", "sensorlogger", "phyphox" → format; false for anything else.
 bool phoneFormatFromName(std::string_view name, PhoneFormat& out);
 

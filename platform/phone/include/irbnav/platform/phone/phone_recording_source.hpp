@@ -61,6 +61,8 @@ class PhoneRecordingSource final : public hal::ImuSource {
 
   const std::string& error() const { return error_; }
   const drivers::phone_mems::MergerCounters& merged() const { return merger_.counters(); }
+  /// The range readings are judged by (drivers::phone_mems::imuLimitsOf the first file's format).
+  const hal::ImuLimits& mergerLimits() const { return merger_.limits(); }
   const PhoneSourceCounters& counters() const { return counters_; }
   /// The plan of file i (format, columns, time base).
   const drivers::phone_mems::RowPlan& plan(std::size_t i) const;
