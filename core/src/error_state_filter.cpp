@@ -226,6 +226,13 @@ Mat15<S> ErrorStateFilter<S>::covariance() const {
 }
 
 template <typename S>
+IntegrityFault ErrorStateFilter<S>::integrity(const IntegrityLimits& limits) const {
+  if (!initialised_) return IntegrityFault::kNone;
+  const IntegrityFault f = checkNavState<S>(sd_.state(), limits);
+  return f != IntegrityFault::kNone ? f : checkCovarianceDiagonal<S, 15>(p_, limits);
+}
+
+template <typename S>
 UpdateResult ErrorStateFilter<S>::updatePosition(const Vec3<S>& p_n_m, double sigma_m) {
   if (!initialised_ || !p_n_m.allFinite() || !std::isfinite(sigma_m)) return UpdateResult{};
   return update3(kP, p_n_m - sd_.state().p_n_m, static_cast<S>(std::fmax(sigma_m, config_.min_sigma_pos_m)),

@@ -34,6 +34,11 @@ hal::Status FilterNavigator<S>::onRecordedImu(const ImuRecord<S>& rec) {
   if (live_.filter.initialised()) {
     st = live_.filter.predict(rec.toSample());  // from the record, as every replay does
     if (st == hal::Status::kGap) ++diag_.imu_gaps;
+    const IntegrityFault fault = live_.filter.integrity(config_.integrity);
+    if (fault != IntegrityFault::kNone) {
+      loseTrack(fault);
+      return st == hal::Status::kPrimed ? hal::Status::kOk : st;
+    }
     // Only the filter that has every fix fused writes checkpoints: not the live one while a job runs.
     if (!job_.active) {
       const hal::TimeUs t = live_.filter.state().t_us;
@@ -55,6 +60,10 @@ FixOutcome FilterNavigator<S>::onFix(const hal::AbsoluteFix& fix) {
 
 template <typename S>
 FixOutcome FilterNavigator<S>::submitFix(const hal::AbsoluteFix& fix) {
+  if (reset_after_us_ != hal::kTimeUnknownUs && fix.t_meas_us <= reset_after_us_) {
+    ++diag_.integrity.fixes_before_reset;
+    return FixOutcome::kTooOld;
+  }
   std::size_t idx = 0;
   const FixOutcome admitted = admitFix<S>(samples_, fixes_, fix.t_meas_us, diag_, &idx);
   if (admitted != FixOutcome::kApplied) return admitted;
@@ -70,6 +79,7 @@ FixOutcome FilterNavigator<S>::submitFix(const hal::AbsoluteFix& fix) {
   if (idx < fixes_.size()) ++diag_.fixes_out_of_order;
   fixes_.insertAt(idx, fix);
   ++diag_.fixes_applied;
+  lost_ = false;
   if (!job_.active) {
     startJob(fix.t_meas_us);
   } else if (fix.t_meas_us <= cursor_.filter.state().t_us) {
@@ -150,7 +160,12 @@ void FilterNavigator<S>::fuse(Track& track, std::size_t i) {
     }
   } else {
     bool fused = false;
-    const UpdateResult pos = track.filter.updatePosition(toVec3<S>(f.p_n_m), f.sigma_pos_m);
+    const Vec3<S> p_fix = toVec3<S>(f.p_n_m);
+    if (job_fault_ == IntegrityFault::kNone && p_fix.allFinite() && track.filter.state().p_n_m.allFinite() &&
+        static_cast<double>((p_fix - track.filter.state().p_n_m).norm()) > config_.integrity.max_innovation_m) {
+      job_fault_ = IntegrityFault::kInnovationBeyondLimit;
+    }
+    const UpdateResult pos = track.filter.updatePosition(p_fix, f.sigma_pos_m);
     if (pos.outcome == UpdateOutcome::kGated) {
       flags |= kFilterFixPositionGated;
       ++diag_.position_gated;
@@ -244,6 +259,33 @@ void FilterNavigator<S>::finishJob() {
   diag_.replay_steps_last = job_.steps;
   if (job_.steps > diag_.replay_steps_max) diag_.replay_steps_max = job_.steps;
   if (job_.refixes > diag_.refixes_max) diag_.refixes_max = job_.refixes;
+  const IntegrityFault fault =
+      job_fault_ != IntegrityFault::kNone ? job_fault_ : live_.filter.integrity(config_.integrity);
+  job_fault_ = IntegrityFault::kNone;
+  if (fault != IntegrityFault::kNone) {
+    loseTrack(fault);
+    return;
+  }
+  updateOutput();
+}
+
+template <typename S>
+void FilterNavigator<S>::loseTrack(IntegrityFault fault) {
+  diag_.integrity.count(fault);
+  reset_after_us_ = samples_.empty() ? live_.filter.state().t_us : samples_.newestTimeUs();
+  fixes_.dropOldest(fixes_.size());
+  checkpoints_.clear();
+  live_.filter.clear();  // in place: a whole filter is too large a temporary for the firmware's stack
+  live_.last_fix_us = live_.started_us = hal::kTimeUnknownUs;
+  live_.fixes_fused = 0;
+  cursor_.filter.clear();
+  cursor_.last_fix_us = cursor_.started_us = hal::kTimeUnknownUs;
+  cursor_.fixes_fused = 0;
+  job_ = Job{};
+  job_fault_ = IntegrityFault::kNone;
+  lost_ = true;
+  output_ = NavOutput<S>{};  // nothing of the diverged state is kept, even in the cells not published
+  output_.state.t_us = reset_after_us_;
   updateOutput();
 }
 
@@ -251,7 +293,7 @@ template <typename S>
 void FilterNavigator<S>::updateOutput() {
   output_.replay_pending = job_.active;
   if (!live_.filter.initialised()) {
-    output_.status = NavStatus::kInitialising;
+    output_.status = lost_ ? NavStatus::kLost : NavStatus::kInitialising;
     output_.position_valid = false;
     output_.fix_age_us = -1;
     return;

@@ -14,6 +14,7 @@ const char* navStatusName(NavStatus s) {
     case NavStatus::kInitialising: return "initialising";
     case NavStatus::kTracking: return "tracking";
     case NavStatus::kCoasting: return "coasting";
+    case NavStatus::kLost: return "lost";
   }
   return "unknown";
 }
@@ -81,6 +82,7 @@ hal::Status Navigator<S>::onRecordedImu(const ImuRecord<S>& rec) {
     // Integrate from the record, as every replay does: the double→S conversion happens once either way.
     st = live_.step(rec.toSample());
     if (st == hal::Status::kGap) ++diag_.imu_gaps;
+    checkIntegrity();
   } else {
     output_.state.t_us = rec.t_meas_us;
   }
@@ -109,6 +111,10 @@ FixOutcome Navigator<S>::onFix(const hal::AbsoluteFix& fix) {
 template <typename S>
 FixOutcome Navigator<S>::submitFix(const hal::AbsoluteFix& fix) {
   if (config_.drift == DriftMode::kDevice && device_ == nullptr) return FixOutcome::kUnsupported;
+  if (reset_after_us_ != hal::kTimeUnknownUs && fix.t_meas_us <= reset_after_us_) {
+    ++diag_.integrity.fixes_before_reset;
+    return FixOutcome::kTooOld;
+  }
   std::size_t idx = 0;
   const FixOutcome admitted = admitFix<S>(samples_, fixes_, fix.t_meas_us, diag_, &idx);
   if (admitted != FixOutcome::kApplied) return admitted;
@@ -131,6 +137,7 @@ FixOutcome Navigator<S>::submitFix(const hal::AbsoluteFix& fix) {
   if (idx < fixes_.size()) ++diag_.fixes_out_of_order;
   fixes_.insertAt(idx, fix);
   ++diag_.fixes_applied;
+  lost_ = false;
 
   if (job_.active) {
     ++diag_.jobs_restarted;
@@ -195,6 +202,28 @@ void Navigator<S>::finishJob() {
   if (job_.calls > 1) ++diag_.jobs_split;
   const auto refixes = static_cast<std::uint32_t>(fixes_.size() - job_.first_fix);
   if (refixes > diag_.refixes_max) diag_.refixes_max = refixes;
+  updateOutput();
+  checkIntegrity();
+}
+
+template <typename S>
+void Navigator<S>::checkIntegrity() {
+  const IntegrityFault f = checkNavState<S>(live_.state(), config_.integrity);
+  if (f != IntegrityFault::kNone) loseTrack(f);
+}
+
+template <typename S>
+void Navigator<S>::loseTrack(IntegrityFault fault) {
+  diag_.integrity.count(fault);
+  reset_after_us_ = samples_.empty() ? live_.state().t_us : samples_.newestTimeUs();
+  fixes_.dropOldest(fixes_.size());
+  job_ = Job{};
+  live_ = Strapdown<S>(config_.strapdown);
+  cursor_ = live_;
+  live_started_ = false;
+  lost_ = true;
+  output_ = NavOutput<S>{};
+  output_.state.t_us = reset_after_us_;
   updateOutput();
 }
 
@@ -330,7 +359,7 @@ void Navigator<S>::deriveFix(std::size_t m, std::uint64_t* steps) {
 template <typename S>
 void Navigator<S>::updateOutput() {
   if (!live_started_) {
-    output_.status = NavStatus::kInitialising;
+    output_.status = lost_ ? NavStatus::kLost : NavStatus::kInitialising;
     output_.position_valid = false;
     output_.replay_pending = job_.active;
     return;

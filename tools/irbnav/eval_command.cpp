@@ -44,6 +44,7 @@ int run(const EvalOptions& o) {
                               {"after_s", o.after_s},
                               {"rows_used", r.rows_used},
                               {"rows_initialising", r.rows_initialising},
+                              {"rows_lost", r.rows_lost},
                               {"rows_before_after", r.rows_before_after},
                               {"rows_outside_reference", r.rows_outside},
                               {"east", statsJson(r.east)},
@@ -52,8 +53,8 @@ int run(const EvalOptions& o) {
     fmt::print("{}\n", j.dump(2));
   } else {
     fmt::print("irbnav eval: {} against {} (after {} s)\n", o.traj, o.truth, o.after_s);
-    fmt::print("rows: {} used; not used: {} initialising, {} before --after, {} outside the reference\n", r.rows_used,
-               r.rows_initialising, r.rows_before_after, r.rows_outside);
+    fmt::print("rows: {} used; not used: {} initialising, {} lost, {} before --after, {} outside the reference\n",
+               r.rows_used, r.rows_initialising, r.rows_lost, r.rows_before_after, r.rows_outside);
     fmt::print("{:<6} {:>9} {:>9} {:>9} {:>9}\n", "error", "mean [m]", "67 % [m]", "95 % [m]", "max [m]");
     for (const auto& [name, s] : {std::pair<const char*, const ErrorStats&>{"E", r.east}, {"N", r.north},
                                   {"2D", r.horizontal}}) {

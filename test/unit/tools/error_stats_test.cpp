@@ -48,5 +48,5 @@ TEST(ErrorStats, EvaluateMeasuresAbsoluteEastNorthAnd2DAndCountsTheRowsLeftOut) 
   DOUBLES_EQUAL(0.5, ev.horizontal.p67_m, 1e-9);
   DOUBLES_EQUAL(0.3, ev.series[0].e_m, 1e-9);  // k = 2: signed, estimate minus reference
   CHECK_FALSE(tools::evaluate(ref, traj, 20'000'000, ev, err));
-  STRCMP_CONTAINS("no trajectory row to evaluate: 1 initialising, 10 before --after", err.c_str());
+  STRCMP_CONTAINS("no trajectory row to evaluate: 1 initialising, 0 lost, 10 before --after", err.c_str());
 }

@@ -35,7 +35,7 @@ bool evaluate(const std::vector<ReferencePose>& reference, const std::vector<Tra
   std::size_t hint = 0;
   for (const TrajectoryRow& r : trajectory) {
     if (!r.position_valid) {
-      ++out.rows_initialising;
+      ++(r.status == "lost" ? out.rows_lost : out.rows_initialising);
       continue;
     }
     if (r.t_us < after_us) {
@@ -56,9 +56,10 @@ bool evaluate(const std::vector<ReferencePose>& reference, const std::vector<Tra
   }
   out.rows_used = out.series.size();
   if (out.rows_used == 0) {
-    error = fmt::format("no trajectory row to evaluate: {} initialising, {} before --after, {} outside the reference's "
-                        "span ({} rows in all)",
-                        out.rows_initialising, out.rows_before_after, out.rows_outside, trajectory.size());
+    error = fmt::format("no trajectory row to evaluate: {} initialising, {} lost, {} before --after, {} outside the "
+                        "reference's span ({} rows in all)",
+                        out.rows_initialising, out.rows_lost, out.rows_before_after, out.rows_outside,
+                        trajectory.size());
     return false;
   }
   out.east = errorStats(e);

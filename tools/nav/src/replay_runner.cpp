@@ -78,6 +78,7 @@ void fillCommon(const Diagnostics& d, ReplaySummary& sum) {
   sum.jobs_split = d.jobs_split;
   sum.imu_rejected = d.imu_rejected;
   sum.imu_gaps = d.imu_gaps;
+  sum.integrity = d.integrity;
 }
 
 template <typename S>
@@ -340,6 +341,17 @@ std::vector<std::string> summaryLines(const ReplaySummary& s, double wall_s) {
     out.push_back(fmt::format("pedestrian constraints: {} updates paused while the phone rotated faster than "
                               "--ped-max-gyro-rms (a phone swinging in the hand)",
                               s.pedestrian_paused));
+  }
+  if (s.integrity.losses != 0) {
+    std::string why;
+    for (std::size_t f = 1; f < s.integrity.faults.size(); ++f) {
+      if (s.integrity.faults[f] == 0) continue;
+      why += fmt::format("{}{} {}", why.empty() ? "" : ", ", s.integrity.faults[f],
+                         core::integrityFaultName(static_cast<core::IntegrityFault>(f)));
+    }
+    out.push_back(fmt::format("warning: the estimate was lost {} times ({}): no position until the next fix after "
+                              "each; {} fixes captured before a loss refused",
+                              s.integrity.losses, why, s.integrity.fixes_before_reset));
   }
   if (s.filter_restarts != 0) {
     out.push_back(fmt::format("warning: the filter started over {} times: a late fix found no checkpoint before it "

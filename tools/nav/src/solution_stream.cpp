@@ -30,6 +30,7 @@ std::uint8_t statusCode(const std::string& s) {
   if (s == "initialising") return 0;
   if (s == "tracking") return 1;
   if (s == "coasting") return 2;
+  if (s == "lost") return 3;
   return 255;
 }
 const char* statusFromCode(std::uint8_t c) {
@@ -37,6 +38,7 @@ const char* statusFromCode(std::uint8_t c) {
     case 0: return "initialising";
     case 1: return "tracking";
     case 2: return "coasting";
+    case 3: return "lost";
     default: return "other";
   }
 }

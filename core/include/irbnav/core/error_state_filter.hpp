@@ -29,6 +29,7 @@
 #include <cmath>
 #include <cstdint>
 
+#include "irbnav/core/integrity.hpp"
 #include "irbnav/core/nav_state.hpp"
 #include "irbnav/core/sensor_error_model.hpp"
 #include "irbnav/core/strapdown.hpp"
@@ -184,6 +185,9 @@ class ErrorStateFilter {
   const ImuCorrections<S>& corrections() const { return sd_.corrections(); }
   /// The covariance with the pending block propagated (a copy: the filter's own is advanced lazily).
   Mat15<S> covariance() const;
+  /// The nominal state and the covariance's diagonal against the integrity limits (integrity.hpp): cheap
+  /// enough for every sample (the covariance as last propagated, at most one block behind).
+  IntegrityFault integrity(const IntegrityLimits& limits) const;
   const FilterConfig& config() const { return config_; }
   /// The walking speed learnt at the fixes (PedestrianConfig::walking_speed), m/s; 0 before any.
   S walkingSpeedMps() const { return walking_speed_mps_; }

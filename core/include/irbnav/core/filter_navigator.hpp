@@ -17,6 +17,10 @@
 /// latency or the arrival order: with any latency pattern the final estimate equals the on-time run's,
 /// bit for bit (tested). Cost and memory: docs/eskf.md.
 /// The filter starts at the first fix with an attitude (earlier position-only fixes wait, counted).
+/// Integrity (integrity.hpp): the real-time filter's state and covariance are checked after every sample and
+/// every completed job, and every position fix's innovation as it is fused; on a fault the navigator is lost
+/// (NavStatus::kLost), forgets its fixes and checkpoints, and restarts at the next fix captured after the
+/// newest sample at the fault; earlier fixes are refused (kTooOld, counted in integrity.fixes_before_reset).
 /// Time: int64 µs. Never allocates, never throws, never reads a clock. Float and double are instantiated.
 
 #include <cstddef>
@@ -66,6 +70,7 @@ struct FilterNavigatorConfig {
   FilterConfig filter{};
   hal::DurationUs checkpoint_interval_us = hal::kUsPerS;  ///< Between fixes, a checkpoint this often.
   hal::DurationUs coast_after_us = 3 * hal::kUsPerS;
+  IntegrityLimits integrity{};
 };
 
 struct FilterNavigatorDiagnostics {
@@ -95,6 +100,7 @@ struct FilterNavigatorDiagnostics {
   /// checkpoint ring or the sample history is too short for the latency (docs/eskf.md, "Sizing"); 0 when
   /// sized right. (A late fix from before the filter's start starts it over as it should: not counted.)
   std::uint32_t filter_restarts = 0;
+  IntegrityCounters integrity{};  ///< Faults by reason, losses, fixes refused from before a loss.
 };
 
 template <typename S>
@@ -141,6 +147,7 @@ class FilterNavigator {
   std::size_t firstFixAfter(hal::TimeUs t_us) const;
   void finishJob();
   void updateOutput();
+  void loseTrack(IntegrityFault fault);
 
   FilterNavigatorConfig config_;
   SampleHistoryBase<S>& samples_;
@@ -149,6 +156,9 @@ class FilterNavigator {
   Track live_{};
   Track cursor_{};
   Job job_{};
+  IntegrityFault job_fault_ = IntegrityFault::kNone;  // the first fault the running job met (an innovation)
+  bool lost_ = false;
+  hal::TimeUs reset_after_us_ = hal::kTimeUnknownUs;  // fixes captured at or before this are refused
   NavOutput<S> output_{};
   FilterNavigatorDiagnostics diag_{};
 };

@@ -25,6 +25,7 @@
 #include "irbnav/core/attitude_history.hpp"
 #include "irbnav/core/drift_estimator.hpp"
 #include "irbnav/core/fix_history.hpp"
+#include "irbnav/core/integrity.hpp"
 #include "irbnav/core/nav_state.hpp"
 #include "irbnav/core/sample_history.hpp"
 #include "irbnav/core/segment_runner.hpp"
@@ -46,6 +47,7 @@ enum class NavStatus : std::uint8_t {
   kInitialising,  ///< Fewer than two fixes: no velocity yet, position not published.
   kTracking,      ///< The newest fix is younger than coast_after_us.
   kCoasting,      ///< Propagating on the last estimates for longer than coast_after_us.
+  kLost,          ///< An integrity fault (integrity.hpp): no position until the next fix restarts it.
 };
 const char* navStatusName(NavStatus s);
 
@@ -56,6 +58,7 @@ struct NavigatorConfig {
   double max_condition = 1e7;                    ///< Of the 6×6 system; beyond it the bias is kept.
   hal::DurationUs coast_after_us = 3 * hal::kUsPerS;
   DriftSolverConfig drift_solver{};
+  IntegrityLimits integrity{};
 };
 
 enum class FixOutcome : std::uint8_t {
@@ -114,6 +117,7 @@ struct NavigatorDiagnostics {
   std::uint32_t refixes_max = 0;          ///< Most fixes re-derived by one arrival.
   std::uint32_t jobs_split = 0;           ///< Jobs that needed more than one work() call to complete.
   std::uint32_t jobs_restarted = 0;       ///< Jobs restarted by a fix that arrived while they ran.
+  IntegrityCounters integrity{};          ///< Faults by reason, losses, fixes refused from before a loss.
 };
 
 /// The real-time output: the estimate known now.
@@ -135,7 +139,10 @@ class Navigator {
             AttitudeHistoryBase<S>* device_attitudes = nullptr);
 
   /// Records the sample and propagates the real-time state. kInvalidSample / kTimeNotIncreasing: ignored
-  /// and counted.
+  /// and counted. The real-time state is checked after every step and every completed job (integrity.hpp):
+  /// on a fault the navigator is lost (NavStatus::kLost), forgets its fixes and restarts from the next fix
+  /// captured after the newest sample at the fault; earlier fixes are refused (kTooOld, counted in
+  /// integrity.fixes_before_reset).
   hal::Status onImu(const hal::ImuSample& sample);
   /// For a sample history shared with other navigators (shared_sample_feed.hpp): propagates from `rec`,
   /// which the feed has just recorded as the newest record of this navigator's history. A record that is
@@ -178,6 +185,8 @@ class Navigator {
   void deriveFix(std::size_t m, std::uint64_t* steps);
   void finishJob();
   void updateOutput();
+  void checkIntegrity();
+  void loseTrack(IntegrityFault fault);
   FixAnchor<S> anchorOf(std::size_t i) const;
 
   NavigatorConfig config_;
@@ -188,6 +197,8 @@ class Navigator {
   Strapdown<S> cursor_;
   Job job_{};
   bool live_started_ = false;
+  bool lost_ = false;
+  hal::TimeUs reset_after_us_ = hal::kTimeUnknownUs;  // fixes captured at or before this are refused
   NavOutput<S> output_{};
   NavigatorDiagnostics diag_{};
 };

@@ -33,6 +33,7 @@ struct EvalResult {
   ErrorStats east, north, horizontal;
   std::size_t rows_used = 0;
   std::size_t rows_initialising = 0;   ///< No position yet.
+  std::size_t rows_lost = 0;           ///< No position: the estimate failed its integrity checks.
   std::size_t rows_before_after = 0;   ///< Before the --after time.
   std::size_t rows_outside = 0;        ///< Outside the reference's span.
   std::vector<ErrorSample> series;     ///< Every used row (for plots).

@@ -36,7 +36,7 @@ std::string formatSolutionJson(const SolutionMessage& m);
 double headingDeg(const Eigen::Quaterniond& q_nb);
 
 /// The binary form, little-endian:
-///   0 magic "IRBS" | 4 version u8 (1) | 5 status u8 (0 initialising, 1 tracking, 2 coasting, 255 other)
+///   0 magic "IRBS" | 4 version u8 (1) | 5 status u8 (0 initialising, 1 tracking, 2 coasting, 3 lost, 255 other)
 ///   6 flags u8: bit 0 valid, bit 1 corrected, bit 2 fix age known | 7 reserved u8 (0)
 ///   8 seq u64 | 16 t_mono_us i64 | 24 t_us i64 (IMU time base) | 32 position ENU f64 × 3, m
 ///   56 velocity ENU f32 × 3, m/s | 68 q_nb f32 × 4 (w, x, y, z) | 84 fix age f32, s
