@@ -166,3 +166,25 @@ TEST(NavFiles, AWriteThatFailsIsReportedNotSilent) {
   CHECK_FALSE(w.open("/no/such/dir/x.csv", err));
   STRCMP_CONTAINS("/no/such/dir/x.csv: cannot create the file", err.c_str());
 }
+
+TEST(NavFiles, ATrajectoryRowIsAlwaysTextAndNeverANonFiniteNumber) {
+  tools::TrajectoryRow r;
+  r.t_us = 1'500'000;
+  r.position_valid = true;
+  r.p_n_m = {1e300, -2.5, 0.0};  // finite: every digit written, nothing else (it once appended stack bytes)
+  r.fix_age_s = 0.25;
+  r.status = "tracking";
+  const std::string big = tools::formatTrajectoryRow(r);
+  CHECK(big.size() > 300);
+  for (char c : big) CHECK(c == ',' || c == '.' || c == '-' || (c >= '0' && c <= '9') || (c >= 'a' && c <= 'z'));
+  STRCMP_CONTAINS(",-2.500000,", big.c_str());
+  r.p_n_m.x() = std::numeric_limits<double>::quiet_NaN();
+  STRCMP_EQUAL("1.500000,,,,,,,,,,,,lost", tools::formatTrajectoryRow(r).c_str());
+  r.p_n_m.x() = 0.0;
+  r.fix_age_s = std::numeric_limits<double>::infinity();
+  STRCMP_EQUAL("1.500000,,,,,,,,,,,,lost", tools::formatTrajectoryRow(r).c_str());
+  r.position_valid = false;
+  r.fix_age_s = -1.0;
+  r.status = "initialising";
+  STRCMP_EQUAL("1.500000,,,,,,,,,,,,initialising", tools::formatTrajectoryRow(r).c_str());
+}

@@ -300,18 +300,25 @@ bool writeFixes(const std::string& path, const std::vector<hal::AbsoluteFix>& fi
   return w.close(error);
 }
 
+bool trajectoryRowIsFinite(const TrajectoryRow& r) {
+  return r.p_n_m.allFinite() && r.v_n_mps.allFinite() && r.q_nb.coeffs().allFinite() && std::isfinite(r.fix_age_s);
+}
+
 std::string formatTrajectoryRow(const TrajectoryRow& r) {
   // std::to_chars (correctly rounded, twice as fast as fmt here): one row per IMU sample is the replay's
-  // heaviest output.
+  // heaviest output. The buffer holds any finite double in fixed notation (up to 309 digits before the point),
+  // so a conversion cannot fail; a non-finite value is never written (the row is then not valid: "lost").
+  const bool finite = trajectoryRowIsFinite(r);
+  const bool valid = r.position_valid && finite;
   std::string out = seconds(r.t_us);
   out.reserve(176);
-  char buf[64];
+  char buf[400];
   const auto fixed = [&](double v, int precision) {
     out += ',';
     const std::to_chars_result res = std::to_chars(buf, buf + sizeof buf, v, std::chars_format::fixed, precision);
-    out.append(buf, res.ptr);
+    if (res.ec == std::errc()) out.append(buf, res.ptr);
   };
-  if (r.position_valid) {
+  if (valid) {
     for (int i = 0; i < 3; ++i) fixed(r.p_n_m(i), 6);
     fixed(r.q_nb.w(), 9);
     for (int i = 0; i < 3; ++i) fixed(r.q_nb.vec()(i), 9);
@@ -319,13 +326,13 @@ std::string formatTrajectoryRow(const TrajectoryRow& r) {
   } else {
     out += ",,,,,,,,,,";
   }
-  if (r.fix_age_s < 0.0) {
+  if (!finite || r.fix_age_s < 0.0) {
     out += ',';
   } else {
     fixed(r.fix_age_s, 6);
   }
   out += ',';
-  out += r.status;
+  out += r.position_valid && !valid ? std::string("lost") : r.status;
   return out;
 }
 

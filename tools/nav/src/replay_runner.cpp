@@ -54,6 +54,15 @@ void fillRow(const core::NavOutput<S>& o, hal::TimeUs t_us, TrajectoryRow& row) 
   row.status = core::navStatusName(o.status);
 }
 
+// The last guard of the output (the estimators' integrity checks make it unreachable): a valid row with a
+// non-finite value is published as lost, and counted.
+void guardRow(TrajectoryRow& row, std::uint64_t& not_finite) {
+  if (!row.position_valid || trajectoryRowIsFinite(row)) return;
+  row.position_valid = false;
+  row.status = "lost";
+  ++not_finite;
+}
+
 // Completed rewind-and-replay jobs, seen from outside: one ends when the navigator stops being busy after
 // a fix was accepted or while it was busy.
 struct JobCounter {
@@ -238,13 +247,15 @@ ReplayRunner::~ReplayRunner() = default;
 
 void ReplayRunner::onImu(const hal::ImuSample& sample, TrajectoryRow& row) {
   ++sum_.samples;
+  // The span of the samples in time order: a sample that goes back (refused by the estimator) does not shrink it.
   if (sum_.t_first_us == hal::kTimeUnknownUs) sum_.t_first_us = sample.t_meas_us;
-  sum_.t_last_us = sample.t_meas_us;
+  if (sum_.t_last_us == hal::kTimeUnknownUs || sample.t_meas_us > sum_.t_last_us) sum_.t_last_us = sample.t_meas_us;
   while (next_fix_ < by_arrival_.size() && by_arrival_[next_fix_].t_rx_us <= sample.t_meas_us) {
     queue_->push(by_arrival_[next_fix_++]);  // the verdict is counted by the queue
     ++sum_.fixes_delivered;
   }
   engine_->onImu(sample, row);
+  guardRow(row, sum_.rows_not_finite);
 }
 
 bool ReplayRunner::addFix(const hal::AbsoluteFix& fix) {
@@ -341,6 +352,10 @@ std::vector<std::string> summaryLines(const ReplaySummary& s, double wall_s) {
     out.push_back(fmt::format("pedestrian constraints: {} updates paused while the phone rotated faster than "
                               "--ped-max-gyro-rms (a phone swinging in the hand)",
                               s.pedestrian_paused));
+  }
+  if (s.rows_not_finite != 0) {
+    out.push_back(fmt::format("warning: {} rows held a non-finite estimate the integrity checks missed: written as "
+                              "lost", s.rows_not_finite));
   }
   if (s.integrity.losses != 0) {
     std::string why;

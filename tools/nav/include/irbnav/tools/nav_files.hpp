@@ -99,6 +99,10 @@ void writeHeader(TextWriter& w, const std::string& comment, const char* header);
 inline constexpr const char* kTrajectoryHeader = "t_s,e_m,n_m,u_m,qw,qx,qy,qz,ve_mps,vn_mps,vu_mps,fix_age_s,status";
 inline constexpr const char* kImuCsvHeader = "t_s,ax_mps2,ay_mps2,az_mps2,gx_radps,gy_radps,gz_radps";
 
+/// Every number of the row is finite.
+bool trajectoryRowIsFinite(const TrajectoryRow& r);
+/// The row as text. Never writes a non-finite number: a valid row that is not finite is written as `lost`
+/// with its cells empty (the estimators' integrity checks make that unreachable; this is the last guard).
 std::string formatTrajectoryRow(const TrajectoryRow& r);
 /// A rate sample as an IMU CSV row (increments are divided by their dt).
 std::string formatImuRow(const hal::ImuSample& s);
