@@ -7,6 +7,7 @@ add_library(irbnav_plat_posix STATIC
   src/datagram_socket.cpp
   src/hmac_sha256_authenticator.cpp
   src/process_stats.cpp
+  src/standard_streams.cpp
   src/realtime.cpp
   src/pseudo_terminal.cpp
   src/serial_port.cpp

@@ -13,6 +13,7 @@
 #include "commands.hpp"
 #include "irbnav/drivers/gx3/gx3_stream_decoder.hpp"
 #include "irbnav/platform/replay/capture_reader.hpp"
+#include "irbnav/tools/nav_files.hpp"
 
 namespace irbnav::tools {
 
@@ -35,8 +36,8 @@ class DecodeListener final : public gx3::Gx3Listener {
   std::map<std::pair<std::uint8_t, std::uint8_t>, std::uint64_t> fields;
   std::map<std::pair<std::uint8_t, std::uint8_t>, std::uint64_t> nacks;  // (set, command) → count
   hal::TimeUs first_ahrs_us = hal::kTimeUnknownUs, last_ahrs_us = hal::kTimeUnknownUs;
-  std::FILE* ahrs_csv = nullptr;
-  std::FILE* gps_csv = nullptr;
+  TextWriter* ahrs_csv = nullptr;  // checked writers (nav_files.hpp): a failed write is reported at close
+  TextWriter* gps_csv = nullptr;
 
   void onPacket(const gx3::MipPacketView& p) override {
     ++sets[p.descriptor_set];
@@ -71,13 +72,12 @@ class DecodeListener final : public gx3::Gx3Listener {
     add3(p.fields & gx3::kHasEuler, p.euler_rad, 1.0);
     line += "," + cell(p.fields & gx3::kHasGpsCorrelation, p.gps_time.time_of_week_s);
     line += "," + ((p.fields & gx3::kHasGpsCorrelation) ? std::to_string(p.gps_time.week) : std::string());
-    std::fprintf(ahrs_csv, "%s\n", line.c_str());
+    ahrs_csv->line(line);
   }
   void onGnss(const hal::GnssFix& f) override {
     if (gps_csv == nullptr) return;
     auto v = [&](std::uint16_t bit, double x) { return cell((f.valid & bit) != 0, x); };
-    std::fprintf(gps_csv, "%s\n",
-                 fmt::format("{},{},{},{},{},{},{},{},{},{},{},{},{},{},{}", f.t_meas_us,
+    gps_csv->line(fmt::format("{},{},{},{},{},{},{},{},{},{},{},{},{},{},{}", f.t_meas_us,
                              f.t_rx_us == hal::kTimeUnknownUs ? std::string() : std::to_string(f.t_rx_us),
                              v(hal::kGnssValidLatLon, f.lat_deg), v(hal::kGnssValidLatLon, f.lon_deg),
                              v(hal::kGnssValidEllipsoidHeight, f.h_ellipsoid_m), v(hal::kGnssValidMslHeight, f.h_msl_m),
@@ -88,8 +88,7 @@ class DecodeListener final : public gx3::Gx3Listener {
                              (f.valid & hal::kGnssValidFixType) ? std::to_string(static_cast<int>(f.fix_type)) : "",
                              (f.valid & hal::kGnssValidSvCount) ? std::to_string(f.sv_count) : "",
                              v(hal::kGnssValidTimeOfWeek, f.time_of_week_s),
-                             (f.valid & hal::kGnssValidWeek) ? std::to_string(f.week) : "")
-                     .c_str());
+                             (f.valid & hal::kGnssValidWeek) ? std::to_string(f.week) : ""));
   }
 };
 
@@ -104,13 +103,6 @@ const char* setName(std::uint8_t set) {
   }
 }
 
-struct CsvFile {
-  std::FILE* f = nullptr;
-  ~CsvFile() {
-    if (f != nullptr) std::fclose(f);
-  }
-};
-
 int run(const DecodeOptions& o) {
   platform::replay::CaptureReplayStream in;
   std::string err;
@@ -119,15 +111,14 @@ int run(const DecodeOptions& o) {
     return 1;
   }
   DecodeListener listener;
-  CsvFile ahrs_csv, gps_csv;
-  auto open_csv = [](const std::string& path, const char* header, CsvFile& out) {
+  TextWriter ahrs_csv, gps_csv;
+  auto open_csv = [&err](const std::string& path, const char* header, TextWriter& out) {
     if (path.empty()) return true;
-    out.f = std::fopen(path.c_str(), "w");
-    if (out.f == nullptr) {
-      fmt::print(stderr, "irbnav decode: {}: cannot create the CSV file\n", path);
+    if (!out.open(path, err)) {
+      fmt::print(stderr, "irbnav decode: {}\n", err);
       return false;
     }
-    std::fprintf(out.f, "%s\n", header);
+    writeHeader(out, "", header);
     return true;
   };
   if (!open_csv(o.csv,
@@ -141,8 +132,8 @@ int run(const DecodeOptions& o) {
                gps_csv)) {
     return 1;
   }
-  listener.ahrs_csv = ahrs_csv.f;
-  listener.gps_csv = gps_csv.f;
+  if (ahrs_csv.isOpen()) listener.ahrs_csv = &ahrs_csv;
+  if (gps_csv.isOpen()) listener.gps_csv = &gps_csv;
 
   gx3::Gx3DecoderConfig cfg;
   cfg.prefer_increments = o.prefer_increments;
@@ -151,30 +142,39 @@ int run(const DecodeOptions& o) {
   hal::ReadResult r;
   while ((r = in.read(buf, 0)).count > 0) {
     decoder.feed(std::span<const std::uint8_t>(buf.data(), r.count), r.t_rx_us, listener);
+    if (ahrs_csv.failed() || gps_csv.failed()) break;  // a full disk or a closed pipe: reported below
   }
   decoder.finish(listener);
+  std::string write_err;
+  const bool written = (!ahrs_csv.isOpen() || ahrs_csv.close(write_err)) && (!gps_csv.isOpen() || gps_csv.close(write_err));
+  if (!written) {
+    fmt::print(stderr, "irbnav decode: {}\n", write_err);
+    return 1;
+  }
+  // With a CSV on standard output (-), the report goes to standard error.
+  std::FILE* info = o.csv == "-" || o.gps_csv == "-" ? stderr : stdout;
   const std::uint64_t bytes = in.bytesRead();
   const gx3::MipParserCounters& fc = decoder.framing();
   const gx3::Gx3DecodeCounters& dc = decoder.counters();
 
-  fmt::print("{}: {} capture, {} bytes\n", o.file,
+  fmt::print(info, "{}: {} capture, {} bytes\n", o.file,
              in.format() == platform::replay::CaptureFormat::kRaw ? "raw" : "timestamped", bytes);
   if (const auto* ts = in.timestamped()) {
-    for (const std::string& l : ts->headerLines()) fmt::print("  header: {}\n", l);
-    fmt::print("  records: {} sent by the host, {} link events\n", in.sentRecords(), in.eventRecords());
+    for (const std::string& l : ts->headerLines()) fmt::print(info, "  header: {}\n", l);
+    fmt::print(info, "  records: {} sent by the host, {} link events\n", in.sentRecords(), in.eventRecords());
   }
-  fmt::print("framing: {} packets, {} checksum failures, {} bad field lengths, {} timeouts, {} resyncs, "
+  fmt::print(info, "framing: {} packets, {} checksum failures, {} bad field lengths, {} timeouts, {} resyncs, "
              "{} bytes skipped, {} truncated at the end\n",
              fc.packets, fc.checksum_failures, fc.bad_field_lengths, fc.timeouts, fc.resyncs, fc.bytes_skipped,
              fc.truncated);
-  for (const auto& [set, n] : listener.sets) fmt::print("  set 0x{:02X}: {:>8} packets  ({})\n", set, n, setName(set));
+  for (const auto& [set, n] : listener.sets) fmt::print(info, "  set 0x{:02X}: {:>8} packets  ({})\n", set, n, setName(set));
   for (const auto& [key, n] : listener.fields) {
     if (key.first != 0x80 && key.first != 0x81) continue;
     const bool known = key.first == 0x80 ? gx3::isKnownAhrsField(key.second) : gx3::isKnownGpsField(key.second);
-    fmt::print("  field 0x{:02X} 0x{:02X}: {:>8}{}\n", key.first, key.second, n,
+    fmt::print(info, "  field 0x{:02X} 0x{:02X}: {:>8}{}\n", key.first, key.second, n,
                known ? "" : "  (not a GX3-35 field: skipped by length)");
   }
-  fmt::print("decode: {} AHRS, {} GPS, {} reply packets accepted; {} rejected ({} malformed, {} non-finite, "
+  fmt::print(info, "decode: {} AHRS, {} GPS, {} reply packets accepted; {} rejected ({} malformed, {} non-finite, "
              "{} out of range, {} beyond the sensor's range); {} unknown fields skipped; {} packets of unknown sets "
              "ignored\n",
              dc.ahrs_packets, dc.gps_packets, dc.reply_packets,
@@ -182,18 +182,18 @@ int run(const DecodeOptions& o) {
              dc.malformed, dc.non_finite, dc.out_of_range, dc.accel_beyond_range + dc.gyro_beyond_range,
              dc.unknown_fields, dc.unknown_sets);
   for (const auto& [key, n] : listener.nacks) {
-    fmt::print("  NACKs of command 0x{:02X} 0x{:02X}: {}\n", key.first, key.second, n);
+    fmt::print(info, "  NACKs of command 0x{:02X} 0x{:02X}: {}\n", key.first, key.second, n);
   }
-  fmt::print("samples: {} IMU, {} attitude, {} GNSS fixes; {} AHRS packets without a device timestamp; "
+  fmt::print(info, "samples: {} IMU, {} attitude, {} GNSS fixes; {} AHRS packets without a device timestamp; "
              "{} gaps in device time, {} steps back (re-anchored)\n",
              dc.imu_samples, dc.attitude_samples, dc.gnss_fixes, dc.untimed_ahrs, dc.ahrs_gaps, dc.clock_steps_back);
   if (listener.first_ahrs_us != hal::kTimeUnknownUs && dc.ahrs_packets > dc.untimed_ahrs + 1) {
     const double span_s = hal::durationToSeconds(listener.last_ahrs_us - listener.first_ahrs_us);
-    fmt::print("device time: {:.3f} s spanned, {} counter wraps, {:.1f} timed AHRS packets/s\n", span_s,
+    fmt::print(info, "device time: {:.3f} s spanned, {} counter wraps, {:.1f} timed AHRS packets/s\n", span_s,
                decoder.ticks().wraps(), span_s > 0 ? static_cast<double>(dc.ahrs_packets - dc.untimed_ahrs - 1) / span_s : 0.0);
   }
-  if (!o.csv.empty()) fmt::print("AHRS CSV: {}\n", o.csv);
-  if (!o.gps_csv.empty()) fmt::print("GPS CSV: {}\n", o.gps_csv);
+  if (!o.csv.empty()) fmt::print(info, "AHRS CSV: {}\n", o.csv);
+  if (!o.gps_csv.empty()) fmt::print(info, "GPS CSV: {}\n", o.gps_csv);
 
   int rc = 0;
   if (!in.error().empty()) {
@@ -221,7 +221,7 @@ CommandAction addDecodeCommand(CLI::App& app) {
   CLI::App* cmd = app.add_subcommand(
       "decode", "Decode a GX3-35 capture (raw .bin or timestamped .irbcap) and print what it holds");
   cmd->add_option("file", opts->file, "Capture file (format detected from its first bytes)")->required();
-  cmd->add_option("--csv", opts->csv, "Write the AHRS packets as CSV (SI units; columns in docs/formats.md)");
+  cmd->add_option("--csv", opts->csv, "Write the AHRS packets as CSV (SI units; columns in docs/formats.md; - for standard output)");
   cmd->add_option("--gps-csv", opts->gps_csv, "Write the GPS fixes as CSV (columns in docs/formats.md)");
   cmd->add_flag("--prefer-increments", opts->prefer_increments,
                 "Count Δθ/Δv samples where a packet holds both rates and increments");

@@ -1,11 +1,15 @@
 // irbnav: the command line of the navigation core. Exit codes: 0 success, 1 a check failed,
 // 2 bad usage (CLI11's parse errors, with the option and what was expected).
 #include <cstdio>
+#include <exception>
+#include <system_error>
+#include <string>
 #include <vector>
 
 #include <CLI/CLI.hpp>
 
 #include "commands.hpp"
+#include "irbnav/platform/posix/standard_streams.hpp"
 
 int main(int argc, char** argv) {
   CLI::App app{
@@ -38,6 +42,7 @@ int main(int argc, char** argv) {
   irbnav::tools::CommandAction listen = irbnav::tools::addListenCommand(app);
   irbnav::tools::CommandAction send_imu = irbnav::tools::addSendImuCommand(app);
 
+  irbnav::platform::posix::ignoreBrokenPipe();  // a closed pipe is a reported error (EPIPE), not a silent death
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {
@@ -45,27 +50,47 @@ int main(int argc, char** argv) {
     // CLI11 returns 0 for --help and --version; every real parse error becomes exit code 2.
     return rc == 0 ? 0 : 2;
   }
-  if (app.got_subcommand("selfcheck")) return selfcheck();
-  if (app.got_subcommand("decode")) return decode();
-  if (app.got_subcommand("devices")) return devices();
-  if (app.got_subcommand("info")) return info();
-  if (app.got_subcommand("capture")) return capture();
-  if (app.got_subcommand("emulate")) return emulate();
-  if (app.got_subcommand("phone")) return phone();
-  if (app.got_subcommand("replay")) return replay();
-  if (app.got_subcommand("fixes")) return fixes();
-  if (app.got_subcommand("eval")) return eval();
-  if (app.got_subcommand("sim")) return sim();
-  if (app.got_subcommand("table")) return table();
-  if (app.got_subcommand("demo")) return demo();
-  if (app.got_subcommand("import-tyrex")) return import_tyrex();
-  if (app.got_subcommand("denoise")) return denoise();
-  if (app.got_subcommand("noise")) return noise();
-  if (app.got_subcommand("stream-lags")) return stream_lags();
-  if (app.got_subcommand("run")) return run();
-  if (app.got_subcommand("send-fix")) return send_fix();
-  if (app.got_subcommand("listen")) return listen();
-  if (app.got_subcommand("send-imu")) return send_imu();
+  int rc = -1;
+  try {
+    if (app.got_subcommand("selfcheck")) rc = selfcheck();
+    else if (app.got_subcommand("decode")) rc = decode();
+    else if (app.got_subcommand("devices")) rc = devices();
+    else if (app.got_subcommand("info")) rc = info();
+    else if (app.got_subcommand("capture")) rc = capture();
+    else if (app.got_subcommand("emulate")) rc = emulate();
+    else if (app.got_subcommand("phone")) rc = phone();
+    else if (app.got_subcommand("replay")) rc = replay();
+    else if (app.got_subcommand("fixes")) rc = fixes();
+    else if (app.got_subcommand("eval")) rc = eval();
+    else if (app.got_subcommand("sim")) rc = sim();
+    else if (app.got_subcommand("table")) rc = table();
+    else if (app.got_subcommand("demo")) rc = demo();
+    else if (app.got_subcommand("import-tyrex")) rc = import_tyrex();
+    else if (app.got_subcommand("denoise")) rc = denoise();
+    else if (app.got_subcommand("noise")) rc = noise();
+    else if (app.got_subcommand("stream-lags")) rc = stream_lags();
+    else if (app.got_subcommand("run")) rc = run();
+    else if (app.got_subcommand("send-fix")) rc = send_fix();
+    else if (app.got_subcommand("listen")) rc = listen();
+    else if (app.got_subcommand("send-imu")) rc = send_imu();
+  } catch (const std::system_error& e) {
+    // fmt throws when a write to a stream fails (a full disk, a closed pipe): reported, never an abort.
+    std::fprintf(stderr, "irbnav: writing the output failed (disk full or output closed): %s\n", e.what());
+    return 1;
+  } catch (const std::exception& e) {
+    std::fprintf(stderr, "irbnav: internal error: %s\n", e.what());
+    return 1;
+  }
+  if (rc >= 0) {
+    // Whatever the command wrote to standard output must have reached it: a full disk or a closed pipe is exit 1
+    // (said here unless the command failed already, and said why).
+    std::string err;
+    if (!irbnav::platform::posix::flushStandardOutput(err) && rc == 0) {
+      std::fprintf(stderr, "irbnav: %s\n", err.c_str());
+      return 1;
+    }
+    return rc;
+  }
   std::fprintf(stderr, "irbnav: no command given (try --help)\n");
   return 2;
 }

@@ -73,33 +73,35 @@ int run(const PhoneOptions& o) {
     if (first == hal::kTimeUnknownUs) first = s.t_meas_us;
     last = s.t_meas_us;
     if (out.isOpen()) out.line(formatImuRow(s));
+    if (out.failed()) break;  // a full disk or a closed pipe: close() reports it
   }
   if (out.isOpen() && !out.close(err)) {
     fmt::print(stderr, "irbnav phone: {}\n", err);
     return 1;
   }
+  std::FILE* info = o.csv == "-" ? stderr : stdout;  // with the samples on standard output, the report goes aside
   for (std::size_t i = 0; i < src.files(); ++i) {
     const pm::RowPlan& p = src.plan(i);
-    fmt::print("{}: {}{}{}, time base: {}\n", cfg.files[i], o.tyrex ? "tyrex" : pm::phoneFormatName(p.format),
+    fmt::print(info, "{}: {}{}{}, time base: {}\n", cfg.files[i], o.tyrex ? "tyrex" : pm::phoneFormatName(p.format),
                p.accel.present ? ", accelerometer" : "", p.gyro.present ? ", gyroscope" : "", p.time_base);
   }
   const auto& m = src.merged();
   const auto& c = src.counters();
-  fmt::print("lines {} ({} blank); readings: {} accelerometer, {} gyroscope; {} sensor fields with no value\n", c.lines,
+  fmt::print(info, "lines {} ({} blank); readings: {} accelerometer, {} gyroscope; {} sensor fields with no value\n", c.lines,
              c.blank_lines, m.accel_in, m.gyro_in, c.no_value);
-  fmt::print("dropped: {} duplicate and {} backwards accelerometer, {} duplicate and {} backwards gyroscope, {} "
+  fmt::print(info, "dropped: {} duplicate and {} backwards accelerometer, {} duplicate and {} backwards gyroscope, {} "
              "unsorted rows, {} gyroscope readings without an accelerometer bracket, {} overflow\n",
              m.accel_duplicates, m.accel_backwards, m.gyro_duplicates, m.gyro_backwards, c.unsorted_dropped,
              m.unmatched_gyro, m.overflow);
-  fmt::print("{}\n", implausibleReadingsText(m, src.mergerLimits()));
-  fmt::print("gaps over {:.0f} ms: {} accelerometer, {} gyroscope\n", o.max_gap_ms, m.accel_gaps, m.gyro_gaps);
-  fmt::print("merged: {} IMU samples ({} with the accelerometer interpolated)", m.imu_out, m.interpolated);
+  fmt::print(info, "{}\n", implausibleReadingsText(m, src.mergerLimits()));
+  fmt::print(info, "gaps over {:.0f} ms: {} accelerometer, {} gyroscope\n", o.max_gap_ms, m.accel_gaps, m.gyro_gaps);
+  fmt::print(info, "merged: {} IMU samples ({} with the accelerometer interpolated)", m.imu_out, m.interpolated);
   if (m.imu_out > 1) {
     const double span = hal::durationToSeconds(last - first);
-    fmt::print(", {:.3f} s, {:.1f} Hz", span, static_cast<double>(m.imu_out - 1) / span);
+    fmt::print(info, ", {:.3f} s, {:.1f} Hz", span, static_cast<double>(m.imu_out - 1) / span);
   }
-  fmt::print("\n");
-  if (!o.csv.empty()) fmt::print("IMU CSV: {}\n", o.csv);
+  fmt::print(info, "\n");
+  if (!o.csv.empty()) fmt::print(info, "IMU CSV: {}\n", o.csv);
   if (st == hal::Status::kIoError) {
     fmt::print(stderr, "irbnav phone: {}\n", src.error());
     return 1;

@@ -107,15 +107,17 @@ int run(const ReplayOptions& o) {
   std::string close_err;
   const bool closed = out.close(close_err);
   const ReplaySummary s = runner.summary();
-  fmt::print("irbnav replay: {} ({}), {} fixes, method {}{}\n", fmt::join(o.imu, " "), input->formatName(),
+  // With the trajectory on standard output (--out -), standard output carries the data only.
+  std::FILE* info = o.out == "-" ? stderr : stdout;
+  fmt::print(info, "irbnav replay: {} ({}), {} fixes, method {}{}\n", fmt::join(o.imu, " "), input->formatName(),
              fixes.size(), o.method,
              denoising ? fmt::format(", denoise {} (the whole recording, offline)", o.denoise) : std::string());
-  for (const std::string& line : input->report()) fmt::print("  {}\n", line);
-  for (const std::string& line : summaryLines(s, wall_s)) fmt::print("  {}\n", line);
-  fmt::print("  peak memory {:.1f} MiB (resident), CPU {:.3f} s\n",
+  for (const std::string& line : input->report()) fmt::print(info, "  {}\n", line);
+  for (const std::string& line : summaryLines(s, wall_s)) fmt::print(info, "  {}\n", line);
+  fmt::print(info, "  peak memory {:.1f} MiB (resident), CPU {:.3f} s\n",
              static_cast<double>(platform::posix::peakResidentBytes()) / (1024.0 * 1024.0),
              platform::posix::cpuSeconds());
-  if (!o.out.empty() && o.out != "-") fmt::print("  trajectory: {}\n", o.out);
+  if (!o.out.empty() && o.out != "-") fmt::print(info, "  trajectory: {}\n", o.out);
   if (!ok) {
     fmt::print(stderr, "irbnav replay: {}\n", err);
     return 1;
@@ -166,7 +168,7 @@ CommandAction addReplayCommand(CLI::App& app) {
   cmd->add_option("--scalar", o->scalar, "The core's scalar: double, or float as on the firmware")
       ->check(CLI::IsMember({"double", "float"}))
       ->capture_default_str();
-  cmd->add_option("--out", o->out, "Trajectory CSV to write (- for standard output)");
+  cmd->add_option("--out", o->out, "Trajectory CSV to write (- for standard output: the summary then goes to standard error)");
   cmd->add_option("--horizon-s", o->horizon_s, "Longest fix latency accepted, s")
       ->check(CLI::Range(0.1, 600.0))
       ->capture_default_str();

@@ -120,6 +120,7 @@ TextWriter::~TextWriter() {
 bool TextWriter::open(const std::string& path, std::string& error) {
   path_ = path;
   failed_ = false;
+  errno_ = 0;
   is_stdout_ = path == "-";
   f_ = is_stdout_ ? stdout : std::fopen(path.c_str(), "w");
   if (f_ == nullptr) {
@@ -131,17 +132,31 @@ bool TextWriter::open(const std::string& path, std::string& error) {
 
 void TextWriter::line(const std::string& text) {
   if (f_ == nullptr || failed_) return;
-  if (std::fwrite(text.data(), 1, text.size(), f_) != text.size() || std::fputc('\n', f_) == EOF) failed_ = true;
+  errno = 0;
+  if (std::fwrite(text.data(), 1, text.size(), f_) != text.size() || std::fputc('\n', f_) == EOF) {
+    failed_ = true;
+    errno_ = errno;
+  }
+}
+
+std::string TextWriter::failure() const {
+  return fmt::format("{}: writing failed (disk full or output closed): {}", is_stdout_ ? "standard output" : path_,
+                     errno_ != 0 ? std::strerror(errno_) : "an earlier write failed");
 }
 
 bool TextWriter::close(std::string& error) {
-  if (f_ == nullptr) return !failed_;
+  if (f_ == nullptr) {
+    if (failed_) error = failure();
+    return !failed_;
+  }
   const int err_before = std::ferror(f_);
+  errno = 0;
   const int rc = is_stdout_ ? std::fflush(f_) : std::fclose(f_);
+  if (rc != 0 && errno_ == 0) errno_ = errno;
   f_ = nullptr;
   if (failed_ || err_before != 0 || rc != 0) {
-    error = fmt::format("{}: writing failed (disk full or output closed): {}", path_, std::strerror(errno));
     failed_ = true;
+    error = failure();
     return false;
   }
   return true;

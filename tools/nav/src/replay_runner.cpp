@@ -294,7 +294,13 @@ bool replayInput(ImuInput& input, ReplayRunner& runner, TextWriter* out, std::ve
       continue;
     }
     runner.onImu(e.imu, row);
-    if (out != nullptr && out->isOpen()) out->line(formatTrajectoryRow(row));
+    if (out != nullptr && out->isOpen()) {
+      out->line(formatTrajectoryRow(row));
+      if (out->failed()) {  // a full disk or a closed pipe: no point replaying the rest
+        error = out->failure();
+        return false;
+      }
+    }
     if (rows != nullptr) rows->push_back(row);
     if (progress && (++n & 4095u) == 0) progress(input.bytesDone(), input.bytesTotal());
   }

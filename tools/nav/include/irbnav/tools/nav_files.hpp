@@ -83,11 +83,16 @@ class TextWriter {
   void line(const std::string& text);
   bool close(std::string& error);
   bool isOpen() const { return f_ != nullptr; }
+  /// A write has failed (the file is still open until close(), which reports it): stop producing rows.
+  bool failed() const { return failed_; }
+  /// "<path>: writing failed …: <reason>" (for a failed writer).
+  std::string failure() const;
 
  private:
   std::FILE* f_ = nullptr;
   std::string path_;
   bool failed_ = false, is_stdout_ = false;
+  int errno_ = 0;  // of the first failed write
 };
 
 /// A whole text (a table, a plot) to a file; false with "<path>: ..." on any failure.

@@ -114,7 +114,7 @@ namespace irbnav::tools {
 
 /// Runs every event of `input` through `runner`; each output row goes to `out` (if open) and to `rows` (if
 /// given). `progress(done, total)` is called every 4,096 samples. False with `error` when the input broke
-/// (the rows before the break were written).
+/// (the rows before the break were written) or a write to `out` failed (it stops there).
 bool replayInput(ImuInput& input, ReplayRunner& runner, TextWriter* out, std::vector<TrajectoryRow>* rows,
                  const std::function<void(std::uint64_t, std::uint64_t)>& progress, std::string& error);
 
