@@ -69,7 +69,7 @@ irbnav_add_test_binary(irbnav_fixlink_tests
 irbnav_add_test_binary(irbnav_platform_tests
   SOURCES unit/platform/posix_clock_test.cpp unit/platform/capture_test.cpp unit/platform/phone_recording_test.cpp
           unit/platform/tyrex_test.cpp unit/platform/hmac_sha256_authenticator_test.cpp
-          unit/platform/datagram_socket_test.cpp
+          unit/platform/datagram_socket_test.cpp unit/platform/input_file_test.cpp
   LIBS irbnav_plat_posix irbnav_plat_replay irbnav_plat_phone irbnav_drv_gx3)
 target_compile_definitions(irbnav_platform_tests PRIVATE
   IRBNAV_SHARED_DATA_DIR="${PROJECT_SOURCE_DIR}/../shared/data")
@@ -144,7 +144,7 @@ if(IRBNAV_BUILD_TOOLS)
                     run --port /dev/null --key /no/such.key --fix-listen localhost:5600)
   irbnav_cli_expect(irbnav_cli_run_nmea_needs_origin 2 "--solution-format nmea needs --nmea-origin"
                     run --port /dev/null --key /no/such.key --solution-to 127.0.0.1:9 --solution-format nmea)
-  irbnav_cli_expect(irbnav_cli_send_fix_missing 1 "/no/such.csv: cannot open the file"
+  irbnav_cli_expect(irbnav_cli_send_fix_missing 1 "/no/such.csv: cannot open: No such file or directory"
                     send-fix --fixes /no/such.csv --key /no/such.key)
   irbnav_cli_expect(irbnav_cli_listen_truth_needs_t0 2 "--truth needs --t0-mono-us"
                     listen --truth ${PROJECT_SOURCE_DIR}/README.md)

@@ -3,5 +3,5 @@ add_library(irbnav_plat_phone STATIC src/mat_v5_reader.cpp src/phone_recording_s
             src/tyrex_recording.cpp)
 add_library(irbnav::plat_phone ALIAS irbnav_plat_phone)
 target_include_directories(irbnav_plat_phone PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
-target_link_libraries(irbnav_plat_phone PUBLIC irbnav_hal irbnav_drv_phone_mems)
+target_link_libraries(irbnav_plat_phone PUBLIC irbnav_hal irbnav_drv_phone_mems irbnav_plat_posix_files)
 irbnav_warnings(irbnav_plat_phone)

@@ -17,3 +17,10 @@ add_library(irbnav::plat_posix ALIAS irbnav_plat_posix)
 target_include_directories(irbnav_plat_posix PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
 target_link_libraries(irbnav_plat_posix PUBLIC irbnav_hal PRIVATE PkgConfig::SERIALPORT PkgConfig::LIBUSB PkgConfig::NETTLE)
 irbnav_warnings(irbnav_plat_posix)
+
+# irbnav_plat_posix_files: reading an input once (a file, a pipe, standard input), for every reader of the
+# replay and phone platforms and the tools; plain POSIX, none of the vendor libraries above.
+add_library(irbnav_plat_posix_files STATIC src/input_file.cpp)
+target_include_directories(irbnav_plat_posix_files PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
+target_link_libraries(irbnav_plat_posix_files PUBLIC irbnav_hal)
+irbnav_warnings(irbnav_plat_posix_files)

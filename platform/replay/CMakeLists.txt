@@ -7,5 +7,5 @@ add_library(irbnav_plat_replay STATIC
 )
 add_library(irbnav::plat_replay ALIAS irbnav_plat_replay)
 target_include_directories(irbnav_plat_replay PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
-target_link_libraries(irbnav_plat_replay PUBLIC irbnav_hal)
+target_link_libraries(irbnav_plat_replay PUBLIC irbnav_hal irbnav_plat_posix_files)
 irbnav_warnings(irbnav_plat_replay)

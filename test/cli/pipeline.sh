@@ -48,7 +48,7 @@ head -3 "$dir/tdn.csv" | grep -q "denoise db4:7" || fail "the denoised trajector
 expect 2 "expected none or dbN:L" "${irbnav[@]}" replay --imu "$dir/w/imu.csv" --fixes "$dir/w/fixes.csv" \
   --denoise db9:7
 expect 2 "--fixes is required" "${irbnav[@]}" replay --imu "$dir/w/imu.csv"
-expect 1 "/no/such.bin: no such file" "${irbnav[@]}" replay --imu /no/such.bin --fixes "$dir/w/fixes.csv"
+expect 1 "/no/such.bin: cannot open: No such file or directory" "${irbnav[@]}" replay --imu /no/such.bin --fixes "$dir/w/fixes.csv"
 head -4 "$dir/w/imu.csv" > "$dir/short.csv"
 expect 1 "samples: too few for an Allan deviation" "${irbnav[@]}" noise --imu "$dir/short.csv"
 expect 2 "--rule fixed needs --fixed-threshold > 0" "${irbnav[@]}" denoise --imu "$dir/w/imu.csv" --rule fixed \

@@ -160,7 +160,9 @@ int run(const DecodeOptions& o) {
   fmt::print(info, "{}: {} capture, {} bytes\n", o.file,
              in.format() == platform::replay::CaptureFormat::kRaw ? "raw" : "timestamped", bytes);
   if (const auto* ts = in.timestamped()) {
-    for (const std::string& l : ts->headerLines()) fmt::print(info, "  header: {}\n", l);
+    for (const std::string& l : ts->headerLines()) {
+      fmt::print(info, "  header: {}\n", platform::posix::printableText(l, 200));
+    }
     fmt::print(info, "  records: {} sent by the host, {} link events\n", in.sentRecords(), in.eventRecords());
   }
   fmt::print(info, "framing: {} packets, {} checksum failures, {} bad field lengths, {} timeouts, {} resyncs, "

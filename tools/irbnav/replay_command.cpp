@@ -127,7 +127,12 @@ int run(const ReplayOptions& o) {
     return 1;
   }
   if (s.samples == 0) {
-    fmt::print(stderr, "irbnav replay: the IMU input holds no sample\n");
+    fmt::print(stderr, "irbnav replay: {}: no IMU sample in it, read as {} ({}; the counts above say what was read "
+                       "and dropped)\n",
+               fmt::join(o.imu, ", "), input->formatName(),
+               input->formatName() == "mip" ? "expected MIP packets starting 75 65 with valid checksums, holding "
+                                              "the accelerometer and gyro or their increments"
+                                            : "expected rows with both an accelerometer and a gyroscope reading");
     return 1;
   }
   if (cfg.method == ReplayMethod::kImu && cfg.nav.drift == core::DriftMode::kDevice && s.device_attitudes == 0) {

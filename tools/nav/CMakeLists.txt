@@ -19,7 +19,7 @@ add_library(irbnav_tool_nav STATIC
   src/walk_simulator.cpp
 )
 target_include_directories(irbnav_tool_nav PUBLIC include)
-target_link_libraries(irbnav_tool_nav PUBLIC irbnav_core irbnav_drv_gx3 irbnav_drv_fixlink irbnav_drv_phone_mems irbnav_plat_replay
+target_link_libraries(irbnav_tool_nav PUBLIC irbnav_core irbnav_drv_gx3 irbnav_drv_fixlink irbnav_drv_phone_mems irbnav_plat_posix_files irbnav_plat_replay
                       irbnav_plat_phone irbnav_gx3_emulator PRIVATE fmt::fmt nlohmann_json::nlohmann_json)
 target_compile_definitions(irbnav_tool_nav PRIVATE IRBNAV_VERSION="${PROJECT_VERSION}")
 irbnav_warnings(irbnav_tool_nav)

@@ -1,5 +1,8 @@
 #include "irbnav/drivers/phone_mems/phone_row.hpp"
 
+#include <cmath>
+#include <cstdint>
+
 namespace irbnav::drivers::phone_mems {
 
 namespace {
@@ -10,20 +13,23 @@ bool readTime(std::string_view f, TimeUnit unit, std::int64_t& t_us) {
   switch (unit) {
     case TimeUnit::kSeconds: return parseSecondsToUs(f, t_us);
     case TimeUnit::kMilliseconds: {
+      // Bounded so the conversion cannot overflow (the merger then refuses what is beyond ±2^52 µs).
+      constexpr std::int64_t kMaxMs = INT64_MAX / 1000;
       std::int64_t ms;
       if (!parseInt64(f, ms)) {
         // Some exports write fractional milliseconds.
         double d;
-        if (!parseDouble(f, d)) return false;
+        if (!parseDouble(f, d) || !(std::fabs(d) < 9e15)) return false;
         t_us = static_cast<std::int64_t>(d * 1000.0 + (d >= 0 ? 0.5 : -0.5));
         return true;
       }
+      if (ms > kMaxMs || ms < -kMaxMs) return false;
       t_us = ms * 1000;
       return true;
     }
     case TimeUnit::kNanoseconds: {
       std::int64_t ns;
-      if (!parseInt64(f, ns)) return false;
+      if (!parseInt64(f, ns) || ns > INT64_MAX - 500 || ns < INT64_MIN + 500) return false;
       t_us = (ns + (ns >= 0 ? 500 : -500)) / 1000;  // nearest µs
       return true;
     }
@@ -92,6 +98,8 @@ RowResult decodeRow(const RowPlan& plan, std::string_view line) {
   }
   FieldSplit s;
   splitFields(line, plan.separator, s);
+  r.fields = s.count;
+  r.too_many_fields = s.too_many;
   const bool decimal_comma = plan.separator != ',';
   if (!channel(plan.accel, PhoneSensor::kAccelerometer, s, decimal_comma, r)) return r;
   if (!channel(plan.gyro, PhoneSensor::kGyroscope, s, decimal_comma, r)) return r;

@@ -1,8 +1,8 @@
 #include "irbnav/platform/phone/mat_v5_reader.hpp"
 
 #include <cstring>
-#include <fstream>
-#include <iterator>
+
+#include "irbnav/platform/posix/input_file.hpp"
 
 namespace irbnav::platform::phone {
 
@@ -198,12 +198,14 @@ const MatNode* MatNode::field(const std::string& field_name) const {
 }
 
 bool readMatV5(const std::string& path, std::vector<std::unique_ptr<MatNode>>& out, std::string& error) {
-  std::ifstream in(path, std::ios::binary);
-  if (!in) {
-    error = path + ": cannot open the file";
-    return false;
-  }
-  const std::vector<std::uint8_t> b((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+  posix::InputFile in;
+  std::vector<std::uint8_t> b;
+  if (!in.open(path, error) || !in.readAll(b, kMatMaxBytes, error)) return false;
+  return readMatV5Bytes(b, path, out, error);
+}
+
+bool readMatV5Bytes(const std::vector<std::uint8_t>& b, const std::string& path,
+                    std::vector<std::unique_ptr<MatNode>>& out, std::string& error) {
   // The header's text is free (MATLAB writes "MATLAB 5.0 MAT-file", Qualisys "QTM_ver ..."): the version
   // (0x0100) and the endian indicator are what identify the format, as other readers check them.
   if (b.size() < 128) {

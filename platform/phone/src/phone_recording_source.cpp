@@ -4,6 +4,7 @@
 #include <cstring>
 #include <array>
 #include <filesystem>
+#include <fstream>
 
 namespace irbnav::platform::phone {
 
@@ -16,7 +17,9 @@ constexpr std::size_t kMaxLineBytes = 1 << 16;
 // "column 3 'az_mps2'" (or "column 3" in a file without a header).
 std::string columnText(const std::vector<std::string>& header, int col) {
   std::string s = "column " + std::to_string(col + 1);
-  if (col >= 0 && static_cast<std::size_t>(col) < header.size()) s += " '" + header[static_cast<std::size_t>(col)] + "'";
+  if (col >= 0 && static_cast<std::size_t>(col) < header.size()) {
+    s += " '" + posix::printableText(header[static_cast<std::size_t>(col)]) + "'";
+  }
   return s;
 }
 
@@ -42,7 +45,7 @@ pm::PhonePlatform platformFromMetadata(const std::string& file) {
 
 struct PhoneRecordingSource::File {
   std::string path;
-  std::ifstream in;
+  std::unique_ptr<posix::InputFile> in;
   pm::RowPlan plan{};
   std::vector<std::string> header;
   std::uint64_t line = 1;  // the header
@@ -70,7 +73,15 @@ PhoneRecordingSource::~PhoneRecordingSource() = default;
 std::size_t PhoneRecordingSource::files() const { return files_.size(); }
 const pm::RowPlan& PhoneRecordingSource::plan(std::size_t i) const { return files_.at(i)->plan; }
 
-bool PhoneRecordingSource::open(const PhoneSourceConfig& config) {
+bool PhoneRecordingSource::open(const PhoneSourceConfig& config) { return open(config, nullptr); }
+
+std::uint64_t PhoneRecordingSource::sizeBytes() const {
+  std::uint64_t n = 0;
+  for (const auto& f : files_) n += f->in->size();
+  return n;
+}
+
+bool PhoneRecordingSource::open(const PhoneSourceConfig& config, std::unique_ptr<posix::InputFile> first) {
   config_ = config;
   merger_ = pm::ImuStreamMerger(config.max_gap_us);
   if (config.files.empty() || config.files.size() > 2) {
@@ -81,10 +92,11 @@ bool PhoneRecordingSource::open(const PhoneSourceConfig& config) {
     auto f = std::make_unique<File>();
     f->path = path;
     f->line_buf.reserve(4096);  // longer lines grow it once; kMaxLineBytes bounds it
-    f->in.open(path, std::ios::binary);
-    if (!f->in) {
-      error_ = path + ": cannot open: " + std::strerror(errno);
-      return false;
+    if (files_.empty() && first != nullptr) {
+      f->in = std::move(first);
+    } else {
+      f->in = std::make_unique<posix::InputFile>();
+      if (!f->in->open(path, error_)) return false;
     }
     if (!config.plans.empty()) {
       if (config.plans.size() != config.files.size()) {
@@ -98,13 +110,29 @@ bool PhoneRecordingSource::open(const PhoneSourceConfig& config) {
       std::string header;
       std::uint64_t header_line = 0;
       bool have_header = false;
-      while (!have_header && std::getline(f->in, header)) {
+      for (;;) {
+        const posix::InputFile::Line l = f->in->readLine(header, kMaxLineBytes);
+        if (l == posix::InputFile::Line::kEnd) break;
         ++header_line;
+        if (l == posix::InputFile::Line::kError) {
+          error_ = f->in->error();
+          return false;
+        }
+        if (l == posix::InputFile::Line::kTooLong) {
+          error_ = path + ":" + std::to_string(header_line) + ": a line of more than " + std::to_string(kMaxLineBytes) +
+                   " bytes (expected a header line)";
+          return false;
+        }
         const std::string_view t = pm::trimLine(header);
-        have_header = t.empty() || t.front() != '#';
+        if (t.empty() || t.front() != '#') {
+          have_header = true;
+          break;
+        }
       }
       if (!have_header) {
-        error_ = path + ":" + std::to_string(header_line + 1) + ": no header line (the file is empty)";
+        error_ = header_line == 0 ? path + ": the file is empty (expected a header line)"
+                                  : path + ":" + std::to_string(header_line + 1) +
+                                        ": no header line after the comments (the file ends there)";
         return false;
       }
       f->line = header_line;
@@ -134,6 +162,10 @@ bool PhoneRecordingSource::open(const PhoneSourceConfig& config) {
       f->plan = r.plan;
       pm::FieldSplit h;
       pm::splitFields(header, f->plan.separator, h);
+      if (h.too_many) {
+        error_ = at + "more than " + std::to_string(pm::kMaxFields) + " columns in the header";
+        return false;
+      }
       for (std::size_t i = 0; i < h.count; ++i) f->header.emplace_back(h.fields[i]);
     }
     if ((f->plan.accel.present && f->plan.accel.linear)) {
@@ -151,27 +183,44 @@ bool PhoneRecordingSource::open(const PhoneSourceConfig& config) {
 bool PhoneRecordingSource::readNext(File& f) {
   std::string& line = f.line_buf;
   while (!f.hasPending()) {
-    if (!std::getline(f.in, line)) {
+    const posix::InputFile::Line l = f.in->readLine(line, kMaxLineBytes);
+    if (l == posix::InputFile::Line::kEnd) {
       f.eof = true;
       return false;
     }
     ++f.line;
     ++counters_.lines;
-    counters_.bytes += line.size() + 1;
-    if (line.size() > kMaxLineBytes) {
-      error_ = f.path + ":" + std::to_string(f.line) + ": a line of " + std::to_string(line.size()) +
+    counters_.bytes = 0;
+    for (const auto& g : files_) counters_.bytes += g->in->consumed();
+    if (l == posix::InputFile::Line::kError) {
+      error_ = f.in->error();
+      failed_ = true;
+      return false;
+    }
+    if (l == posix::InputFile::Line::kTooLong) {
+      error_ = f.path + ":" + std::to_string(f.line) + ": a line of more than " + std::to_string(kMaxLineBytes) +
                " bytes (expected at most " + std::to_string(kMaxLineBytes) + ")";
       failed_ = true;
       return false;
     }
     const pm::RowResult r = pm::decodeRow(f.plan, line);
+    if (r.status != pm::RowStatus::kBlank && !f.header.empty() && (r.too_many_fields || r.fields > f.header.size())) {
+      // A data row wider than its header is not a row of this file (a stray separator, two rows run
+      // together): an error naming the line, as irbnav's own files' reader does. (Rows may be shorter: the
+      // apps leave trailing sensors empty.)
+      error_ = f.path + ":" + std::to_string(f.line) + ": " +
+               (r.too_many_fields ? "more than " + std::to_string(pm::kMaxFields) : std::to_string(r.fields)) +
+               " fields, expected at most " + std::to_string(f.header.size()) + " (the header's columns)";
+      failed_ = true;
+      return false;
+    }
     if (r.status == pm::RowStatus::kBlank) {
       ++counters_.blank_lines;
       continue;
     }
     if (r.status != pm::RowStatus::kOk) {
       error_ = f.path + ":" + std::to_string(f.line) + ": " + columnText(f.header, r.error.column) + ": expected " +
-               r.error.expected + ", found '" + std::string(r.error.found) + "'";
+               r.error.expected + ", found '" + posix::printableText(r.error.found) + "'";
       failed_ = true;
       return false;
     }

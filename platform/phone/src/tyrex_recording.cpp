@@ -2,6 +2,7 @@
 
 #include "irbnav/drivers/phone_mems/text_fields.hpp"
 #include "irbnav/platform/phone/mat_v5_reader.hpp"
+#include "irbnav/platform/posix/input_file.hpp"
 
 #include <cmath>
 #include <filesystem>
@@ -54,7 +55,7 @@ bool tyrexConfig(const std::string& dir, TyrexGyro gyro, PhoneSourceConfig& out,
   }
   double offset_s = 0.0;
   if (!pm::parseDouble(pm::trimLine(text), offset_s)) {
-    error = (d / "timeAlignment.txt").string() + ":1: expected one number (seconds), found '" + text + "'";
+    error = (d / "timeAlignment.txt").string() + ":1: expected one number (seconds), found '" + posix::printableText(text) + "'";
     return false;
   }
   double boot_s = 0.0;
@@ -131,16 +132,19 @@ std::size_t framesOf(const MatNode& a) {
   return a.dims.empty() ? 0 : static_cast<std::size_t>(a.dims.back());
 }
 
-bool readMat(const std::string& path, TyrexMocap& out, std::string& error) {
+bool readMat(posix::InputFile& in, TyrexMocap& out, std::string& error) {
+  const std::string& path = in.path();
+  std::vector<std::uint8_t> bytes;
   std::vector<std::unique_ptr<MatNode>> vars;
-  if (!readMatV5(path, vars, error)) return false;
+  if (!in.readAll(bytes, kMatMaxBytes, error) || !readMatV5Bytes(bytes, path, vars, error)) return false;
   const MatNode& top = *vars.front();
   const MatNode* rate = top.field("FrameRate");
   const MatNode* rb = top.field("RigidBodies");
   const MatNode* pos = rb != nullptr ? rb->field("Positions") : nullptr;
   const MatNode* rot = rb != nullptr ? rb->field("Rotations") : nullptr;
   if (rate == nullptr || rate->data.empty() || pos == nullptr || rot == nullptr) {
-    error = path + ": not a Qualisys export: expected " + top.name + ".FrameRate and .RigidBodies.Positions, .Rotations";
+    error = path + ": not a Qualisys export: expected " + posix::printableText(top.name) +
+            ".FrameRate and .RigidBodies.Positions, .Rotations";
     return false;
   }
   const MatNode* name = rb->field("Name");
@@ -170,18 +174,24 @@ bool readMat(const std::string& path, TyrexMocap& out, std::string& error) {
   return true;
 }
 
-bool readCsv(const std::string& path, TyrexMocap& out, std::string& error) {
-  std::ifstream in(path);
-  if (!in) {
-    error = path + ": cannot open the file";
-    return false;
-  }
+bool readCsv(posix::InputFile& in, TyrexMocap& out, std::string& error) {
+  const std::string& path = in.path();
   std::string line;
   std::size_t line_no = 0;
   bool header = false;
   pm::FieldSplit fs;
-  while (std::getline(in, line)) {
+  for (;;) {
+    const posix::InputFile::Line l = in.readLine(line, 1 << 16);
+    if (l == posix::InputFile::Line::kEnd) break;
     ++line_no;
+    if (l == posix::InputFile::Line::kError) {
+      error = in.error();
+      return false;
+    }
+    if (l == posix::InputFile::Line::kTooLong) {
+      error = path + ":" + std::to_string(line_no) + ": a line of more than 65536 bytes";
+      return false;
+    }
     const std::string_view t = pm::trimLine(line);
     if (t.empty() || t.front() == '#') continue;
     pm::splitFields(t, ',', fs);
@@ -209,7 +219,7 @@ bool readCsv(const std::string& path, TyrexMocap& out, std::string& error) {
       if (!pm::parseDouble(field, v)) {
         if (field != "NaN" && field != "nan") {
           error = path + ":" + std::to_string(line_no) + ": column " + std::to_string(2 + i) +
-                  ": expected a number or NaN, found '" + std::string(field) + "'";
+                  ": expected a number or NaN, found '" + posix::printableText(field) + "'";
           return false;
         }
         finite = false;
@@ -241,13 +251,14 @@ bool readCsv(const std::string& path, TyrexMocap& out, std::string& error) {
 
 bool readTyrexMocap(const std::string& path, TyrexMocap& out, std::string& error) {
   out = TyrexMocap{};
-  // A MAT-file is known by its header's version and endian bytes (124-127), whatever its name.
-  std::ifstream probe(path, std::ios::binary);
-  char head[128] = {};
-  probe.read(head, sizeof head);
-  const bool mat = (probe.gcount() == 128 && head[124] == 0 && head[125] == 1) ||
+  // A MAT-file is known by its header's version and endian bytes (124-127), whatever its name; the input is
+  // opened once and detected on its prefix (a pipe works).
+  posix::InputFile in;
+  if (!in.open(path, error)) return false;
+  const std::span<const std::uint8_t> head = in.peek(128);
+  const bool mat = (head.size() == 128 && head[124] == 0 && head[125] == 1) ||
                    std::filesystem::path(path).extension() == ".mat";
-  if (!(mat ? readMat(path, out, error) : readCsv(path, out, error))) return false;
+  if (!(mat ? readMat(in, out, error) : readCsv(in, out, error))) return false;
   for (const TyrexMocapFrame& f : out.frames) out.dropouts += f.valid ? 0 : 1;
   return true;
 }

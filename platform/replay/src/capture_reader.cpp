@@ -17,45 +17,48 @@ std::uint64_t getLe(const std::uint8_t* p, std::size_t n) {
 
 }  // namespace
 
-bool detectCaptureFormat(const std::string& path, CaptureFormat& format, std::string& error) {
-  std::FILE* f = std::fopen(path.c_str(), "rb");
-  if (f == nullptr) {
-    error = path + ": cannot open: " + std::strerror(errno);
-    return false;
-  }
-  char magic[sizeof kCaptureMagic] = {};
-  const std::size_t n = std::fread(magic, 1, sizeof magic, f);
-  std::fclose(f);
-  format = (n == sizeof magic && std::memcmp(magic, kCaptureMagic, sizeof magic) == 0) ? CaptureFormat::kTimestamped
-                                                                                        : CaptureFormat::kRaw;
-  return true;
+CaptureFormat captureFormatOf(std::span<const std::uint8_t> prefix) {
+  return prefix.size() >= sizeof kCaptureMagic && std::memcmp(prefix.data(), kCaptureMagic, sizeof kCaptureMagic) == 0
+             ? CaptureFormat::kTimestamped
+             : CaptureFormat::kRaw;
 }
 
-TimestampedCaptureReader::~TimestampedCaptureReader() {
-  if (f_ != nullptr) std::fclose(f_);
+bool TimestampedCaptureReader::readExactly(std::uint8_t* dst, std::size_t n, std::size_t& got) {
+  got = 0;
+  while (got < n) {
+    const std::size_t k = in_->read(std::span<std::uint8_t>(dst + got, n - got));
+    if (k == 0) break;
+    got += k;
+  }
+  return got == n;
 }
 
 bool TimestampedCaptureReader::open(const std::string& path, std::string& error) {
-  path_ = path;
-  f_ = std::fopen(path.c_str(), "rb");
-  if (f_ == nullptr) {
-    error = path + ": cannot open: " + std::strerror(errno);
-    return false;
-  }
+  auto in = std::make_unique<posix::InputFile>();
+  if (!in->open(path, error)) return false;
+  return open(std::move(in), error);
+}
+
+bool TimestampedCaptureReader::open(std::unique_ptr<posix::InputFile> in, std::string& error) {
+  in_ = std::move(in);
+  path_ = in_->path();
   std::uint8_t head[sizeof kCaptureMagic + 4];
-  if (std::fread(head, 1, sizeof head, f_) != sizeof head || std::memcmp(head, kCaptureMagic, sizeof kCaptureMagic) != 0) {
-    error = path + ": offset 0: not an irbnav timestamped capture (expected the magic \"IRBNAVC1\" and a header length)";
+  std::size_t got = 0;
+  if (!readExactly(head, sizeof head, got) || std::memcmp(head, kCaptureMagic, sizeof kCaptureMagic) != 0) {
+    error = !in_->error().empty() ? in_->error()
+                                  : path_ + ": offset 0: not an irbnav timestamped capture (expected the magic "
+                                            "\"IRBNAVC1\" and a header length)";
     return false;
   }
   const std::uint64_t h = getLe(head + sizeof kCaptureMagic, 4);
   if (h > kCaptureMaxHeaderBytes) {
-    error = path + ": offset 8: header length " + std::to_string(h) + " (expected at most " +
+    error = path_ + ": offset 8: header length " + std::to_string(h) + " (expected at most " +
             std::to_string(kCaptureMaxHeaderBytes) + ")";
     return false;
   }
   std::string text(h, '\0');
-  if (std::fread(text.data(), 1, h, f_) != h) {
-    error = path + ": offset 12: header cut short (expected " + std::to_string(h) + " bytes)";
+  if (!readExactly(reinterpret_cast<std::uint8_t*>(text.data()), h, got)) {
+    error = path_ + ": offset 12: header cut short (expected " + std::to_string(h) + " bytes)";
     return false;
   }
   std::size_t start = 0;
@@ -82,7 +85,12 @@ TimestampedCaptureReader::Next TimestampedCaptureReader::next(CaptureRecord& out
   out.bytes.clear();
   out.kind = RecordKind::kEvent;
   std::uint8_t h[kCaptureRecordHeaderSize];
-  const std::size_t got = std::fread(h, 1, sizeof h, f_);
+  std::size_t got = 0;
+  readExactly(h, sizeof h, got);
+  if (!in_->error().empty()) {
+    error = in_->error();
+    return Next::kCorrupt;
+  }
   if (got == 0) return Next::kEnd;
   const std::string where = path_ + ": offset " + std::to_string(offset_) + ": ";
   if (got < sizeof h) {
@@ -114,7 +122,12 @@ TimestampedCaptureReader::Next TimestampedCaptureReader::next(CaptureRecord& out
     return Next::kCorrupt;
   }
   out.bytes.resize(n);
-  const std::size_t body = n == 0 ? 0 : std::fread(out.bytes.data(), 1, n, f_);
+  std::size_t body = 0;
+  if (n > 0) readExactly(out.bytes.data(), n, body);
+  if (!in_->error().empty()) {
+    error = in_->error();
+    return Next::kCorrupt;
+  }
   if (body < n) {
     error = where + "record of " + std::to_string(n) + " bytes cut short after " + std::to_string(body) +
             ": the capture was truncated";
@@ -125,22 +138,25 @@ TimestampedCaptureReader::Next TimestampedCaptureReader::next(CaptureRecord& out
   return Next::kRecord;
 }
 
-CaptureReplayStream::~CaptureReplayStream() {
-  if (raw_ != nullptr) std::fclose(raw_);
+bool CaptureReplayStream::open(const std::string& path, std::string& error) {
+  auto in = std::make_unique<posix::InputFile>();
+  if (!in->open(path, error)) return false;
+  return open(std::move(in), error);
 }
 
-bool CaptureReplayStream::open(const std::string& path, std::string& error) {
-  path_ = path;
-  if (!detectCaptureFormat(path, format_, error)) return false;
-  if (format_ == CaptureFormat::kTimestamped) {
-    reader_ = std::make_unique<TimestampedCaptureReader>();
-    return reader_->open(path, error);
-  }
-  raw_ = std::fopen(path.c_str(), "rb");
-  if (raw_ == nullptr) {
-    error = path + ": cannot open: " + std::strerror(errno);
+bool CaptureReplayStream::open(std::unique_ptr<posix::InputFile> in, std::string& error) {
+  path_ = in->path();
+  size_ = in->size();
+  format_ = captureFormatOf(in->peek(sizeof kCaptureMagic));  // the prefix stays for the reader: read once
+  if (!in->error().empty()) {
+    error = in->error();
     return false;
   }
+  if (format_ == CaptureFormat::kTimestamped) {
+    reader_ = std::make_unique<TimestampedCaptureReader>();
+    return reader_->open(std::move(in), error);
+  }
+  raw_ = std::move(in);
   return true;
 }
 
@@ -148,11 +164,11 @@ hal::ReadResult CaptureReplayStream::read(std::span<std::uint8_t> dst, hal::Dura
   hal::ReadResult r;
   if (dst.empty()) return r;
   if (format_ == CaptureFormat::kRaw) {
-    r.count = raw_ == nullptr ? 0 : std::fread(dst.data(), 1, dst.size(), raw_);
+    r.count = raw_ == nullptr ? 0 : raw_->read(dst);
     r.t_rx_us = hal::kTimeUnknownUs;
     if (r.count == 0) {
-      if (raw_ != nullptr && std::ferror(raw_)) {
-        error_ = path_ + ": read failed: " + std::strerror(errno);
+      if (raw_ != nullptr && !raw_->error().empty()) {
+        error_ = raw_->error();
         r.status = hal::Status::kIoError;
       } else {
         r.status = hal::Status::kDisconnected;

@@ -1,7 +1,10 @@
 // Capture files (docs/formats.md): round trips of both formats, the recording decorator, replay through the
 // GX3-35 receive path, and damaged files (truncated at every offset, corrupt records, foreign files).
+#include <unistd.h>
+
 #include <cstdio>
 #include <algorithm>
+#include <thread>
 #include <filesystem>
 #include <random>
 #include <string>
@@ -85,10 +88,9 @@ TEST(Capture, RawCaptureHoldsExactlyTheReceivedBytes) {
   Bytes expected = kPingAck;
   expected.insert(expected.end(), kAccel.begin(), kAccel.end());
   CHECK(expected == readFile(path));
-  replay::CaptureFormat fmt;
-  std::string err;
-  CHECK(replay::detectCaptureFormat(path, fmt, err));
-  CHECK(fmt == replay::CaptureFormat::kRaw);
+  CHECK(replay::captureFormatOf(expected) == replay::CaptureFormat::kRaw);
+  const Bytes magic = {'I', 'R', 'B', 'N', 'A', 'V', 'C', '1', 0};
+  CHECK(replay::captureFormatOf(magic) == replay::CaptureFormat::kTimestamped);
   std::remove(path.c_str());
 }
 
@@ -238,4 +240,57 @@ TEST(Capture, AMissingFileIsAClearError) {
   replay::TimestampedCaptureWriter w;
   CHECK_FALSE(w.open("/nonexistent/irbnav/out.irbcap", {}, err));
   CHECK(err.find("cannot create") != std::string::npos);
+}
+
+TEST(Capture, ARecordTimeNoClockGivesIsCorruptAndAPipeReadsAsAFile) {
+  for (const irbnav::hal::TimeUs t : {INT64_MAX, INT64_MIN, (irbnav::hal::TimeUs{1} << 52) + 1}) {
+    const std::string path = tempPath("time.irbcap");
+    {
+      replay::TimestampedCaptureWriter w;
+      std::string err;
+      CHECK(w.open(path, {}, err));
+      CHECK(w.received(kAccel, 10));
+      CHECK(w.received(kAccel, t));
+    }
+    replay::TimestampedCaptureReader r;
+    std::string err;
+    CHECK(r.open(path, err));
+    replay::CaptureRecord rec;
+    CHECK(r.next(rec, err) == replay::TimestampedCaptureReader::Next::kRecord);
+    CHECK(r.next(rec, err) == replay::TimestampedCaptureReader::Next::kCorrupt);
+    CHECK(err.find("record time " + std::to_string(t) + " µs (expected within ±2^52 µs)") != std::string::npos);
+    std::remove(path.c_str());
+  }
+  // The same bytes through a pipe: the format is detected on the prefix, which is then read again.
+  const std::string path = tempPath("pipe.irbcap");
+  {
+    replay::TimestampedCaptureWriter w;
+    std::string err;
+    const std::vector<std::string> header = {"k=v"};
+    CHECK(w.open(path, header, err));
+    for (int i = 0; i < 500; ++i) CHECK(w.received(kAccel, 10 * i));
+  }
+  const Bytes file = readFile(path);
+  int fds[2];
+  CHECK_EQUAL(0, ::pipe(fds));
+  std::thread writer([&] {
+    for (std::size_t at = 0; at < file.size();) {
+      const ssize_t n = ::write(fds[1], file.data() + at, std::min<std::size_t>(1000, file.size() - at));
+      if (n <= 0) break;
+      at += static_cast<std::size_t>(n);
+    }
+    ::close(fds[1]);
+  });
+  replay::CaptureReplayStream s;
+  std::string err;
+  CHECK(s.open("/dev/fd/" + std::to_string(fds[0]), err));
+  CHECK(s.format() == replay::CaptureFormat::kTimestamped);
+  std::size_t got = 0;
+  std::uint8_t buf[64];
+  for (irbnav::hal::ReadResult r; (r = s.read(buf, 0)).count > 0;) got += r.count;
+  writer.join();
+  ::close(fds[0]);
+  CHECK_EQUAL(500 * kAccel.size(), got);
+  CHECK_EQUAL("v", s.timestamped()->headerValue("k"));
+  std::remove(path.c_str());
 }

@@ -6,9 +6,24 @@ namespace irbnav::tools {
 
 namespace pm = drivers::phone_mems;
 
+namespace {
+constexpr std::size_t kMaxLineBytes = 1 << 16;
+}  // namespace
+
 bool CsvReader::readLine(std::string_view& out) {
-  while (std::getline(in_, text_)) {
+  for (;;) {
+    const platform::posix::InputFile::Line l = in_.readLine(text_, kMaxLineBytes);
+    if (l == platform::posix::InputFile::Line::kEnd) break;
     ++line_no_;
+    if (l == platform::posix::InputFile::Line::kError) {
+      error_ = in_.error();
+      return false;
+    }
+    if (l == platform::posix::InputFile::Line::kTooLong) {
+      error_ = fmt::format("{}:{}: a line of more than {} bytes (expected {})", path_, line_no_, kMaxLineBytes,
+                           names_.empty() ? std::string("the header") : fmt::format("{} fields", names_.size()));
+      return false;
+    }
     const std::string_view t = pm::trimLine(text_);
     if (t.empty()) {
       ++blank_;
@@ -22,27 +37,28 @@ bool CsvReader::readLine(std::string_view& out) {
     out = t;
     return true;
   }
-  if (in_.bad()) error_ = fmt::format("{}: read error after line {}", path_, line_no_);
   return false;
 }
 
 bool CsvReader::open(const std::string& path, std::span<const std::string_view> columns) {
   path_ = path;
-  in_.open(path, std::ios::binary);
-  if (!in_) {
-    error_ = fmt::format("{}: cannot open the file", path);
-    return false;
-  }
+  if (!in_.open(path, error_)) return false;
   std::string_view head;
   if (!readLine(head)) {
     if (error_.empty()) error_ = fmt::format("{}: empty file: expected the header '{}'", path, fmt::join(columns, ","));
     return false;
   }
   pm::splitFields(head, ',', split_);
+  if (split_.too_many) {
+    error_ = fmt::format("{}:{}: more than {} columns in the header, expected {} ('{}')", path, line_no_, pm::kMaxFields,
+                         columns.size(), fmt::join(columns, ","));
+    return false;
+  }
   for (std::size_t i = 0; i < columns.size(); ++i) {
     if (i >= split_.count || split_.fields[i] != columns[i]) {
       error_ = fmt::format("{}:{}: column {}: expected '{}', found '{}' (the header must be '{}')", path, line_no_,
-                           i + 1, columns[i], i < split_.count ? split_.fields[i] : std::string_view("end of line"),
+                           i + 1, columns[i],
+                           i < split_.count ? platform::posix::printableText(split_.fields[i]) : "end of line",
                            fmt::join(columns, ","));
       return false;
     }
@@ -60,9 +76,10 @@ bool CsvReader::next() {
   std::string_view row;
   if (!readLine(row)) return false;
   pm::splitFields(row, ',', split_);
-  if (split_.count != names_.size()) {
-    error_ = fmt::format("{}:{}: {} fields, expected {} ('{}')", path_, line_no_, split_.count, names_.size(),
-                         fmt::join(names_, ","));
+  if (split_.too_many || split_.count != names_.size()) {
+    error_ = fmt::format("{}:{}: {} fields, expected {} ('{}')", path_, line_no_,
+                         split_.too_many ? fmt::format("more than {}", pm::kMaxFields) : std::to_string(split_.count),
+                         names_.size(), fmt::join(names_, ","));
     return false;
   }
   ++rows_;
@@ -76,12 +93,12 @@ bool CsvReader::fail(std::size_t i, std::string_view what) {
 
 bool CsvReader::number(std::size_t i, double& out) {
   if (pm::parseDouble(split_.fields[i], out)) return true;
-  return fail(i, fmt::format("expected a finite number, found '{}'", split_.fields[i]));
+  return fail(i, fmt::format("expected a finite number, found '{}'", platform::posix::printableText(split_.fields[i])));
 }
 
 bool CsvReader::seconds(std::size_t i, std::int64_t& out_us) {
   if (pm::parseSecondsToUs(split_.fields[i], out_us)) return true;
-  return fail(i, fmt::format("expected a time in seconds, found '{}'", split_.fields[i]));
+  return fail(i, fmt::format("expected a time in seconds, found '{}'", platform::posix::printableText(split_.fields[i])));
 }
 
 }  // namespace irbnav::tools

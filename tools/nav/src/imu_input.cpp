@@ -1,13 +1,13 @@
 #include "irbnav/tools/imu_input.hpp"
 
 #include <array>
-#include <filesystem>
-#include <fstream>
+#include <cstring>
 
 #include <fmt/format.h>
 
 #include "irbnav/drivers/gx3/gx3_stream_decoder.hpp"
 #include "irbnav/platform/phone/phone_recording_source.hpp"
+#include "irbnav/platform/posix/input_file.hpp"
 #include "irbnav/platform/replay/capture_reader.hpp"
 
 namespace irbnav::tools {
@@ -17,28 +17,13 @@ namespace {
 namespace gx3 = drivers::gx3;
 namespace pm = drivers::phone_mems;
 
-std::uint64_t fileSize(const std::string& path) {
-  std::error_code ec;
-  const auto n = std::filesystem::file_size(path, ec);
-  return ec ? 0u : static_cast<std::uint64_t>(n);
-}
-
-bool looksLikeMip(const std::string& path) {
-  std::ifstream in(path, std::ios::binary);
-  std::array<char, 8> head{};
-  in.read(head.data(), head.size());
-  const std::streamsize n = in.gcount();
-  if (n >= 8 && std::string_view(head.data(), 8) == "IRBNAVC1") return true;
-  return n >= 2 && static_cast<unsigned char>(head[0]) == 0x75 && static_cast<unsigned char>(head[1]) == 0x65;
-}
-
 class MipInput final : public ImuInput, private gx3::Gx3Listener {
  public:
   MipInput(bool prefer_increments) : decoder_(decoderConfig(prefer_increments)) {}
 
-  bool open(const std::string& path, std::string& error) {
-    if (!stream_.open(path, error)) return false;
-    total_ = fileSize(path);
+  bool open(std::unique_ptr<platform::posix::InputFile> in, std::string& error) {
+    if (!stream_.open(std::move(in), error)) return false;
+    total_ = stream_.sizeBytes();
     return true;
   }
 
@@ -116,13 +101,14 @@ class MipInput final : public ImuInput, private gx3::Gx3Listener {
 
 class PhoneInput final : public ImuInput {
  public:
-  bool open(const platform::phone::PhoneSourceConfig& cfg, std::string& error) {
+  bool open(const platform::phone::PhoneSourceConfig& cfg, std::unique_ptr<platform::posix::InputFile> first,
+            std::string& error) {
     cfg_ = cfg;
-    if (!src_.open(cfg)) {
+    if (!src_.open(cfg, std::move(first))) {
       error = src_.error();
       return false;
     }
-    for (const std::string& f : cfg.files) total_ += fileSize(f);
+    total_ = src_.sizeBytes();
     return true;
   }
   bool next(InputEvent& out) override {
@@ -201,14 +187,18 @@ std::unique_ptr<ImuInput> openImuInput(const InputOptions& o, std::string& error
     error = "no IMU file given";
     return nullptr;
   }
-  for (const std::string& f : o.files) {
-    std::error_code ec;
-    if (!std::filesystem::is_regular_file(f, ec)) {
-      error = fmt::format("{}: no such file", f);
-      return nullptr;
-    }
+  // The first file is opened once and its format detected on its buffered prefix, which the reader then
+  // reads again: a pipe or a FIFO works as a file does.
+  auto first = std::make_unique<platform::posix::InputFile>();
+  if (!first->open(o.files[0], error)) return nullptr;
+  const std::span<const std::uint8_t> head = first->peek(8);
+  const bool looks_mip = (head.size() >= 8 && std::memcmp(head.data(), "IRBNAVC1", 8) == 0) ||
+                         (head.size() >= 2 && head[0] == 0x75 && head[1] == 0x65);
+  if (!first->error().empty()) {
+    error = first->error();
+    return nullptr;
   }
-  const bool mip = o.format == "mip" || (o.format == "auto" && o.files.size() == 1 && looksLikeMip(o.files[0]));
+  const bool mip = o.format == "mip" || (o.format == "auto" && o.files.size() == 1 && looks_mip);
   if (mip) {
     if (o.accel_lag_us != 0 || o.gyro_lag_us != 0) {
       error = "stream lags apply to a phone's recording: a GX3-35 capture's streams share one device clock";
@@ -219,7 +209,7 @@ std::unique_ptr<ImuInput> openImuInput(const InputOptions& o, std::string& error
       return nullptr;
     }
     auto in = std::make_unique<MipInput>(o.prefer_increments);
-    if (!in->open(o.files[0], error)) return nullptr;
+    if (!in->open(std::move(first), error)) return nullptr;
     return in;
   }
   platform::phone::PhoneSourceConfig cfg;
@@ -232,7 +222,7 @@ std::unique_ptr<ImuInput> openImuInput(const InputOptions& o, std::string& error
     return nullptr;
   }
   auto in = std::make_unique<PhoneInput>();
-  if (!in->open(cfg, error)) return nullptr;
+  if (!in->open(cfg, std::move(first), error)) return nullptr;
   return in;
 }
 

@@ -6,16 +6,19 @@
 /// other line is the header, which must hold the expected column names in order. Numbers are read with the
 /// phone readers' strict parser (drivers/phone_mems/text_fields.hpp): finite, the whole field, nothing after.
 /// Times are seconds in the file, read to integer microseconds without passing through a binary double.
+/// The file is read once (platform/posix/input_file.hpp: a pipe works); LF, CR LF and lone CR end a line; a
+/// line over 64 KiB, or with more fields than the header, is an error naming it.
 /// Tools layer: allocates, never throws.
 
 #include <cstdint>
-#include <fstream>
+#include <memory>
 #include <span>
 #include <string>
 #include <string_view>
 #include <vector>
 
 #include "irbnav/drivers/phone_mems/text_fields.hpp"
+#include "irbnav/platform/posix/input_file.hpp"
 
 namespace irbnav::tools {
 
@@ -49,7 +52,7 @@ class CsvReader {
  private:
   bool readLine(std::string_view& out);
 
-  std::ifstream in_;
+  platform::posix::InputFile in_;
   std::string path_, text_, error_;
   std::vector<std::string> names_, header_comments_;
   drivers::phone_mems::FieldSplit split_{};

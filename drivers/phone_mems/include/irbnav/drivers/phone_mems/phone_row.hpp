@@ -41,6 +41,8 @@ struct RowResult {
   std::array<SensorSample, 2> samples{};
   std::size_t count = 0;
   std::uint32_t no_value = 0;  ///< Sensors of this row that held no value.
+  std::size_t fields = 0;      ///< Fields the row split into (a reader compares it with its header's).
+  bool too_many_fields = false;  ///< More than kMaxFields (text_fields.hpp): `fields` is that bound.
   RowError error{};
 };
 

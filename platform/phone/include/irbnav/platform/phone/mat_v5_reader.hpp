@@ -31,7 +31,13 @@ struct MatNode {
   const MatNode* field(const std::string& name) const;
 };
 
-/// Reads the file's top-level variables. False with `error` ("<file>: byte <offset>: ...").
+/// Reads the file's top-level variables. False with `error` ("<file>: byte <offset>: ..."). The file is read
+/// once, whole (at most kMatMaxBytes), so a pipe works too.
 bool readMatV5(const std::string& path, std::vector<std::unique_ptr<MatNode>>& out, std::string& error);
+/// The same from the file's bytes in memory; `name` names them in errors.
+bool readMatV5Bytes(const std::vector<std::uint8_t>& bytes, const std::string& name,
+                    std::vector<std::unique_ptr<MatNode>>& out, std::string& error);
+/// The largest MAT-file read: 1 GiB (the Tyrex walks' are 1-6 MB).
+inline constexpr std::uint64_t kMatMaxBytes = std::uint64_t{1} << 30;
 
 }  // namespace irbnav::platform::phone

@@ -6,14 +6,15 @@
 /// accelerometer/gyroscope merge are drivers/phone_mems. t_rx_us of every sample is unknown (a recording).
 ///
 /// Errors stop the source with poll() = kIoError and error() = "<file>:<line>: column <n> '<name>': expected
-/// <what>, found '<text>'" (or the detection failure, naming the formats tried). By default a sensor time that
+/// <what>, found '<text>'" (or the detection failure, naming the formats tried). Each file is read once
+/// (platform/posix/input_file.hpp): a pipe works; LF, CR LF and lone CR line ends all read; a line over 64 KiB,
+/// or a data row with more fields than its header, is an error naming the line. By default a sensor time that
 /// goes backwards is such an error (an unsorted file); with `allow_unsorted` it is dropped and counted instead.
 /// Duplicated readings (SensorLog repeats a sensor's last reading on every row) are dropped and counted.
 /// Counts of everything read, dropped and merged: counters().
 
 #include <array>
 #include <cstdint>
-#include <fstream>
 #include <memory>
 #include <string>
 #include <vector>
@@ -21,6 +22,7 @@
 #include "irbnav/drivers/phone_mems/imu_stream_merger.hpp"
 #include "irbnav/drivers/phone_mems/phone_format.hpp"
 #include "irbnav/hal/imu_source.hpp"
+#include "irbnav/platform/posix/input_file.hpp"
 
 namespace irbnav::platform::phone {
 
@@ -56,6 +58,10 @@ class PhoneRecordingSource final : public hal::ImuSource {
 
   /// Opens the files and reads their headers. False with error().
   bool open(const PhoneSourceConfig& config);
+  /// The same, with the first file already open (its format detected on its prefix: read once, so a pipe works).
+  bool open(const PhoneSourceConfig& config, std::unique_ptr<posix::InputFile> first);
+  /// Bytes of all the files together (0 when a pipe's is unknown), for progress.
+  std::uint64_t sizeBytes() const;
   /// kOk with a merged sample; kDisconnected at the end of the recording; kIoError on bad input (error()).
   hal::Status poll(hal::ImuSample& out) override;
 

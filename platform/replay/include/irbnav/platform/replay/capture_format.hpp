@@ -11,6 +11,7 @@
 /// kind 1 = received, 2 = sent, 3 = event (status = hal::Status, the bytes a UTF-8 note). N ≤ 1 MiB.
 
 #include <cstdint>
+#include <span>
 #include <string>
 #include <vector>
 
@@ -35,7 +36,8 @@ struct CaptureRecord {
 
 enum class CaptureFormat : std::uint8_t { kRaw, kTimestamped };
 
-/// kTimestamped if the file starts with the magic, else kRaw. False (with `error`) if it cannot be read.
-bool detectCaptureFormat(const std::string& path, CaptureFormat& format, std::string& error);
+/// kTimestamped if the bytes start with the magic, else kRaw (the readers detect on their input's own buffered
+/// prefix, so a pipe is read once).
+CaptureFormat captureFormatOf(std::span<const std::uint8_t> prefix);
 
 }  // namespace irbnav::platform::replay

@@ -6,14 +6,15 @@
 /// else out of layout is kCorrupt, each with the file, the byte offset and what was expected.
 /// CaptureReplayStream serves either format as a hal::ByteStream: received records come back with their
 /// recorded t_rx_us; a raw file comes back in read-sized chunks with t_rx_us unknown. At the end of the file
-/// read() returns kDisconnected; on a damaged record, kIoError with error() set. Owns its FILE.
+/// read() returns kDisconnected; on a damaged record, kIoError with error() set. Each reads its input once
+/// (platform/posix/input_file.hpp): a pipe or standard input works as a file does. Owns its input.
 
-#include <cstdio>
 #include <memory>
 #include <string>
 #include <vector>
 
 #include "irbnav/hal/byte_stream.hpp"
+#include "irbnav/platform/posix/input_file.hpp"
 #include "irbnav/platform/replay/capture_format.hpp"
 
 namespace irbnav::platform::replay {
@@ -25,10 +26,11 @@ class TimestampedCaptureReader {
   TimestampedCaptureReader() = default;
   TimestampedCaptureReader(const TimestampedCaptureReader&) = delete;
   TimestampedCaptureReader& operator=(const TimestampedCaptureReader&) = delete;
-  ~TimestampedCaptureReader();
 
   /// Opens and checks magic and header. False with `error` ("<path>: ...").
   bool open(const std::string& path, std::string& error);
+  /// The same on an input already open (its format detected on its prefix).
+  bool open(std::unique_ptr<posix::InputFile> in, std::string& error);
   /// The next record; on kTruncated/kCorrupt `error` says where and what.
   Next next(CaptureRecord& out, std::string& error);
 
@@ -38,7 +40,9 @@ class TimestampedCaptureReader {
   std::uint64_t offset() const { return offset_; }
 
  private:
-  std::FILE* f_ = nullptr;
+  bool readExactly(std::uint8_t* dst, std::size_t n, std::size_t& got);
+
+  std::unique_ptr<posix::InputFile> in_;
   std::string path_;
   std::vector<std::string> header_;
   std::uint64_t offset_ = 0;
@@ -46,8 +50,12 @@ class TimestampedCaptureReader {
 
 class CaptureReplayStream final : public hal::ByteStream {
  public:
-  /// Opens either format (detected by the magic). False with `error`.
+  /// Opens either format (detected by the magic on the input's prefix). False with `error`.
   bool open(const std::string& path, std::string& error);
+  /// The same on an input already open (nothing of it consumed yet).
+  bool open(std::unique_ptr<posix::InputFile> in, std::string& error);
+  /// The input's size in bytes (0 for a pipe: unknown).
+  std::uint64_t sizeBytes() const { return size_; }
 
   hal::ReadResult read(std::span<std::uint8_t> dst, hal::DurationUs timeout_us) override;
   /// Replays never send: kUnsupported (the bytes are counted).
@@ -62,12 +70,12 @@ class CaptureReplayStream final : public hal::ByteStream {
   std::uint64_t bytesRead() const { return bytes_read_; }
   bool truncated() const { return truncated_; }  ///< The file ended inside a record.
 
-  ~CaptureReplayStream();
 
  private:
   CaptureFormat format_ = CaptureFormat::kRaw;
-  std::FILE* raw_ = nullptr;
+  std::unique_ptr<posix::InputFile> raw_;
   std::unique_ptr<TimestampedCaptureReader> reader_;
+  std::uint64_t size_ = 0;
   CaptureRecord pending_{};
   std::size_t pending_pos_ = 0;
   std::string path_;
