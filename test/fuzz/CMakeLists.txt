@@ -30,3 +30,16 @@ set_tests_properties(irbnav_fixlink_fuzz_seeds PROPERTIES FIXTURES_SETUP fixlink
 add_test(NAME irbnav_fixlink_fuzz
          COMMAND irbnav_fixlink_fuzz ${fixlink_corpus} -runs=300000 -seed=1 -max_len=800 -print_final_stats=1)
 set_tests_properties(irbnav_fixlink_fuzz PROPERTIES FIXTURES_REQUIRED fixlink_corpus TIMEOUT 600 LABELS fuzz)
+
+# Every text reader (and the MAT reader) of the input doors: irbnav's CSV files, the IMU input with format
+# detection, each phone format, a Tyrex walk and its motion capture, the phone's live lines.
+add_executable(irbnav_text_fuzz text_fuzz.cpp)
+target_link_libraries(irbnav_text_fuzz PRIVATE irbnav_tool_nav irbnav_plat_phone)
+target_link_options(irbnav_text_fuzz PRIVATE -fsanitize=fuzzer)
+set(text_corpus ${CMAKE_CURRENT_BINARY_DIR}/text_corpus)
+add_test(NAME irbnav_text_fuzz_seeds
+         COMMAND ${CMAKE_COMMAND} -E env sh -c "rm -rf '${text_corpus}' && bash '${CMAKE_CURRENT_SOURCE_DIR}/text_fuzz_seeds.sh' '${text_corpus}' '${PROJECT_SOURCE_DIR}/../shared/data'")
+set_tests_properties(irbnav_text_fuzz_seeds PROPERTIES FIXTURES_SETUP text_corpus LABELS fuzz)
+add_test(NAME irbnav_text_fuzz
+         COMMAND irbnav_text_fuzz ${text_corpus} -runs=60000 -seed=1 -max_len=4200 -print_final_stats=1)
+set_tests_properties(irbnav_text_fuzz PROPERTIES FIXTURES_REQUIRED text_corpus TIMEOUT 600 LABELS fuzz)

@@ -126,6 +126,14 @@ int run(const ReplayOptions& o) {
     fmt::print(stderr, "irbnav replay: {}\n", close_err);
     return 1;
   }
+  if (s.samples == 0 && s.samples_untimed > 0) {
+    fmt::print(stderr, "irbnav replay: {}: its {} IMU samples have no usable time ({})\n", fmt::join(o.imu, ", "),
+               s.samples_untimed,
+               input->formatName() == "mip" ? "the AHRS packets lack the internal timestamp 0x0E and a raw capture "
+                                              "has no receive times: stream 0x0E, or capture timestamped (.irbcap)"
+                                            : "times unknown, or none after the first");
+    return 1;
+  }
   if (s.samples == 0) {
     fmt::print(stderr, "irbnav replay: {}: no IMU sample in it, read as {} ({}; the counts above say what was read "
                        "and dropped)\n",

@@ -39,13 +39,18 @@ void LiveNavigator::onImuSample(const hal::ImuSample& sample, hal::TimeUs t_rx_h
 void LiveNavigator::finish() { decoder_.finish(*this); }
 
 void LiveNavigator::onImu(const hal::ImuSample& s) {
+  if (!hal::isPlausibleTime(s.t_meas_us)) {  // untimed: the runner skips it too; nothing to map or to show
+    TrajectoryRow ignored;
+    runner_->onImu(s, ignored);
+    return;
+  }
   if (chunk_rx_host_us_ != hal::kTimeUnknownUs) {
     host_minus_imu_us_ = mapper_.map(s.t_meas_us, chunk_rx_host_us_) - s.t_meas_us;
     have_mapping_ = true;
   }
   hal::ImuSample sample = s;
   sample.t_rx_us = hal::kTimeUnknownUs;  // as the replay reads it
-  runner_->onImu(sample, row_);
+  if (!runner_->onImu(sample, row_)) return;  // not after the previous sample: no solution row
   row_host_us_ = have_mapping_ ? s.t_meas_us + host_minus_imu_us_ : hal::kTimeUnknownUs;
   sink_.onSolution(row_, row_host_us_);
 }

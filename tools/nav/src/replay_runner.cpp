@@ -245,17 +245,24 @@ ReplayRunner::ReplayRunner(const ReplayConfig& config, std::vector<hal::Absolute
 
 ReplayRunner::~ReplayRunner() = default;
 
-void ReplayRunner::onImu(const hal::ImuSample& sample, TrajectoryRow& row) {
+bool ReplayRunner::onImu(const hal::ImuSample& sample, TrajectoryRow& row) {
+  // A sample without a usable time (unknown, beyond ±2^52 µs, or not after the previous one) has no place
+  // in a trajectory whose times increase: skipped and counted, no row.
+  if (!hal::isPlausibleTime(sample.t_meas_us) ||
+      (sum_.t_last_us != hal::kTimeUnknownUs && sample.t_meas_us <= sum_.t_last_us)) {
+    ++sum_.samples_untimed;
+    return false;
+  }
   ++sum_.samples;
-  // The span of the samples in time order: a sample that goes back (refused by the estimator) does not shrink it.
   if (sum_.t_first_us == hal::kTimeUnknownUs) sum_.t_first_us = sample.t_meas_us;
-  if (sum_.t_last_us == hal::kTimeUnknownUs || sample.t_meas_us > sum_.t_last_us) sum_.t_last_us = sample.t_meas_us;
+  sum_.t_last_us = sample.t_meas_us;
   while (next_fix_ < by_arrival_.size() && by_arrival_[next_fix_].t_rx_us <= sample.t_meas_us) {
     queue_->push(by_arrival_[next_fix_++]);  // the verdict is counted by the queue
     ++sum_.fixes_delivered;
   }
   engine_->onImu(sample, row);
   guardRow(row, sum_.rows_not_finite);
+  return true;
 }
 
 bool ReplayRunner::addFix(const hal::AbsoluteFix& fix) {
@@ -293,7 +300,7 @@ bool replayInput(ImuInput& input, ReplayRunner& runner, TextWriter* out, std::ve
       runner.onDeviceAttitude(e.attitude);
       continue;
     }
-    runner.onImu(e.imu, row);
+    if (!runner.onImu(e.imu, row)) continue;
     if (out != nullptr && out->isOpen()) {
       out->line(formatTrajectoryRow(row));
       if (out->failed()) {  // a full disk or a closed pipe: no point replaying the rest
@@ -321,8 +328,11 @@ namespace irbnav::tools {
 std::vector<std::string> summaryLines(const ReplaySummary& s, double wall_s) {
   std::vector<std::string> out;
   const double span_s = s.samples > 1 ? hal::durationToSeconds(s.t_last_us - s.t_first_us) : 0.0;
-  out.push_back(fmt::format("samples: {} over {:.3f} s ({} rejected, {} gaps); device attitudes: {}", s.samples,
-                            span_s, s.imu_rejected, s.imu_gaps, s.device_attitudes));
+  out.push_back(fmt::format("samples: {} over {:.3f} s ({} rejected, {} gaps); device attitudes: {}{}", s.samples,
+                            span_s, s.imu_rejected, s.imu_gaps, s.device_attitudes,
+                            s.samples_untimed != 0 ? fmt::format("; {} skipped without a usable time (unknown, or "
+                                                                 "not after the previous sample)", s.samples_untimed)
+                                                   : std::string()));
   std::string rejected;
   std::uint32_t n_rejected = 0;
   for (std::size_t v = 1; v < s.queue_verdicts.size(); ++v) {

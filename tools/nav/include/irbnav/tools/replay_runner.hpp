@@ -51,6 +51,7 @@ struct ReplayConfig {
 
 struct ReplaySummary {
   std::uint64_t samples = 0;
+  std::uint64_t samples_untimed = 0;   ///< Skipped: no usable time (no row written)
   std::uint64_t device_attitudes = 0;
   std::size_t fixes_in_file = 0;
   std::size_t fixes_delivered = 0;     ///< Arrived before the last sample and passed to the queue.
@@ -79,8 +80,10 @@ class ReplayRunner {
   ReplayRunner(const ReplayRunner&) = delete;
   ReplayRunner& operator=(const ReplayRunner&) = delete;
 
-  /// One IMU sample: the navigator, the fixes arrived by its time, a loop step; `row` is the output at it.
-  void onImu(const hal::ImuSample& sample, TrajectoryRow& row);
+  /// One IMU sample: the navigator, the fixes arrived by its time, a loop step; `row` is the output at it. False
+  /// (no row, counted in samples_untimed) for a sample whose time is unknown, beyond ±2^52 µs, or not after the
+  /// previous sample's: the trajectory's times increase.
+  bool onImu(const hal::ImuSample& sample, TrajectoryRow& row);
   /// A fix that arrives while the run goes on (the live path, live_navigator.hpp): it joins the fixes in
   /// arrival order and becomes visible at the first sample at or after its t_rx_us, exactly as if it had
   /// been in the file. Refused (false) unless its t_rx_us is after the newest sample and after the previous
