@@ -192,6 +192,9 @@ if(IRBNAV_BUILD_TOOLS)
 endif()
 
 add_subdirectory(hil)
+if(IRBNAV_BUILD_TOOLS)
+  add_subdirectory(robustness)
+endif()
 
 if(IRBNAV_CHECK_SOURCES)
   add_subdirectory(layering)

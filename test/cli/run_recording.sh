@@ -19,14 +19,21 @@ fail() { echo "run_recording.sh: FAILED: $*"; for f in "$dir"/*.log; do echo "--
 awk -F, '/^#/ || $1 == "t_capture_s" || $2 < 7' "$dir/all.csv" > "$dir/fixes.csv"
 
 "$@" run --imu "$dir/walk/imu.csv" --key "$dir/fix.key" --fix-listen "" --fix-socket "unix:$dir/fix.sock" \
-  --method eskf --duration 8 --record "$dir/rec" --quiet > "$dir/run.log" 2>&1 &
+  --method eskf --duration 8 --record "$dir/rec" --record-max-rejected 2 --quiet > "$dir/run.log" 2>&1 &
 run_pid=$!
 pids+=($run_pid)
 for _ in $(seq 200); do [ -S "$dir/fix.sock" ] && break; sleep 0.05; done
 [ -S "$dir/fix.sock" ] || fail "irbnav run did not open its fix socket"
+# With attacks: authentic fixes at 1e300 m (the fix link's plausibility) and forgeries, more than the record keeps.
 "$@" send-fix --fixes "$dir/fixes.csv" --key "$dir/fix.key" --to "unix:$dir/fix.sock" --start-at-s 0 --quiet \
-  > "$dir/send.log" 2>&1 || fail "irbnav send-fix failed"
+  --implausible-every 2 --forge-every 2 > "$dir/send.log" 2>&1 || fail "irbnav send-fix failed"
 wait "$run_pid" || fail "irbnav run failed"
+grep -qE "fix link: [0-9]+ datagrams: .*[1-9][0-9]* implausible" "$dir/run.log" || fail "the implausible fixes were not counted"
+grep -qE "record: [1-9][0-9]* rejected datagrams beyond the first 2 counted, not recorded" "$dir/run.log" \
+  || fail "the record's bound on rejected datagrams is not reported"
+[ "$(grep -vc -e '^#' -e ',accepted,' -e '^t_rx_mono_s' "$dir/rec/datagrams.csv")" -eq 2 ] \
+  || fail "the record kept other than 2 rejected datagrams"
+grep -qiE "(^|,)-?(nan|inf)(,|$)" "$dir/rec/solution.csv" "$dir/rec/fixes.csv" && fail "a non-finite number in the record"
 grep -q "paced in real time" "$dir/run.log" || fail "the run does not say where its samples came from"
 applied=$(sed -nE 's/^  fixes: [0-9]+ in the file, ([0-9]+) applied.*/\1/p' "$dir/run.log")
 [ "${applied:-0}" -ge 3 ] || fail "only ${applied:-0} fixes applied"

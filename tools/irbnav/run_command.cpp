@@ -52,6 +52,7 @@ struct RunOptions {
   std::vector<double> nmea_origin;
   double solution_hz = 10.0;
   std::string record;
+  std::uint64_t record_max_rejected = 10'000;
   double duration_s = 0.0;
   bool quiet = false;
   int realtime = 0;
@@ -74,9 +75,22 @@ class RunOutputs final : public LiveSink {
   void onFixDelivered(const hal::AbsoluteFix& f) override {
     if (fixes.isOpen()) fixes.line(formatFixRow(f, FixPrecision::kExact));
   }
+  /// A flood of rejected datagrams (unauthenticated, replayed, malformed) would grow the record without bound:
+  /// beyond this many, rejected ones are counted, not recorded (accepted ones, which the rate limit bounds and
+  /// fixes.csv mirrors, always are).
+  std::uint64_t max_rejected_recorded = 10'000;  // --record-max-rejected
+  std::uint64_t rejected_recorded = 0, rejected_not_recorded = 0;
+
   void onDatagram(std::span<const std::uint8_t> bytes, std::size_t true_length, hal::TimeUs t_rx_host_us,
                   const char* verdict) override {
     if (!datagrams.isOpen()) return;
+    if (std::string_view(verdict) != "accepted") {
+      if (rejected_recorded >= max_rejected_recorded) {
+        ++rejected_not_recorded;
+        return;
+      }
+      ++rejected_recorded;
+    }
     std::string hex;
     hex.reserve(bytes.size() * 2);
     for (std::uint8_t b : bytes) hex += fmt::format("{:02x}", b);
@@ -180,6 +194,7 @@ int runLive(const RunOptions& o) {
     out.format = o.solution_format;
     if (o.solution_format == "nmea") out.origin = {o.nmea_origin[0], o.nmea_origin[1], o.nmea_origin[2]};
   }
+  out.max_rejected_recorded = o.record_max_rejected;
   if (!o.record.empty()) {
     std::error_code ec;
     std::filesystem::create_directories(o.record, ec);
@@ -324,6 +339,11 @@ int runLive(const RunOptions& o) {
     ok = false;
   }
   if (!o.quiet) status_line(true);
+  if (out.datagrams.isOpen() && out.rejected_not_recorded != 0) {
+    out.datagrams.line(fmt::format("# {} more rejected datagrams not recorded (at most {} are; their verdicts are "
+                                   "counted in the run's summary)",
+                                   out.rejected_not_recorded, out.max_rejected_recorded));
+  }
   for (TextWriter* w : {&out.solution, &out.fixes, &out.datagrams}) {
     if (w->isOpen() && !w->close(err)) {
       fmt::print(stderr, "irbnav run: {}\n", err);
@@ -346,6 +366,10 @@ int runLive(const RunOptions& o) {
              "the newest sample\n",
              live.ingest().received(), verdicts.empty() ? "none" : verdicts, fc.before_imu, fc.refused_as_read,
              fc.arrival_moved);
+  if (out.rejected_not_recorded != 0) {
+    fmt::print("  record: {} rejected datagrams beyond the first {} counted, not recorded (a flood)\n",
+               out.rejected_not_recorded, out.max_rejected_recorded);
+  }
   const fl::ClockOffsetEstimator& ce = live.ingest().estimator();
   if (cfg.ingest.clock == fl::SenderClock::kEstimate && ce.valid()) {
     fmt::print("  sender clock: rig = sender {:+.6f} s, skew {:+.1f} ppm, {} steps\n",
@@ -430,6 +454,10 @@ CommandAction addRunCommand(CLI::App& app) {
       ->check(CLI::Range(0.1, 1000.0))
       ->capture_default_str();
   cmd->add_option("--record", o->record, "Record the run into this folder: capture, fixes as delivered, datagrams, solution");
+  cmd->add_option("--record-max-rejected", o->record_max_rejected,
+                  "Rejected fix datagrams kept in the record; beyond, counted only (a flood cannot fill the disk)")
+      ->check(CLI::Range(std::uint64_t{0}, std::uint64_t{100'000'000}))
+      ->capture_default_str();
   cmd->add_option("--duration", o->duration_s, "Seconds to run (default: until Ctrl-C or SIGTERM)")->check(CLI::Range(0.0, 1e7));
   cmd->add_flag("--quiet", o->quiet, "No status line");
   cmd->add_option("--realtime", o->realtime, "Run the loop SCHED_FIFO at this priority with memory locked (needs CAP_SYS_NICE)")

@@ -1,6 +1,6 @@
 // `irbnav send-fix`: fixes from a CSV as signed fix datagrams (docs/formats.md), each sent at its arrival
 // time in real time, stamped by a sender clock that may be offset and drift (to test the rig's estimate),
-// with forged, replayed and malformed datagrams on request (the bench test's attacks).
+// with forged, replayed, implausible and malformed datagrams on request (the bench test's attacks).
 #include <chrono>
 #include <cmath>
 #include <limits>
@@ -35,7 +35,7 @@ struct SendFixOptions {
   double clock_offset_s = 0.0;
   double clock_skew_ppm = 0.0;
   std::uint64_t first_sequence = 1;
-  std::uint32_t forge_every = 0, replay_every = 0, malform_every = 0;
+  std::uint32_t forge_every = 0, replay_every = 0, malform_every = 0, implausible_every = 0;
   bool no_attitude = false;
   bool quiet = false;
 };
@@ -76,7 +76,7 @@ int runSendFix(const SendFixOptions& o) {
     return mono_us + hal::secondsToDuration(o.clock_offset_s) + static_cast<hal::TimeUs>(std::llround(drift));
   };
   px::installInterruptHandler();
-  std::uint64_t seq = o.first_sequence, good = 0, forged = 0, replayed = 0, failed = 0;
+  std::uint64_t seq = o.first_sequence, good = 0, forged = 0, replayed = 0, implausible = 0, failed = 0;
   std::array<std::uint64_t, 3> malformed{};  // cut, bad version, flipped bit
   std::array<std::uint8_t, fl::kFixDatagramBytes> previous{};
   bool have_previous = false;
@@ -119,6 +119,16 @@ int runSendFix(const SendFixOptions& o) {
       transmit(previous);
       ++replayed;
     }
+    if (o.implausible_every != 0 && n % o.implausible_every == 0) {
+      // Authentic, fresh and on time, but what no IRB service produces: 1e300 m east (a fix door's plausibility).
+      fl::FixDatagram absurd = d;
+      absurd.sequence = seq++;
+      absurd.p_n_m[0] = 1e300;
+      std::array<std::uint8_t, fl::kFixDatagramBytes> a{};
+      fl::encodeFixDatagram(absurd, auth, a);
+      transmit(a);
+      ++implausible;
+    }
     if (o.malform_every != 0 && n % o.malform_every == 0) {
       std::array<std::uint8_t, fl::kFixDatagramBytes> m = b;
       const std::size_t kind = (n / o.malform_every) % 3;
@@ -136,9 +146,9 @@ int runSendFix(const SendFixOptions& o) {
     }
   }
   if (!o.quiet) fmt::print(stderr, "\n");
-  fmt::print("irbnav send-fix: {} fixes to {}: {} signed, {} forged, {} replayed, {} cut, {} bad-version, {} "
-             "flipped; {} sends failed; worst lateness {:.1f} ms{}\n",
-             fixes.size(), o.to, good, forged, replayed, malformed[0], malformed[1], malformed[2], failed,
+  fmt::print("irbnav send-fix: {} fixes to {}: {} signed, {} forged, {} replayed, {} implausible, {} cut, {} "
+             "bad-version, {} flipped; {} sends failed; worst lateness {:.1f} ms{}\n",
+             fixes.size(), o.to, good, forged, replayed, implausible, malformed[0], malformed[1], malformed[2], failed,
              static_cast<double>(worst_late_us) * 1e-3, px::interruptRequested() ? "; stopped by the user" : "");
   return 0;
 }
@@ -162,6 +172,8 @@ CommandAction addSendFixCommand(CLI::App& app) {
   cmd->add_option("--forge-every", o->forge_every, "Attack: before every Nth fix, a forgery (another key, 10 m off)");
   cmd->add_option("--replay-every", o->replay_every, "Attack: after every Nth fix, the previous datagram again");
   cmd->add_option("--malform-every", o->malform_every, "Attack: after every Nth fix, a malformed datagram (cut, bad version, flipped bit)");
+  cmd->add_option("--implausible-every", o->implausible_every,
+                  "Attack: after every Nth fix, an authentic fix no IRB service produces (1e300 m east)");
   cmd->add_flag("--no-attitude", o->no_attitude, "Send position-only fixes");
   cmd->add_flag("--quiet", o->quiet, "No progress line");
   cmd->footer("Exit codes: 0 sent (a send refused by the network is counted, not fatal); 1 unreadable fixes, key or "
