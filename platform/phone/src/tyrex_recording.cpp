@@ -1,6 +1,7 @@
 #include "irbnav/platform/phone/tyrex_recording.hpp"
 
 #include "irbnav/drivers/phone_mems/text_fields.hpp"
+#include "irbnav/hal/plausibility.hpp"
 #include "irbnav/platform/phone/mat_v5_reader.hpp"
 #include "irbnav/platform/posix/input_file.hpp"
 
@@ -102,6 +103,11 @@ namespace irbnav::platform::phone {
 
 namespace {
 
+// A motion capture's frame rate: Qualisys systems run from 1 Hz to 10 kHz. Beyond, the frame times a reader
+// rebuilds from it could overflow.
+constexpr double kMinFrameRateHz = 1.0, kMaxFrameRateHz = 10'000.0;
+bool plausibleFrameRate(double hz) { return hz >= kMinFrameRateHz && hz <= kMaxFrameRateHz; }
+
 bool finiteFrame(const TyrexMocapFrame& f) {
   for (double v : f.p_m) {
     if (!std::isfinite(v)) return false;
@@ -151,8 +157,13 @@ bool readMat(posix::InputFile& in, TyrexMocap& out, std::string& error) {
   if (name != nullptr && name->kind == MatNode::Kind::kCell && !name->children.empty()) out.body = name->children[0]->text;
   out.frame_rate_hz = rate->data[0];
   const std::size_t n = framesOf(*pos);
-  if (n == 0 || framesOf(*rot) != n || !(out.frame_rate_hz > 0.0)) {
-    error = path + ": RigidBodies.Positions and .Rotations disagree on the frame count, or no frame rate";
+  if (n == 0 || framesOf(*rot) != n) {
+    error = path + ": RigidBodies.Positions and .Rotations disagree on the frame count";
+    return false;
+  }
+  if (!plausibleFrameRate(out.frame_rate_hz)) {
+    error = path + ": FrameRate " + std::to_string(out.frame_rate_hz) + " (expected " +
+            std::to_string(kMinFrameRateHz) + "-" + std::to_string(kMaxFrameRateHz) + " Hz)";
     return false;
   }
   out.frames.resize(n);
@@ -208,8 +219,12 @@ bool readCsv(posix::InputFile& in, TyrexMocap& out, std::string& error) {
       return false;
     }
     TyrexMocapFrame f;
-    if (!pm::parseSecondsToUs(fs.fields[0], f.t_us)) {
-      error = path + ":" + std::to_string(line_no) + ": column 1 't_s': expected a time in seconds";
+    if (!pm::parseSecondsToUs(fs.fields[0], f.t_us) || !irbnav::hal::isPlausibleTime(f.t_us)) {
+      error = path + ":" + std::to_string(line_no) + ": column 1 't_s': expected a time in seconds within ±2^52 µs";
+      return false;
+    }
+    if (!out.frames.empty() && f.t_us <= out.frames.back().t_us) {
+      error = path + ":" + std::to_string(line_no) + ": column 1 't_s': expected a time after the previous frame's";
       return false;
     }
     bool finite = true;
@@ -241,6 +256,11 @@ bool readCsv(posix::InputFile& in, TyrexMocap& out, std::string& error) {
   // and the frame rate (the span's, rounded to 1 mHz), exactly as from the .mat.
   const double span_s = static_cast<double>(out.frames.back().t_us - out.frames.front().t_us) * 1e-6;
   out.frame_rate_hz = std::round(static_cast<double>(out.frames.size() - 1) / span_s * 1000.0) / 1000.0;
+  if (!plausibleFrameRate(out.frame_rate_hz)) {
+    error = path + ": a frame rate of " + std::to_string(out.frame_rate_hz) + " Hz from its times (expected " +
+            std::to_string(kMinFrameRateHz) + "-" + std::to_string(kMaxFrameRateHz) + " Hz)";
+    return false;
+  }
   for (std::size_t k = 0; k < out.frames.size(); ++k) {
     out.frames[k].t_us = out.frames.front().t_us + std::llround(static_cast<double>(k) / out.frame_rate_hz * 1e6);
   }

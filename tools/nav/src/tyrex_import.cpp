@@ -5,6 +5,7 @@
 #include <fmt/format.h>
 
 #include "irbnav/platform/phone/phone_recording_source.hpp"
+#include "irbnav/platform/posix/input_file.hpp"
 #include "irbnav/tools/nav_files.hpp"
 
 namespace irbnav::tools {
@@ -52,7 +53,7 @@ bool importTyrex(const std::string& run_dir, const std::string& mocap_path, cons
   }
   out.imu_csv = (std::filesystem::path(out_dir) / "imu.csv").string();
   out.truth_csv = (std::filesystem::path(out_dir) / "truth.csv").string();
-  out.body = mocap.body;
+  out.body = platform::posix::printableText(mocap.body);  // from the file: never a terminal escape
   out.mocap_frames = mocap.frames.size();
   out.dropouts = mocap.dropouts;
 
@@ -114,7 +115,7 @@ bool importTyrex(const std::string& run_dir, const std::string& mocap_path, cons
                         fmt::format("irbnav {} import-tyrex {}: rigid body '{}', {:.0f} Hz, {} dropout frames left "
                                     "out\nframe: the motion-capture room as ENU; q_nb from the stored rotation "
                                     "(row-major world->body) transposed",
-                                    IRBNAV_VERSION, mocap_path, mocap.body, mocap.frame_rate_hz, mocap.dropouts),
+                                    IRBNAV_VERSION, mocap_path, out.body, mocap.frame_rate_hz, mocap.dropouts),
                         error);
 }
 
