@@ -13,7 +13,8 @@ add_test(NAME irbnav_robustness_setup COMMAND ${robustness_cmd} setup ${robustne
 set_tests_properties(irbnav_robustness_setup PROPERTIES FIXTURES_SETUP robustness TIMEOUT 300 LABELS robustness)
 foreach(c imu_spike_skipped imu_spike_eskf fix_far fix_sigma_huge fix_sigma_float fix_quaternion mip_beyond_range
           key_130_digits decode_pipe replay_pipe write_full stdout_data_only broken_pipe irbcap_extreme_times
-          mip_tick_jump imu_not_a_file imu_fifo cr_line_ends wide_line mip_junk escape_in_message extra_field)
+          mip_tick_jump imu_not_a_file imu_fifo cr_line_ends wide_line mip_junk escape_in_message extra_field
+          limits_options)
   add_test(NAME irbnav_robustness_${c} COMMAND ${robustness_cmd} ${c} ${robustness_bins})
   set_tests_properties(irbnav_robustness_${c} PROPERTIES FIXTURES_REQUIRED robustness TIMEOUT 300 LABELS robustness
                        SKIP_RETURN_CODE 77)

@@ -43,6 +43,7 @@ case "$case" in
     awk -F, 'BEGIN{OFS=","} NR==10{$6=$6*1.004}1' "$w/fixes.csv" > "$dir/fix_q_near.csv"
     awk -F, 'BEGIN{OFS=","} NR==10{$6=$6*1.02}1' "$w/fixes.csv" > "$dir/fix_q_off.csv"
     awk -F, 'BEGIN{OFS=","} NR==500{$0=$0",0.5"}1' "$w/imu.csv" > "$dir/extra_field.csv"
+    awk -F, 'BEGIN{OFS=","} NR==2000{$4=20*9.80665}1' "$w/imu.csv" > "$dir/accel_20g.csv"
     tr '\n' '\r' < "$w/imu.csv" > "$dir/cr_only.csv"
     { printf 't_s'; head -c 3000000 /dev/zero | tr '\0' ','; echo; } > "$dir/wide.csv"
     head -c 5000 /dev/urandom > "$dir/junk.bin"
@@ -184,6 +185,12 @@ case "$case" in
     ;;
   extra_field)  # §1.7: an IMU row with an extra field was accepted and not counted
     expect 1 "extra_field.csv:500: 8 fields, expected at most 7 \(the header's columns\)" replay --imu "$dir/extra_field.csv" --fixes "$w/fixes.csv"
+    clean
+    ;;
+  limits_options)  # §2: the working area and the range margin are the user's to widen, the defaults documented
+    expect 1 "fixes.csv:[0-9]+: column [34] '[en]_m': expected a position within ±5 m of the origin" replay --imu "$w/imu.csv" --fixes "$w/fixes.csv" --working-area-km 0.005
+    expect 0 "implausible readings skipped: 1 accelerometer beyond ±194.2 m/s²" replay --imu "$dir/accel_20g.csv" --fixes "$w/fixes.csv"
+    expect 0 "implausible readings skipped: 0 accelerometer beyond ±211.8 m/s²" replay --imu "$dir/accel_20g.csv" --fixes "$w/fixes.csv" --range-margin 1.2
     clean
     ;;
   *) fail "no such case (see robustness.sh)" ;;

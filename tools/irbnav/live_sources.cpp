@@ -152,7 +152,8 @@ class RecordingSource final : public LiveSource {
         return false;
       }
     }
-    input_ = openImuInput(InputOptions{o_.imu, o_.imu_format, false, o_.accel_lag_us, o_.gyro_lag_us}, err);
+    input_ = openImuInput(InputOptions{o_.imu, o_.imu_format, false, o_.accel_lag_us, o_.gyro_lag_us, o_.range_margin},
+                          err);
     if (input_ == nullptr) {
       fmt::print(stderr, "irbnav run: {}\n", err);
       return false;
@@ -233,6 +234,7 @@ class PhoneStreamSource final : public LiveSource {
  public:
   explicit PhoneStreamSource(const LiveSourceOptions& o) : o_(o), decoder_(request(o)) {
     decoder_.setStreamLags(o.accel_lag_us, o.gyro_lag_us);
+    decoder_.setRangeMargin(o.range_margin);
   }
 
   bool start(LiveNavigator& /*live*/) override {

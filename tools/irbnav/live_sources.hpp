@@ -26,6 +26,7 @@ struct LiveSourceOptions {
   bool allow_remote = false;     ///< The phone stream from a non-loopback address.
   /// Phone stream or recording only (run refuses them with a port): each stream's lag, taken off.
   hal::DurationUs accel_lag_us = 0, gyro_lag_us = 0;
+  double range_margin = hal::kDefaultRangeMargin;  ///< Readings beyond the sensor range times this are skipped.
   std::string record_dir;        ///< Empty: no record.
 };
 

@@ -10,6 +10,7 @@
 #include "commands.hpp"
 #include "stream_lag_options.hpp"
 #include "filter_options.hpp"
+#include "plausibility_options.hpp"
 #include "progress.hpp"
 #include "irbnav/platform/posix/process_stats.hpp"
 #include "irbnav/tools/imu_denoise.hpp"
@@ -35,6 +36,7 @@ struct ReplayOptions {
   bool quiet = false;
   FilterOptions filter;
   InputOptions lags;  ///< Its stream lags only (--accel-lag-ms, --gyro-lag-ms).
+  PlausibilityOptions limits;
 };
 
 int run(const ReplayOptions& o) {
@@ -46,11 +48,11 @@ int run(const ReplayOptions& o) {
     return 2;
   }
   std::vector<hal::AbsoluteFix> fixes;
-  if (!readFixes(o.fixes, fixes, err)) {
+  if (!readFixes(o.fixes, fixes, err, fixLimits(o.limits))) {
     fmt::print(stderr, "irbnav replay: {}\n", err);
     return 1;
   }
-  InputOptions in_opts{o.imu, o.format, o.increments, o.lags.accel_lag_us, o.lags.gyro_lag_us};
+  InputOptions in_opts{o.imu, o.format, o.increments, o.lags.accel_lag_us, o.lags.gyro_lag_us, o.limits.range_margin};
   std::unique_ptr<ImuInput> input = openImuInput(in_opts, err);
   if (!input) {
     fmt::print(stderr, "irbnav replay: {}\n", err);
@@ -63,6 +65,7 @@ int run(const ReplayOptions& o) {
                                      : (o.drift == "device" ? core::DriftMode::kDevice : core::DriftMode::kOff);
   cfg.loop.budget_replay_steps = o.budget_steps;
   cfg.horizon_us = hal::secondsToDuration(o.horizon_s);
+  cfg.fix_limits = fixLimits(o.limits);
   cfg.use_float = o.scalar == "float";
   cfg.filter = filterConfig(o.filter);
   ReplayRunner runner(cfg, fixes);
@@ -189,6 +192,7 @@ CommandAction addReplayCommand(CLI::App& app) {
       ->check(CLI::Range(std::uint64_t{1}, std::uint64_t{100'000'000}))
       ->capture_default_str();
   cmd->add_flag("--increments", o->increments, "GX3-35: integrate delta theta / delta velocity when present");
+  addPlausibilityOptions(cmd, o->limits);
   cmd->add_flag("--quiet", o->quiet, "No progress bar");
   cmd->footer("Exit codes: 0 done; 1 unreadable input, a write failure, or no sample; 2 bad usage.\n"
               "A fix becomes visible at its t_arrival on the IMU's clock. The summary counts every fix applied\n"

@@ -15,6 +15,7 @@
 #include "commands.hpp"
 #include "stream_lag_options.hpp"
 #include "filter_options.hpp"
+#include "plausibility_options.hpp"
 #include "gx3_streaming.hpp"
 #include "live_sources.hpp"
 #include "irbnav/tools/duration_histogram.hpp"
@@ -53,6 +54,7 @@ struct RunOptions {
   double solution_hz = 10.0;
   std::string record;
   std::uint64_t record_max_rejected = 10'000;
+  PlausibilityOptions limits;
   double duration_s = 0.0;
   bool quiet = false;
   int realtime = 0;
@@ -124,9 +126,10 @@ class RunOutputs final : public LiveSink {
 };
 
 std::string replayCommand(const RunOptions& o, const LiveSource& source) {
-  return fmt::format("irbnav replay {} --fixes fixes.csv --method {} --scalar {} --horizon-s {} --budget-steps {} "
+  return fmt::format("irbnav replay {} --fixes fixes.csv --method {} --scalar {} --horizon-s {} --budget-steps {}{} "
                      "--out replayed.csv",
-                     source.replayInputArguments(), o.method, o.scalar, o.horizon_s, o.budget_steps);
+                     source.replayInputArguments(), o.method, o.scalar, o.horizon_s, o.budget_steps,
+                     plausibilityArguments(o.limits));
 }
 
 int runLive(const RunOptions& o) {
@@ -180,6 +183,9 @@ int runLive(const RunOptions& o) {
   cfg.replay.horizon_us = hal::secondsToDuration(o.horizon_s);
   cfg.replay.loop.budget_replay_steps = o.budget_steps;
   cfg.prefer_increments = o.src.increments;
+  cfg.range_margin = o.limits.range_margin;
+  cfg.replay.fix_limits = fixLimits(o.limits);
+  cfg.ingest.limits = cfg.replay.fix_limits;
   cfg.ingest.clock = o.sender_clock == "fixed" ? fl::SenderClock::kFixed : fl::SenderClock::kEstimate;
   cfg.ingest.clock_offset_us = hal::secondsToDuration(o.clock_offset_s);
 
@@ -221,6 +227,7 @@ int runLive(const RunOptions& o) {
   LiveSourceOptions so = o.src;
   so.record_dir = o.record;
   so.allow_remote = o.allow_remote;
+  so.range_margin = o.limits.range_margin;
   std::unique_ptr<LiveSource> source = makeLiveSource(so, err);
   if (source == nullptr) {
     fmt::print(stderr, "irbnav run: {}\n", err);
@@ -454,6 +461,7 @@ CommandAction addRunCommand(CLI::App& app) {
       ->check(CLI::Range(0.1, 1000.0))
       ->capture_default_str();
   cmd->add_option("--record", o->record, "Record the run into this folder: capture, fixes as delivered, datagrams, solution");
+  addPlausibilityOptions(cmd, o->limits);
   cmd->add_option("--record-max-rejected", o->record_max_rejected,
                   "Rejected fix datagrams kept in the record; beyond, counted only (a flood cannot fill the disk)")
       ->check(CLI::Range(std::uint64_t{0}, std::uint64_t{100'000'000}))

@@ -83,10 +83,10 @@ const char* phoneFormatName(PhoneFormat f) {
   return "unknown";
 }
 
-hal::ImuLimits imuLimitsOf(PhoneFormat f) {
+hal::ImuLimits imuLimitsOf(PhoneFormat f, double margin) {
   const hal::ImuLimits& range = f == PhoneFormat::kIrbnavCsv || f == PhoneFormat::kAuto ? hal::kAnyImuRange
                                                                                           : hal::kPhoneImuRange;
-  return hal::withMargin(range, hal::kDefaultRangeMargin);
+  return hal::withMargin(range, margin);
 }
 
 bool phoneFormatFromName(std::string_view name, PhoneFormat& out) {

@@ -23,7 +23,7 @@ StreamLine PhoneStreamDecoder::line(std::string_view text) {
     }
     plan_ = p.plan;
     have_plan_ = true;
-    merger_.setLimits(imuLimitsOf(plan_.format));
+    merger_.setLimits(imuLimitsOf(plan_.format, range_margin_));
     return StreamLine::kHeader;
   }
   const RowResult r = decodeRow(plan_, text);

@@ -174,7 +174,7 @@ bool PhoneRecordingSource::open(const PhoneSourceConfig& config, std::unique_ptr
                       "Logger TotalAcceleration or AccelerometerUncalibrated)";
       return false;
     }
-    if (files_.empty()) merger_.setLimits(pm::imuLimitsOf(f->plan.format));
+    if (files_.empty()) merger_.setLimits(pm::imuLimitsOf(f->plan.format, config.range_margin));
     files_.push_back(std::move(f));
   }
   return true;

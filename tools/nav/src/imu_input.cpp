@@ -19,7 +19,8 @@ namespace pm = drivers::phone_mems;
 
 class MipInput final : public ImuInput, private gx3::Gx3Listener {
  public:
-  MipInput(bool prefer_increments) : decoder_(decoderConfig(prefer_increments)) {}
+  MipInput(bool prefer_increments, double range_margin)
+      : decoder_(replayDecoderConfig(prefer_increments, range_margin)) {}
 
   bool open(std::unique_ptr<platform::posix::InputFile> in, std::string& error) {
     if (!stream_.open(std::move(in), error)) return false;
@@ -60,11 +61,6 @@ class MipInput final : public ImuInput, private gx3::Gx3Listener {
   }
 
  private:
-  static gx3::Gx3DecoderConfig decoderConfig(bool prefer_increments) {
-    gx3::Gx3DecoderConfig c;
-    c.prefer_increments = prefer_increments;
-    return c;
-  }
   void pump() {
     std::array<std::uint8_t, 4096> buf{};
     const hal::ReadResult r = stream_.read(buf, 0);
@@ -152,6 +148,13 @@ class PhoneInput final : public ImuInput {
 
 }  // namespace
 
+gx3::Gx3DecoderConfig replayDecoderConfig(bool prefer_increments, double range_margin) {
+  gx3::Gx3DecoderConfig c;
+  c.prefer_increments = prefer_increments;
+  c.limits = hal::withMargin(hal::kGx3ImuRange, range_margin);
+  return c;
+}
+
 std::string implausibleReadingsText(const pm::MergerCounters& m, const hal::ImuLimits& limits) {
   return fmt::format("implausible readings skipped: {} accelerometer beyond ±{:.4g} m/s², {} gyroscope beyond "
                      "±{:.4g} rad/s (or not finite), {} with a time beyond ±2^52 µs",
@@ -208,7 +211,7 @@ std::unique_ptr<ImuInput> openImuInput(const InputOptions& o, std::string& error
       error = "a MIP capture is one file";
       return nullptr;
     }
-    auto in = std::make_unique<MipInput>(o.prefer_increments);
+    auto in = std::make_unique<MipInput>(o.prefer_increments, o.range_margin);
     if (!in->open(std::move(first), error)) return nullptr;
     return in;
   }
@@ -216,6 +219,7 @@ std::unique_ptr<ImuInput> openImuInput(const InputOptions& o, std::string& error
   cfg.files = o.files;
   cfg.accel_lag_us = o.accel_lag_us;
   cfg.gyro_lag_us = o.gyro_lag_us;
+  cfg.range_margin = o.range_margin;
   const std::string name = o.format == "csv" ? "irbnav" : o.format;
   if (!pm::phoneFormatFromName(name, cfg.format)) {
     error = fmt::format("unknown format '{}' (one of {})", o.format, fmt::join(inputFormatNames(), ", "));

@@ -1,6 +1,7 @@
 // The live run's deterministic part (live_navigator.hpp).
 #include "irbnav/tools/live_navigator.hpp"
 
+#include "irbnav/tools/imu_input.hpp"
 #include "irbnav/tools/nav_files.hpp"
 
 namespace irbnav::tools {
@@ -9,12 +10,6 @@ namespace {
 
 namespace fl = drivers::fixlink;
 
-drivers::gx3::Gx3DecoderConfig decoderConfig(bool prefer_increments) {
-  drivers::gx3::Gx3DecoderConfig c;  // exactly the replay's (imu_input.cpp, MipInput)
-  c.prefer_increments = prefer_increments;
-  return c;
-}
-
 }  // namespace
 
 LiveNavigator::LiveNavigator(const LiveConfig& config, const hal::MessageAuthenticator& auth, LiveSink& sink)
@@ -22,7 +17,7 @@ LiveNavigator::LiveNavigator(const LiveConfig& config, const hal::MessageAuthent
       sink_(sink),
       runner_(std::make_unique<ReplayRunner>(config.replay, std::vector<hal::AbsoluteFix>{})),
       ingest_(auth, config.ingest),
-      decoder_(decoderConfig(config.prefer_increments)) {}
+      decoder_(replayDecoderConfig(config.prefer_increments, config.range_margin)) {}  // exactly the replay's
 
 LiveNavigator::~LiveNavigator() = default;
 

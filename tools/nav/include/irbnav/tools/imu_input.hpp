@@ -18,6 +18,7 @@
 #include <string>
 #include <vector>
 
+#include "irbnav/drivers/gx3/gx3_stream_decoder.hpp"
 #include "irbnav/drivers/phone_mems/imu_stream_merger.hpp"
 #include "irbnav/hal/attitude_sample.hpp"
 #include "irbnav/hal/imu_sample.hpp"
@@ -52,7 +53,13 @@ struct InputOptions {
   /// Phone formats: each stream's lag behind the motion, taken off its times (PhoneSourceConfig; estimate
   /// them with `irbnav stream-lags`). A MIP capture is on one device clock: non-zero lags are refused.
   hal::DurationUs accel_lag_us = 0, gyro_lag_us = 0;
+  /// Readings beyond their sensor's range times this are skipped and counted (hal/plausibility.hpp).
+  double range_margin = hal::kDefaultRangeMargin;
 };
+
+/// The GX3-35 receive path's configuration as a replay uses it, and the live run too (so a live record
+/// replays to the same bits).
+drivers::gx3::Gx3DecoderConfig replayDecoderConfig(bool prefer_increments, double range_margin);
 
 /// "implausible readings skipped: …": a phone merge's readings beyond their sensor's range, by sensor, with the
 /// limits they were judged by (the summaries of `replay`, `phone` and the live phone link).

@@ -57,6 +57,7 @@ struct LiveConfig {
   ReplayConfig replay{};
   drivers::fixlink::FixIngestConfig ingest{};
   bool prefer_increments = false;  ///< As `replay --increments`.
+  double range_margin = hal::kDefaultRangeMargin;  ///< As `replay --range-margin`.
 };
 
 class LiveNavigator final : private drivers::gx3::Gx3Listener {

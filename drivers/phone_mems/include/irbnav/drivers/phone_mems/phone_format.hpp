@@ -28,9 +28,9 @@ namespace irbnav::drivers::phone_mems {
 
 enum class PhoneFormat : std::uint8_t { kAuto, kIrbnavCsv, kAndroSensor, kSensorLog, kSensorLogger, kPhyphox };
 const char* phoneFormatName(PhoneFormat f);
-/// The range its readings must lie in (hal/plausibility.hpp, with the default margin): a phone app's, a phone's
-/// MEMS; irbnav's IMU CSV names no sensor, so any sensor's.
-hal::ImuLimits imuLimitsOf(PhoneFormat f);
+/// The range its readings must lie in (hal/plausibility.hpp, times `margin`): a phone app's, a phone's MEMS;
+/// irbnav's IMU CSV names no sensor, so any sensor's.
+hal::ImuLimits imuLimitsOf(PhoneFormat f, double margin = hal::kDefaultRangeMargin);
 /// "irbnav", "androsensor", "sensorlog", "sensorlogger", "phyphox" → format; false for anything else.
 bool phoneFormatFromName(std::string_view name, PhoneFormat& out);
 

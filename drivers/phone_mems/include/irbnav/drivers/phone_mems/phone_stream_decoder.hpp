@@ -48,6 +48,9 @@ class PhoneStreamDecoder {
     accel_lag_us_ = accel_lag_us;
     gyro_lag_us_ = gyro_lag_us;
   }
+  /// The factor on the sensor's range beyond which a reading is dropped (hal/plausibility.hpp); set before the
+  /// header arrives.
+  void setRangeMargin(double margin) { range_margin_ = margin; }
   /// The next merged sample.
   bool pop(hal::ImuSample& out) { return merger_.pop(out); }
 
@@ -65,6 +68,7 @@ class PhoneStreamDecoder {
   ImuStreamMerger merger_;
   PhoneStreamCounters counters_{};
   std::int64_t accel_lag_us_ = 0, gyro_lag_us_ = 0;
+  double range_margin_ = hal::kDefaultRangeMargin;
 };
 
 }  // namespace irbnav::drivers::phone_mems

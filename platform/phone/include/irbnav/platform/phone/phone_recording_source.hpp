@@ -40,6 +40,8 @@ struct PhoneSourceConfig {
   /// 10-25 ms late even on an aligned clock): a reading stamped t (after time_offset_us) was true at t - lag.
   /// Estimate them against a reference with `irbnav stream-lags` (tools/nav/stream_lags.hpp).
   std::int64_t accel_lag_us = 0, gyro_lag_us = 0;
+  /// Readings beyond the sensor's range times this are dropped and counted (hal/plausibility.hpp).
+  double range_margin = hal::kDefaultRangeMargin;
   /// Phone axes → body axes, row-major (v_b = R · v_phone); identity by default (docs/phone-formats.md).
   std::array<double, 9> r_body_phone{1, 0, 0, 0, 1, 0, 0, 0, 1};
 };
