@@ -6,6 +6,7 @@
 
 #include <CLI/CLI.hpp>
 
+#include "irbnav/hal/plausibility.hpp"
 #include "irbnav/tools/fix_generator.hpp"
 
 namespace irbnav::tools {
@@ -14,6 +15,20 @@ struct FixNoiseOptions {
   double sigma_att_deg = 0.0;
   bool no_attitude = false;
 };
+
+/// 0 (exact: no σ given) or a value in [lo, hi]: the fixes' plausibility limits (hal/plausibility.hpp), so every
+/// fix a generator writes is one the readers take.
+inline CLI::Validator zeroOrRange(double lo, double hi) {
+  return CLI::Validator(
+      [lo, hi](std::string& text) -> std::string {
+        double v = 0.0;
+        if (!CLI::detail::lexical_cast(text, v)) return "expected a number, found '" + text + "'";
+        if (v == 0.0 || (v >= lo && v <= hi)) return {};
+        return "expected 0 (exact) or " + CLI::detail::to_string(lo) + " to " + CLI::detail::to_string(hi) +
+               " (the fixes' plausibility limits), found " + text;
+      },
+      "0 or [" + CLI::detail::to_string(lo) + " - " + CLI::detail::to_string(hi) + "]");
+}
 
 inline void addFixNoiseOptions(CLI::App* cmd, FixPlan& plan, FixNoiseOptions& extra, bool latency_required) {
   CLI::Option* latency = cmd->add_option("--latency", plan.latency_s, "Fix arrival after capture, s")
@@ -26,11 +41,12 @@ inline void addFixNoiseOptions(CLI::App* cmd, FixPlan& plan, FixNoiseOptions& ex
   cmd->add_option("--jitter", plan.jitter_s, "Latency varies uniformly by ± this, s")
       ->check(CLI::Range(0.0, 600.0))
       ->capture_default_str();
+  const hal::FixLimits limits;
   cmd->add_option("--sigma-pos", plan.sigma_pos_m, "Fix position noise per axis, 1 sigma, m")
-      ->check(CLI::Range(0.0, 1000.0))
+      ->check(zeroOrRange(limits.min_sigma_pos_m, limits.max_sigma_pos_m))
       ->capture_default_str();
   cmd->add_option("--sigma-att-deg", extra.sigma_att_deg, "Fix attitude noise per axis, 1 sigma, deg")
-      ->check(CLI::Range(0.0, 180.0))
+      ->check(zeroOrRange(limits.min_sigma_att_rad / hal::kRadPerDeg, limits.max_sigma_att_rad / hal::kRadPerDeg))
       ->capture_default_str();
   cmd->add_flag("--no-attitude", extra.no_attitude, "Position-only fixes");
 }

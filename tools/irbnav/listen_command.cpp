@@ -127,7 +127,10 @@ int runListen(const ListenOptions& o) {
         corrected = m.corrected;
       } else if (r.length >= 1 && buf[0] == '$') {  // NMEA: counted, not measured (no sequence, no time base)
         ++nmea_n;
-        if (o.print) std::fwrite(buf.data(), 1, r.length, stdout);
+        if (o.print && std::fwrite(buf.data(), 1, r.length, stdout) != r.length) {
+          fmt::print(stderr, "irbnav listen: standard output: writing failed (disk full or output closed)\n");
+          return 1;
+        }
         continue;
       } else {
         const nlohmann::json j = nlohmann::json::parse(bytes.begin(), bytes.end(), nullptr, false);
@@ -135,6 +138,10 @@ int runListen(const ListenOptions& o) {
           ++malformed;
           continue;
         }
+      }
+      if (valid && !p.allFinite()) {  // a JSON number beyond a double's range reads as infinite
+        ++malformed;
+        continue;
       }
       if (have_seq && seq > next_seq) lost += seq - next_seq;
       if (have_seq && seq < next_seq) ++reordered;
@@ -154,6 +161,10 @@ int runListen(const ListenOptions& o) {
         }
       }
       if (o.print && !binary) std::fwrite(buf.data(), 1, r.length, stdout);  // JSON lines as text
+      if (o.print && std::ferror(stdout)) {  // a closed pipe (EPIPE) or a full disk: stop, and say so
+        fmt::print(stderr, "irbnav listen: standard output: writing failed (disk full or output closed)\n");
+        return 1;
+      }
       if (out.isOpen()) {
         out.line(fmt::format("{:.6f},{},{},{},{},{},{},{}", static_cast<double>(t_mono) * 1e-6, seq, valid ? 1 : 0,
                              valid ? fmt::format("{:.6f}", p.x()) : "", valid ? fmt::format("{:.6f}", p.y()) : "",
