@@ -108,6 +108,8 @@ bool parseSecondsToUs(std::string_view field, std::int64_t& out_us) {
   if (whole.empty() && frac.empty()) return false;
   std::int64_t w = 0;
   if (!whole.empty()) {
+    // Digits only (from_chars would take a second sign: "--5"), and few enough that the µs cannot overflow.
+    if (whole.front() < '0' || whole.front() > '9') return false;
     const auto r = std::from_chars(whole.data(), whole.data() + whole.size(), w);
     if (r.ec != std::errc() || r.ptr != whole.data() + whole.size() || w > 9'000'000'000'000) return false;
   }

@@ -46,6 +46,10 @@ TEST(PhoneText, NumbersAndTimes) {
   CHECK(pm::parseSecondsToUs("-0.5", us));
   CHECK_EQUAL(-500'000, us);
   CHECK_FALSE(pm::parseSecondsToUs("12:30", us));
+  CHECK_FALSE(pm::parseSecondsToUs("--99567112326622", us));  // a second sign: once an overflow (the fuzzer's)
+  CHECK_FALSE(pm::parseSecondsToUs("-+5.0", us));
+  CHECK_FALSE(pm::parseSecondsToUs("9000000000001", us));     // beyond 9e12 s: cannot become µs
+  CHECK(pm::parseSecondsToUs("9000000000000.5", us));
 }
 
 TEST_GROUP(PhoneFormat){};
