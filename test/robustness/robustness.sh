@@ -131,7 +131,15 @@ case "$case" in
       || { cat "$out.log"; fail "replay --out - | eval --traj /dev/stdin failed"; }
     grep -q "samples: 6001" "$out.summary" || fail "the summary is not on standard error"
     grep -qE "^2D " "$out.log" || fail "eval printed no 2D line"
-    clean "$out.summary"
+    # Every output that may be '-': standard output then holds that data alone.
+    replay --imu "$w/imu.csv" --fixes "$w/fixes.csv" --out "$out.csv" > /dev/null 2>&1 || fail "replay failed"
+    "${irbnav[@]}" eval --truth "$w/truth.csv" --traj "$out.csv" --plot - 2> /dev/null > "$out.svg" || fail "eval --plot - failed"
+    head -c 4 "$out.svg" | grep -q "<svg" || fail "eval --plot - wrote more than the plot"
+    "${irbnav[@]}" table --truth "$w/truth.csv" --imu "$w/imu.csv" --intervals 2 --csv - 2> /dev/null > "$out.table.csv" \
+      || fail "table --csv - failed"
+    head -n 1 "$out.table.csv" | grep -q "^case,interval_s," || fail "table --csv - wrote more than the CSV"
+    "${irbnav[@]}" phone "$w/imu.csv" --csv - 2> /dev/null | head -n 1 | grep -q "^t_s,ax_mps2" || fail "phone --csv - wrote more than the samples"
+    clean "$out.summary" "$out.svg" "$out.table.csv"
     ;;
   broken_pipe)  # §1.5: 'replay --out - | head -1' died by SIGPIPE without a word
     replay --imu "$w/imu.csv" --fixes "$w/fixes.csv" --out - 2> "$out.log" | head -n 1 > /dev/null

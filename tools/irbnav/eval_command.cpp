@@ -38,6 +38,7 @@ int run(const EvalOptions& o) {
     fmt::print(stderr, "irbnav eval: {}: {}\n", o.traj, err);
     return 1;
   }
+  std::FILE* report = reportStream({o.plot});  // with the plot on standard output, the figures go aside
   if (o.json) {
     const nlohmann::json j = {{"truth", o.truth},
                               {"trajectory", o.traj},
@@ -50,15 +51,15 @@ int run(const EvalOptions& o) {
                               {"east", statsJson(r.east)},
                               {"north", statsJson(r.north)},
                               {"horizontal", statsJson(r.horizontal)}};
-    fmt::print("{}\n", j.dump(2));
+    fmt::print(report, "{}\n", j.dump(2));
   } else {
-    fmt::print("irbnav eval: {} against {} (after {} s)\n", o.traj, o.truth, o.after_s);
-    fmt::print("rows: {} used; not used: {} initialising, {} lost, {} before --after, {} outside the reference\n",
+    fmt::print(report, "irbnav eval: {} against {} (after {} s)\n", o.traj, o.truth, o.after_s);
+    fmt::print(report, "rows: {} used; not used: {} initialising, {} lost, {} before --after, {} outside the reference\n",
                r.rows_used, r.rows_initialising, r.rows_lost, r.rows_before_after, r.rows_outside);
-    fmt::print("{:<6} {:>9} {:>9} {:>9} {:>9}\n", "error", "mean [m]", "67 % [m]", "95 % [m]", "max [m]");
+    fmt::print(report, "{:<6} {:>9} {:>9} {:>9} {:>9}\n", "error", "mean [m]", "67 % [m]", "95 % [m]", "max [m]");
     for (const auto& [name, s] : {std::pair<const char*, const ErrorStats&>{"E", r.east}, {"N", r.north},
                                   {"2D", r.horizontal}}) {
-      fmt::print("{:<6} {:>9.3f} {:>9.3f} {:>9.3f} {:>9.3f}\n", name, s.mean_m, s.p67_m, s.p95_m, s.max_m);
+      fmt::print(report, "{:<6} {:>9.3f} {:>9.3f} {:>9.3f} {:>9.3f}\n", name, s.mean_m, s.p67_m, s.p95_m, s.max_m);
     }
   }
   if (!o.plot.empty()) {
@@ -67,7 +68,7 @@ int run(const EvalOptions& o) {
       fmt::print(stderr, "irbnav eval: {}\n", err);
       return 1;
     }
-    if (!o.json) fmt::print("plot: {}\n", o.plot);
+    if (!o.json) fmt::print(report, "plot: {}\n", o.plot);
   }
   return 0;
 }

@@ -54,7 +54,7 @@ int run(const NoiseOptions& o) {
   const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
   const std::string title = fmt::format("{} ({})", fmt::join(o.imu, " "), in->formatName());
   const std::string md = noiseMarkdown(r, title);
-  fmt::print("{}\n{:.3f} s to read and analyse.\n", md, wall);
+  fmt::print(reportStream({o.markdown, o.csv, o.plot}), "{}\n{:.3f} s to read and analyse.\n", md, wall);
   // The fitted terms assume a static recording: say so when this one moved.
   double gyro_std_max = 0.0;
   for (std::size_t i = 3; i < 6; ++i) gyro_std_max = std::max(gyro_std_max, r.axes[i].stddev);

@@ -39,7 +39,7 @@ int run(TableOptions o) {
   }
   bar.done();
   const std::string md = tablesMarkdown(o.spec, r);
-  fmt::print("{}", md);
+  fmt::print(reportStream({o.markdown, o.csv}), "{}", md);
   if ((!o.markdown.empty() && !writeTextFile(o.markdown, md, err)) ||
       (!o.csv.empty() && !writeTextFile(o.csv, tablesCsv(o.spec, r), err))) {
     fmt::print(stderr, "irbnav table: {}\n", err);

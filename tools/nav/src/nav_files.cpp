@@ -162,6 +162,13 @@ bool TextWriter::close(std::string& error) {
   return true;
 }
 
+std::FILE* reportStream(std::initializer_list<std::string_view> outputs) {
+  for (std::string_view o : outputs) {
+    if (o == "-") return stderr;
+  }
+  return stdout;
+}
+
 bool writeTextFile(const std::string& path, const std::string& text, std::string& error) {
   TextWriter w;
   if (!w.open(path, error)) return false;

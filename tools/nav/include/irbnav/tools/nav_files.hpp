@@ -8,7 +8,9 @@
 /// Tools layer: allocates (vectors of rows), never throws.
 
 #include <cstdio>
+#include <initializer_list>
 #include <string>
+#include <string_view>
 #include <vector>
 
 #include "irbnav/core/types.hpp"
@@ -94,6 +96,10 @@ class TextWriter {
   bool failed_ = false, is_stdout_ = false;
   int errno_ = 0;  // of the first failed write
 };
+
+/// Where a command's report goes: standard error when any of its outputs is standard output ("-"), so standard
+/// output carries the data only; else standard output.
+std::FILE* reportStream(std::initializer_list<std::string_view> outputs);
 
 /// A whole text (a table, a plot) to a file; false with "<path>: ..." on any failure.
 bool writeTextFile(const std::string& path, const std::string& text, std::string& error);
