@@ -191,8 +191,9 @@ if(IRBNAV_BUILD_TOOLS)
   endif()
 endif()
 
-add_subdirectory(hil)
 if(IRBNAV_BUILD_TOOLS)
+  # The bench tests need the emulated GX3-35 (tools/gx3_emulator); the robustness suite, the command line.
+  add_subdirectory(hil)
   add_subdirectory(robustness)
 endif()
 
