@@ -1,11 +1,11 @@
 #!/usr/bin/env bash
-# text_fuzz_seeds.sh CORPUS_DIR SHARED_DATA_DIR: the seed corpus of irbnav_text_fuzz (text_fuzz.cpp). Each seed
+# text_fuzz_seeds.sh SHARED_DATA_DIR CORPUS_DIR: the seed corpus of irbnav_text_fuzz (text_fuzz.cpp). Each seed
 # is one byte naming the reader, then a file's content: small valid files of each of irbnav's own formats,
 # and the first 4 KiB of the shared data's recordings (phone apps, Tyrex sensor files, motion capture CSV and
 # MAT, the MIP capture) when ../shared/data is there (said when it is not).
 set -euo pipefail
-out=$1
-data=${2:-}
+data=$1
+out=$2
 mkdir -p "$out"
 n=0
 seed() {  # reader-byte, then the content on stdin

@@ -3,6 +3,8 @@
 
 #include <thread>
 
+#include "test_fixes.hpp"
+
 #include "CppUTest/TestHarness.h"
 
 using irbnav::core::FixQueue;
@@ -12,15 +14,7 @@ using irbnav::hal::AbsoluteFix;
 namespace {
 
 AbsoluteFix goodFix(irbnav::hal::TimeUs t_capture_us, irbnav::hal::DurationUs latency_us = 1'000'000) {
-  AbsoluteFix f;
-  f.t_meas_us = t_capture_us;
-  f.t_rx_us = t_capture_us + latency_us;
-  f.p_n_m = {1.0, 2.0, 0.5};
-  f.has_attitude = true;
-  f.q_nb = {1.0, 0.0, 0.0, 0.0};
-  f.sigma_pos_m = 0.3;
-  f.sigma_att_rad = 0.02;
-  return f;
+  return irbnav::test::plausibleFix(t_capture_us, latency_us);
 }
 
 }  // namespace

@@ -4,6 +4,8 @@
 
 #include <limits>
 
+#include "test_fixes.hpp"
+
 #include "CppUTest/TestHarness.h"
 
 using irbnav::hal::AbsoluteFix;
@@ -26,17 +28,7 @@ ImuSample rate(double ax, double gz) {
   return s;
 }
 
-AbsoluteFix fix() {
-  AbsoluteFix f;
-  f.t_meas_us = 1'000'000;
-  f.t_rx_us = 3'000'000;
-  f.p_n_m = {10.0, -20.0, 1.5};
-  f.has_attitude = true;
-  f.q_nb = {1.0, 0.0, 0.0, 0.0};
-  f.sigma_pos_m = 0.3;
-  f.sigma_att_rad = 0.02;
-  return f;
-}
+AbsoluteFix fix() { return irbnav::test::plausibleFix(1'000'000, 2'000'000); }
 
 }  // namespace
 

@@ -1,10 +1,7 @@
 // Capture files (docs/formats.md): round trips of both formats, the recording decorator, replay through the
 // GX3-35 receive path, and damaged files (truncated at every offset, corrupt records, foreign files).
-#include <unistd.h>
-
 #include <cstdio>
 #include <algorithm>
-#include <thread>
 #include <filesystem>
 #include <random>
 #include <string>
@@ -14,6 +11,7 @@
 #include "irbnav/platform/replay/capture_reader.hpp"
 #include "irbnav/platform/replay/capture_writer.hpp"
 #include "irbnav/platform/replay/recording_byte_stream.hpp"
+#include "pipe_feeder.hpp"
 #include "scripted_byte_stream.hpp"
 
 #include "CppUTest/TestHarness.h"
@@ -70,6 +68,17 @@ std::string recordSession(const char* name, replay::CaptureSink& sink, const std
   CHECK(rec.recordError().empty());
   (void)name;
   return path;
+}
+
+// Reads a timestamped capture whose first record is good and whose second is corrupt: that error.
+std::string secondRecordError(const std::string& path) {
+  replay::TimestampedCaptureReader r;
+  std::string err;
+  CHECK(r.open(path, err));
+  replay::CaptureRecord rec;
+  CHECK(r.next(rec, err) == replay::TimestampedCaptureReader::Next::kRecord);
+  CHECK(r.next(rec, err) == replay::TimestampedCaptureReader::Next::kCorrupt);
+  return err;
 }
 
 }  // namespace
@@ -221,12 +230,7 @@ TEST(Capture, ACorruptRecordIsReportedWithItsOffset) {
   const std::size_t second = 12 + 16 + kAccel.size();
   b[second] = 7;  // record kind 7
   writeFile(path, b);
-  replay::TimestampedCaptureReader r;
-  std::string err;
-  CHECK(r.open(path, err));
-  replay::CaptureRecord rec;
-  CHECK(r.next(rec, err) == replay::TimestampedCaptureReader::Next::kRecord);
-  CHECK(r.next(rec, err) == replay::TimestampedCaptureReader::Next::kCorrupt);
+  const std::string err = secondRecordError(path);
   CHECK(err.find("offset " + std::to_string(second)) != std::string::npos);
   CHECK(err.find("record kind 7") != std::string::npos);
   std::remove(path.c_str());
@@ -252,12 +256,7 @@ TEST(Capture, ARecordTimeNoClockGivesIsCorruptAndAPipeReadsAsAFile) {
       CHECK(w.received(kAccel, 10));
       CHECK(w.received(kAccel, t));
     }
-    replay::TimestampedCaptureReader r;
-    std::string err;
-    CHECK(r.open(path, err));
-    replay::CaptureRecord rec;
-    CHECK(r.next(rec, err) == replay::TimestampedCaptureReader::Next::kRecord);
-    CHECK(r.next(rec, err) == replay::TimestampedCaptureReader::Next::kCorrupt);
+    const std::string err = secondRecordError(path);
     CHECK(err.find("record time " + std::to_string(t) + " µs (expected within ±2^52 µs)") != std::string::npos);
     std::remove(path.c_str());
   }
@@ -270,26 +269,16 @@ TEST(Capture, ARecordTimeNoClockGivesIsCorruptAndAPipeReadsAsAFile) {
     CHECK(w.open(path, header, err));
     for (int i = 0; i < 500; ++i) CHECK(w.received(kAccel, 10 * i));
   }
-  const Bytes file = readFile(path);
-  int fds[2];
-  CHECK_EQUAL(0, ::pipe(fds));
-  std::thread writer([&] {
-    for (std::size_t at = 0; at < file.size();) {
-      const ssize_t n = ::write(fds[1], file.data() + at, std::min<std::size_t>(1000, file.size() - at));
-      if (n <= 0) break;
-      at += static_cast<std::size_t>(n);
-    }
-    ::close(fds[1]);
-  });
+  irbnav::test::PipeFeeder feeder(readFile(path), 1000);
+  CHECK(feeder.ok());
   replay::CaptureReplayStream s;
   std::string err;
-  CHECK(s.open("/dev/fd/" + std::to_string(fds[0]), err));
+  CHECK(s.open(feeder.path(), err));
   CHECK(s.format() == replay::CaptureFormat::kTimestamped);
   std::size_t got = 0;
   std::uint8_t buf[64];
   for (irbnav::hal::ReadResult r; (r = s.read(buf, 0)).count > 0;) got += r.count;
-  writer.join();
-  ::close(fds[0]);
+  feeder.join();
   CHECK_EQUAL(500 * kAccel.size(), got);
   CHECK_EQUAL("v", s.timestamped()->headerValue("k"));
   std::remove(path.c_str());

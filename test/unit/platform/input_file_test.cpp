@@ -7,7 +7,8 @@
 #include <cstdio>
 #include <filesystem>
 #include <string>
-#include <thread>
+
+#include "pipe_feeder.hpp"
 
 #include "CppUTest/TestHarness.h"
 
@@ -49,28 +50,19 @@ TEST(InputFile, EveryLineEndReadsAndALongLineIsSkippedToItsEnd) {
 }
 
 TEST(InputFile, APeekedPrefixIsReadAgainAndNothingIsLostFromAPipe) {
-  int fds[2];
-  CHECK_EQUAL(0, ::pipe(fds));
   std::string big;
   for (int i = 0; i < 100'000; ++i) big += std::to_string(i) + (i % 3 == 0 ? "\r\n" : "\n");
-  std::thread writer([&] {
-    for (std::size_t at = 0; at < big.size();) {
-      const ssize_t n = ::write(fds[1], big.data() + at, std::min<std::size_t>(4093, big.size() - at));
-      if (n <= 0) break;
-      at += static_cast<std::size_t>(n);
-    }
-    ::close(fds[1]);
-  });
+  irbnav::test::PipeFeeder feeder(std::vector<std::uint8_t>(big.begin(), big.end()), 4093);
+  CHECK(feeder.ok());
   InputFile in;
   std::string err;
-  CHECK_TRUE(in.open("/dev/fd/" + std::to_string(fds[0]), err));
+  CHECK_TRUE(in.open(feeder.path(), err));
   CHECK_EQUAL(0u, in.size());  // a pipe's size is unknown
   const auto head = in.peek(5);
   CHECK_EQUAL(5u, head.size());
   CHECK_EQUAL('0', static_cast<char>(head[0]));
   const std::vector<std::string> got = lines(in);
-  writer.join();
-  ::close(fds[0]);
+  feeder.join();
   CHECK_EQUAL(100'000u, got.size());
   CHECK_EQUAL("0", got.front());
   CHECK_EQUAL("99999", got.back());
