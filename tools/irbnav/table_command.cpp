@@ -73,6 +73,10 @@ CommandAction addTableCommand(CLI::App& app) {
   cmd->add_option("--after", o->spec.after_s, "Do not measure the first S seconds")
       ->check(CLI::Range(0.0, 1e6))
       ->capture_default_str();
+  cmd->add_option("--after-fixes", o->spec.after_fixes,
+                  "Do not measure before the N-th fix has arrived (per interval: its capture time plus the latency)")
+      ->check(CLI::Range(0, 1000))
+      ->capture_default_str();
   cmd->add_option("--scalar", o->scalar, "The core's scalar")
       ->check(CLI::IsMember({"double", "float"}))
       ->capture_default_str();

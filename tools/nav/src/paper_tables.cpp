@@ -2,6 +2,8 @@
 
 #include <fmt/format.h>
 
+#include <cmath>
+
 #include "irbnav/tools/imu_denoise.hpp"
 
 namespace irbnav::tools {
@@ -35,6 +37,16 @@ const TableCase* findTableCase(const std::string& id) {
   }
   return nullptr;
 }
+
+namespace {
+
+hal::TimeUs measuredFrom(hal::TimeUs reference_start_us, const TableSpec& spec, const FixPlan& plan) {
+  const double after_fixes_s =
+      spec.after_fixes > 0 ? plan.first_s + (spec.after_fixes - 1) * plan.interval_s + plan.latency_s : 0.0;
+  return reference_start_us + hal::secondsToDuration(std::fmax(spec.after_s, after_fixes_s));
+}
+
+}  // namespace
 
 bool runTables(const TableSpec& spec, TableResult& out, const std::function<void(int, int)>& progress,
                std::string& error) {
@@ -112,7 +124,7 @@ bool runTables(const TableSpec& spec, TableResult& out, const std::function<void
         std::string err;
         replayInput(mem, runner, nullptr, &rows, nullptr, err);
         cell.summary = runner.summary();
-        if (evaluate(truth, rows, truth.front().t_us + hal::secondsToDuration(spec.after_s), cell.eval, err)) {
+        if (evaluate(truth, rows, measuredFrom(truth.front().t_us, spec, plan), cell.eval, err)) {
           cell.ran = true;
         } else {
           cell.why_not = err;
@@ -129,10 +141,11 @@ std::string tablesMarkdown(const TableSpec& spec, const TableResult& r) {
   const std::vector<TableCase>& cases = r.cases;
   s += fmt::format("Input: {} ({}), {} samples over {:.1f} s; reference {}.\n", fmt::join(spec.input.files, " "),
                    r.input_format, r.samples, r.span_s, spec.truth_path);
-  s += fmt::format("Fixes: latency {} s (jitter ±{} s), noise {} m / {:.2f}° per axis, {}; measured after {} s.\n\n",
+  s += fmt::format("Fixes: latency {} s (jitter ±{} s), noise {} m / {:.2f}° per axis, {}; measured after {} s{}.\n\n",
                    spec.fixes.latency_s, spec.fixes.jitter_s, spec.fixes.sigma_pos_m,
                    spec.fixes.sigma_att_rad * 180.0 / 3.14159265358979323846,
-                   spec.fixes.attitude ? "with attitude" : "position only", spec.after_s);
+                   spec.fixes.attitude ? "with attitude" : "position only", spec.after_s,
+                   spec.after_fixes > 0 ? fmt::format(" and after the arrival of fix {}", spec.after_fixes) : "");
   // Side by side: the 2D 67 % error of every case at every interval.
   s += "| method | what |";
   for (double iv : spec.intervals_s) s += fmt::format(" {} s, 2D 67 % |", iv);

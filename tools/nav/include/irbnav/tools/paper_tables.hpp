@@ -48,6 +48,9 @@ struct TableSpec {
   std::vector<double> intervals_s{1.0, 2.0, 5.0};
   FixPlan fixes{};          ///< interval_s is replaced by each interval.
   double after_s = 0.0;     ///< Rows before reference start + after_s are not measured.
+  /// Rows before the arrival of this many fixes (reference start + first capture + (n - 1) intervals +
+  /// latency, per interval) are not measured either: the error once the estimator has fixes to work with.
+  int after_fixes = 0;
   bool use_float = false;
   core::dsp::DenoiseConfig denoise{};  ///< table-3's denoiser (db4, level 7, wden's sqtwolog/soft/sln).
   std::vector<std::string> case_ids;   ///< Empty: every case, in paperCases() order.

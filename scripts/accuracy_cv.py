@@ -1,0 +1,169 @@
+"""Leave-one-phone-out cross-validation of the error-state filter's tuning on the 24 Tyrex walks.
+
+Usage: accuracy_cv.py IRBNAV WALKS_DIR OUT_DIR [--jobs N] [--grid quick|full]   (standard library only)
+
+WALKS_DIR holds one imported walk per folder (imu.csv, truth.csv: `irbnav import-tyrex`), named
+Thibaud_<phone>_<Dist|NoDist>_<mode>. For every configuration of the grid, every walk and every setting
+(IRB-like fixes 2 s late, exact fixes on time, exact fixes 2 s late) it runs `irbnav table` once (intervals
+1, 2 and 5 s, measured after the third fix has arrived) and keeps the 2D 67 % error. Then, for each phone
+in turn, it chooses the configuration with the best score on the other two phones' walks and reports that
+configuration's figures on the held-out phone's walks. The score of a configuration on a set of walks is
+the mean, over settings and intervals, of log(median over the walks of its error / median of holding the
+last fix): every setting weighs alike, whatever its scale. Results are cached in OUT_DIR/runs (a run is
+named by its command line), so a second call only runs what changed. Writes OUT_DIR/cv.json and prints
+the Markdown of docs/accuracy.md's cross-validation section.
+"""
+import argparse
+import concurrent.futures
+import csv
+import hashlib
+import itertools
+import json
+import math
+import os
+import statistics
+import subprocess
+import sys
+
+PHONES = ["iPhone4S", "iPhone5", "Nexus5"]
+INTERVALS = ["1", "2", "5"]
+SETTINGS = [
+    ("irb-2", "IRB-like fixes (0.3 m, 1°), 2 s late", ["--latency", "2", "--sigma-pos", "0.3", "--sigma-att-deg", "1"]),
+    ("exact-0", "exact fixes, on time", ["--latency", "0"]),
+    ("exact-2", "exact fixes, 2 s late", ["--latency", "2"]),
+]
+# The parameters tuned, each an `irbnav table` option, and the values tried. The method is a parameter too.
+GRIDS = {
+    "quick": {
+        "--methods": ["eskf", "eskf-ped"],
+        "--attitude-floor-deg": ["1", "3", "6"],
+        "--noise-scale": ["1", "2", "4"],
+    },
+    "full": {
+        "--methods": ["eskf", "eskf-ped"],
+        "--attitude-floor-deg": ["1", "2", "3", "4.5", "6", "9"],
+        "--noise-scale": ["0.5", "1", "1.5", "2", "3", "4", "6"],
+    },
+}
+
+
+def phone_of(walk):
+    return walk.split("_")[1]
+
+
+def run_table(irbnav, walk_dir, out_dir, args):
+    cmd = [irbnav, "table", "--imu", f"{walk_dir}/imu.csv", "--truth", f"{walk_dir}/truth.csv", "--seed", "1",
+           "--after-fixes", "3"] + args
+    key = hashlib.sha1(" ".join(cmd).encode()).hexdigest()[:16]
+    path = f"{out_dir}/runs/{key}.csv"
+    if not os.path.exists(path):
+        subprocess.run(cmd + ["--csv", path + ".tmp"], check=True, stdout=subprocess.DEVNULL)
+        os.replace(path + ".tmp", path)
+    errors = {}
+    with open(path) as f:
+        for r in csv.DictReader(f):
+            if r["error"] == "2D":
+                t = r["interval_s"].split(".")[0]
+                errors[t] = float(r["p67_m"]) if r["status"] == "ok" else math.inf
+    return errors
+
+
+def config_args(config):
+    return [x for k, v in config for x in (k, v)]
+
+
+def config_name(config):
+    return " ".join(f"{k} {v}" for k, v in config)
+
+
+def score(table, config, walks):
+    """Mean over settings and intervals of log(median error / median hold error) on these walks."""
+    terms = []
+    for s, _, _ in SETTINGS:
+        for t in INTERVALS:
+            m = statistics.median(table[(config, s, w)][t] for w in walks)
+            h = statistics.median(table[("hold", s, w)][t] for w in walks)
+            terms.append(math.log(m / h))
+    return sum(terms) / len(terms)
+
+
+def medians(table, config, walks):
+    return {s: [statistics.median(table[(config, s, w)][t] for w in walks) for t in INTERVALS] for s, _, _ in SETTINGS}
+
+
+def main():
+    ap = argparse.ArgumentParser()
+    ap.add_argument("irbnav")
+    ap.add_argument("walks_dir")
+    ap.add_argument("out_dir")
+    ap.add_argument("--jobs", type=int, default=os.cpu_count() or 1)
+    ap.add_argument("--grid", choices=sorted(GRIDS), default="full")
+    a = ap.parse_args()
+    walks = sorted(d for d in os.listdir(a.walks_dir) if os.path.exists(f"{a.walks_dir}/{d}/truth.csv"))
+    if sorted({phone_of(w) for w in walks}) != sorted(PHONES):
+        sys.exit(f"accuracy_cv.py: {a.walks_dir} must hold walks of {', '.join(PHONES)}")
+    os.makedirs(f"{a.out_dir}/runs", exist_ok=True)
+    grid = GRIDS[a.grid]
+    configs = [tuple(zip(grid.keys(), values)) for values in itertools.product(*grid.values())]
+    jobs = [("hold", s, w, ["--methods", "hold"] + sargs) for s, _, sargs in SETTINGS for w in walks]
+    jobs += [(c, s, w, config_args(c) + sargs) for c in configs for s, _, sargs in SETTINGS for w in walks]
+    table = {}
+    with concurrent.futures.ThreadPoolExecutor(a.jobs) as pool:
+        futures = {pool.submit(run_table, a.irbnav, f"{a.walks_dir}/{w}", a.out_dir, args): (c, s, w)
+                   for c, s, w, args in jobs}
+        for n, f in enumerate(concurrent.futures.as_completed(futures), 1):
+            table[futures[f]] = f.result()
+            if n % 200 == 0 or n == len(jobs):
+                print(f"accuracy_cv.py: {n}/{len(jobs)} runs", file=sys.stderr)
+    folds = []
+    for held in PHONES:
+        train = [w for w in walks if phone_of(w) != held]
+        test = [w for w in walks if phone_of(w) == held]
+        best = min(configs, key=lambda c: score(table, c, train))
+        folds.append({"held_out": held, "chosen": config_name(best), "train_score": score(table, best, train),
+                      "held_out_medians": medians(table, best, test), "hold_medians": medians(table, "hold", test),
+                      "in_sample_medians": medians(table, best, train), "test_walks": test})
+    # The held-out figures of all 24 walks together: each walk scored with the configuration its fold chose.
+    pooled = {}
+    for s, _, _ in SETTINGS:
+        pooled[s] = []
+        for i, t in enumerate(INTERVALS):
+            errs = [table[(next(c for c in configs if config_name(c) == f["chosen"]), s, w)][t]
+                    for f in folds for w in f["test_walks"]]
+            pooled[s].append(statistics.median(errs))
+    hold_all = medians(table, "hold", walks)
+    best_all = min(configs, key=lambda c: score(table, c, walks))
+    result = {"grid": {k: v for k, v in grid.items()}, "folds": folds, "held_out_pooled": pooled,
+              "hold_all": hold_all, "in_sample_best": config_name(best_all),
+              "in_sample_best_medians": medians(table, best_all, walks),
+              "per_config": {config_name(c): {"score_all": score(table, c, walks),
+                                              "medians_all": medians(table, c, walks)} for c in configs}}
+    with open(f"{a.out_dir}/cv.json", "w") as f:
+        json.dump(result, f, indent=1)
+    print(markdown(result))
+
+
+def fmt3(v):
+    return " / ".join(f"{x:.2f}" for x in v)
+
+
+def markdown(r):
+    out = ["| fold: held-out phone | chosen on the other two phones | setting | held out (1 / 2 / 5 s) | "
+           "hold the last fix | ratio | in sample |", "|---|---|---|---|---|---|---|"]
+    for f in r["folds"]:
+        for s, label, _ in SETTINGS:
+            ho, h, ins = f["held_out_medians"][s], f["hold_medians"][s], f["in_sample_medians"][s]
+            out.append(f'| {f["held_out"]} | `{f["chosen"]}` | {label} | {fmt3(ho)} | {fmt3(h)} | '
+                       f'{" / ".join(f"{a / b:.2f}" for a, b in zip(ho, h))} | {fmt3(ins)} |')
+    out += ["", "| all 24 walks, each scored held out | held out (1 / 2 / 5 s) | hold the last fix | ratio | "
+                "in sample (best on all 24) |", "|---|---|---|---|---|"]
+    for s, label, _ in SETTINGS:
+        ho, h, ins = r["held_out_pooled"][s], r["hold_all"][s], r["in_sample_best_medians"][s]
+        out.append(f'| {label} | {fmt3(ho)} | {fmt3(h)} | {" / ".join(f"{a / b:.2f}" for a, b in zip(ho, h))} | '
+                   f'{fmt3(ins)} |')
+    out += ["", f'In sample, the best configuration on all 24 walks is `{r["in_sample_best"]}`.']
+    return "\n".join(out)
+
+
+if __name__ == "__main__":
+    main()
