@@ -1,12 +1,14 @@
 # irbnav_core: the navigation core. Sees Eigen and the hal types only; firmware-grade flags.
 add_library(irbnav_core STATIC
   src/drift_estimator.cpp
+  src/aid_sources.cpp
   src/error_state_filter.cpp
   src/filter_navigator.cpp
   src/dsp/allan_deviation.cpp
   src/dsp/wavelet.cpp
   src/dsp/wavelet_denoise.cpp
   src/fix_queue.cpp
+  src/measurement_update.cpp
   src/gravity.cpp
   src/navigator.cpp
   src/sensor_error_model.cpp

@@ -1,0 +1,92 @@
+#pragma once
+/// @file
+/// The error-state filter's configuration (error_state_filter.hpp has the model, docs/eskf.md the tuning):
+/// the IMU's process noise, the fixes' floors and gate, the pedestrian aiding sources. Plain values, read
+/// by the filter and its aiding sources (aid_sources.hpp); never allocates.
+
+#include "irbnav/core/sensor_error_model.hpp"
+#include "irbnav/core/strapdown.hpp"
+#include "irbnav/hal/time.hpp"
+
+namespace irbnav::core {
+
+/// Continuous-time noise of the IMU, per axis (the filter uses one value for the three axes). The
+/// defaults are a handheld phone's, tuned on one Tyrex walk (iPhone 5, texting; docs/eskf.md): they sit
+/// well above the sensor's white noise because they also carry what the model leaves out (stream time
+/// lags, the lever arm, scale factors).
+struct ProcessNoise {
+  double accel_white_mps2_per_sqrt_hz = 0.03;    ///< Velocity random walk density (m/s/√s).
+  double gyro_white_radps_per_sqrt_hz = 6e-4;    ///< Angle random walk density (rad/√s).
+  double accel_bias_walk_mps2_per_sqrt_s = 1e-4; ///< Accelerometer bias random walk.
+  double gyro_bias_walk_radps_per_sqrt_s = 1e-5; ///< Gyro bias random walk.
+};
+
+/// The densities of a sensor grade: white σ at the reference rate / √rate (the mean of the three axes'
+/// squares), and a bias walk 2σ_b²/τ per second from its Gauss-Markov instability (sensor_error_model.hpp).
+/// `inflation` multiplies every density (unmodelled errors: vibration, scale factor, time lags).
+ProcessNoise processNoiseFromGrade(const SensorGrade& grade, double inflation = 1.0);
+
+/// Pedestrian pseudo-measurements (issue 8 §2; docs/eskf.md has what each does on the real walks), fused
+/// every period_us of prediction, each a scalar update without gate:
+///   level walking: v_u = 0 ± vertical_sigma_mps (a floor, no stairs);
+///   walking speed: |v_h| = s ± speed_sigma_mps, s learnt at the position fixes as an exponential mean of
+///     the filter's own horizontal speed just after each (rate speed_learning_rate; only when its velocity
+///     σ is below speed_learning_max_sigma_mps), used once 3 are in and
+///     only while |v_h| > 0.2 m/s (a direction to constrain along).
+struct PedestrianConfig {
+  bool level_walking = false;
+  double vertical_sigma_mps = 0.1;
+  bool walking_speed = false;
+  double speed_sigma_mps = 0.2;
+  double speed_learning_rate = 0.2;
+  /// A fix teaches the speed only when the filter's horizontal velocity σ after it is below this: with
+  /// sparse fixes its velocity is too poor a teacher (at 5 s intervals the constraint then drove the
+  /// estimate tens of metres off: docs/eskf.md).
+  double speed_learning_max_sigma_mps = 0.15;
+  hal::DurationUs period_us = 250'000;
+  /// The constraints hold for a phone carried with the body (texting, at the ear, in a pocket). A phone
+  /// swinging in the hand rotates faster, and its velocity swings about the walking velocity: while the
+  /// gyro's rms rate (|ω|², exponential mean over activity_tau_us) exceeds this, both constraints pause
+  /// (counted; 0 disables the check). 1.6 rad/s lies between the shared walks' texting and swinging
+  /// rates (docs/eskf.md).
+  double max_gyro_rms_radps = 1.6;
+  hal::DurationUs activity_tau_us = 2'000'000;
+  /// With either constraint on, every process-noise density is multiplied by this: the constraints
+  /// bound the velocity, so the filter can weigh the IMU less (tuned with the sigmas on the iPhone 5
+  /// texting walk, docs/eskf.md).
+  double noise_inflation = 1.4;
+};
+
+struct FilterConfig {
+  StrapdownConfig strapdown{};
+  ProcessNoise noise{};
+  hal::DurationUs covariance_period_us = 50'000;  ///< Covariance propagation block (20 Hz).
+  double init_sigma_vel_mps = 1.5;                ///< Velocity at the first fix: 0 ± this (walking).
+  double init_sigma_accel_bias_mps2 = 0.2;
+  double init_sigma_gyro_bias_radps = 0.01;
+  double init_sigma_att_rad = 0.05;               ///< When the first fix gives no attitude σ.
+  double min_sigma_pos_m = 0.01;                  ///< Floor of a fix's σ (an "exact" fix has σ = 0).
+  /// Floor of a fix attitude's σ, 1°: the fix frame is never exactly the IMU's (on the Tyrex walks 0.6–2.3°
+  /// of misalignment and tens of ms of clock offset; on the rig the camera-to-IMU calibration).
+  double min_sigma_att_rad = 0.0174533;
+  /// χ²(3) = 100, a 10σ gate: it rejects gross mismatches (a wrong scene: metres off) and leaves the
+  /// tuned filter's ordinary innovations alone (99.9 %, 16.27, rejected 10–50 % of the real walks' fixes:
+  /// docs/eskf.md). ≤ 0 turns the gate off.
+  double gate_chi2 = 100.0;
+  /// The gate's distance is taken against S + floor² I: a filter that is optimistic about its own error
+  /// (the 5 s predictions on a phone) must not reject an exact fix 2 m away. With χ² = 100 a position is
+  /// rejected beyond about 10 √(σ² + 1 m²), an attitude beyond about 10 √(σ² + (0.1 rad)²).
+  double gate_floor_pos_m = 1.0;
+  double gate_floor_att_rad = 0.1;
+  /// After this many consecutive gated updates of one kind the next is fused regardless (counted as
+  /// kForced): a filter whose own error grew past the gate would otherwise reject every fix from then on.
+  int gate_lockout = 3;
+  /// The motion nobody measured during an IMU gap (an unplug): the strapdown coasts across it, so the velocity
+  /// and attitude errors grow by this acceleration and rate times the gap, (a Δt)² and (ω Δt)² on their
+  /// variances, besides the sensor noise. A hand-held phone: 2 m/s² and 1 rad/s.
+  double gap_accel_mps2 = 2.0;
+  double gap_rate_radps = 1.0;
+  PedestrianConfig pedestrian{};
+};
+
+}  // namespace irbnav::core

@@ -1,0 +1,123 @@
+// The error-state filter's aiding sources (aid_sources.hpp has the measurement models).
+#include "irbnav/core/aid_sources.hpp"
+
+#include <cmath>
+
+#include "irbnav/core/so3.hpp"
+
+namespace irbnav::core {
+
+namespace {
+
+constexpr int kP = 0;   // δp rows of the error state
+constexpr int kV = 3;   // δv
+constexpr int kTh = 6;  // δθ
+
+}  // namespace
+
+const char* aidName(AidId id) {
+  switch (id) {
+    case AidId::kPositionFix: return "position-fix";
+    case AidId::kAttitudeFix: return "attitude-fix";
+    case AidId::kLevelWalking: return "level-walking";
+    case AidId::kWalkingSpeed: return "walking-speed";
+  }
+  return "?";
+}
+
+AidGate positionFixGate(const FilterConfig& c) { return AidGate{c.gate_chi2, c.gate_floor_pos_m, c.gate_lockout}; }
+AidGate attitudeFixGate(const FilterConfig& c) { return AidGate{c.gate_chi2, c.gate_floor_att_rad, c.gate_lockout}; }
+
+template <typename S>
+BlockMeasurement<S> positionFixMeasurement(const NavState<S>& x, const Vec3<S>& p_n_m, double sigma_m,
+                                           const FilterConfig& c) {
+  return BlockMeasurement<S>{kP, p_n_m - x.p_n_m, static_cast<S>(std::fmax(sigma_m, c.min_sigma_pos_m))};
+}
+
+template <typename S>
+BlockMeasurement<S> attitudeFixMeasurement(const NavState<S>& x, const Quat<S>& q_nb, double sigma_rad,
+                                           const FilterConfig& c) {
+  return BlockMeasurement<S>{kTh, logQuat<S>(q_nb.normalized() * x.q_nb.conjugate()),
+                             static_cast<S>(std::fmax(sigma_rad, c.min_sigma_att_rad))};
+}
+
+template <typename S>
+bool pedestrianDue(PedestrianState<S>& ped, const hal::ImuSample& sample, hal::DurationUs dt_us,
+                   const PedestrianConfig& pc) {
+  if (pc.max_gyro_rms_radps > 0.0) {
+    double w2 = 0.0;
+    for (std::size_t i = 0; i < 3; ++i) {
+      const double w = sample.kind == hal::ImuKind::kRate
+                           ? sample.omega_b_radps[i]
+                           : sample.dtheta_b_rad[i] / hal::durationToSeconds(sample.dt_us > 0 ? sample.dt_us : dt_us);
+      w2 += w * w;
+    }
+    const S a = static_cast<S>(std::fmin(1.0, static_cast<double>(dt_us) / static_cast<double>(pc.activity_tau_us)));
+    ped.gyro_power_radps2 += a * (static_cast<S>(w2) - ped.gyro_power_radps2);
+  }
+  ped.since_update_us += dt_us;
+  if (ped.since_update_us < pc.period_us) return false;
+  ped.since_update_us = 0;
+  return true;
+}
+
+template <typename S>
+bool pedestrianSteady(PedestrianState<S>& ped, const PedestrianConfig& pc) {
+  if (pc.max_gyro_rms_radps > 0.0 &&
+      ped.gyro_power_radps2 > static_cast<S>(pc.max_gyro_rms_radps * pc.max_gyro_rms_radps)) {
+    ++ped.paused;  // a swinging phone: its velocity is not the walker's
+    return false;
+  }
+  return true;
+}
+
+template <typename S>
+RowMeasurement<S> levelWalkingMeasurement(const NavState<S>& x, const PedestrianConfig& pc) {
+  RowMeasurement<S> m;
+  m.h(kV + 2) = S(1);
+  m.r = -x.v_n_mps.z();
+  m.sigma = static_cast<S>(pc.vertical_sigma_mps);
+  return m;
+}
+
+template <typename S>
+bool walkingSpeedMeasurement(const NavState<S>& x, const PedestrianState<S>& ped, const PedestrianConfig& pc,
+                             RowMeasurement<S>& out) {
+  if (ped.speed_samples < 3) return false;
+  const Vec3<S>& v = x.v_n_mps;
+  const S speed = v.template head<2>().norm();
+  if (!(speed > S(0.2))) return false;  // standing: no direction to constrain along
+  out.h.setZero();
+  out.h(kV) = v.x() / speed;
+  out.h(kV + 1) = v.y() / speed;
+  out.r = ped.walking_speed_mps - speed;
+  out.sigma = static_cast<S>(pc.speed_sigma_mps);
+  return true;
+}
+
+template <typename S>
+void learnWalkingSpeed(const NavState<S>& x, const Mat15<S>& p, PedestrianState<S>& ped, const PedestrianConfig& pc) {
+  const S sigma_vh = std::sqrt(std::fmax(p(kV, kV), p(kV + 1, kV + 1)));
+  if (!(sigma_vh < static_cast<S>(pc.speed_learning_max_sigma_mps))) return;
+  const S v = x.v_n_mps.template head<2>().norm();
+  const S rate = static_cast<S>(pc.speed_learning_rate);
+  ped.walking_speed_mps = ped.speed_samples == 0 ? v : ped.walking_speed_mps + rate * (v - ped.walking_speed_mps);
+  ++ped.speed_samples;
+}
+
+#define IRBNAV_AID_SOURCES(S)                                                                                       \
+  template BlockMeasurement<S> positionFixMeasurement(const NavState<S>&, const Vec3<S>&, double,                \
+                                                      const FilterConfig&);                                      \
+  template BlockMeasurement<S> attitudeFixMeasurement(const NavState<S>&, const Quat<S>&, double,                \
+                                                      const FilterConfig&);                                      \
+  template bool pedestrianDue(PedestrianState<S>&, const hal::ImuSample&, hal::DurationUs, const PedestrianConfig&); \
+  template bool pedestrianSteady(PedestrianState<S>&, const PedestrianConfig&);                                   \
+  template RowMeasurement<S> levelWalkingMeasurement(const NavState<S>&, const PedestrianConfig&);                \
+  template bool walkingSpeedMeasurement(const NavState<S>&, const PedestrianState<S>&, const PedestrianConfig&,   \
+                                        RowMeasurement<S>&);                                                     \
+  template void learnWalkingSpeed(const NavState<S>&, const Mat15<S>&, PedestrianState<S>&, const PedestrianConfig&);
+IRBNAV_AID_SOURCES(float)
+IRBNAV_AID_SOURCES(double)
+#undef IRBNAV_AID_SOURCES
+
+}  // namespace irbnav::core
