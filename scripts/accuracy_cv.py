@@ -35,14 +35,19 @@ SETTINGS = [
 # The parameters tuned, each an `irbnav table` option, and the values tried. The method is a parameter too.
 GRIDS = {
     "quick": {
-        "--methods": ["eskf", "eskf-ped"],
-        "--attitude-floor-deg": ["1", "3", "6"],
-        "--noise-scale": ["1", "2", "4"],
+        "--methods": ["eskf-ped"],
+        "--ped-standstill-std": ["0", "0.3"],
+        "--ped-speed-sigma": ["0.2", "0.4"],
+        "--ped-speed-window": ["0", "1"],
     },
     "full": {
-        "--methods": ["eskf", "eskf-ped"],
-        "--attitude-floor-deg": ["1", "2", "3", "4.5", "6", "9"],
-        "--noise-scale": ["0.5", "1", "1.5", "2", "3", "4", "6"],
+        "--methods": ["eskf-ped"],
+        "--attitude-floor-deg": ["1", "2"],
+        "--noise-scale": ["1", "1.5"],
+        "--ped-standstill-std": ["0", "0.3", "0.6"],
+        "--ped-standstill-sigma": ["0.05", "0.2"],
+        "--ped-speed-sigma": ["0.2", "0.4"],
+        "--ped-speed-window": ["0", "1"],
     },
 }
 
@@ -98,12 +103,17 @@ def main():
     ap.add_argument("out_dir")
     ap.add_argument("--jobs", type=int, default=os.cpu_count() or 1)
     ap.add_argument("--grid", choices=sorted(GRIDS), default="full")
+    ap.add_argument("--param", action="append", default=[], metavar="OPTION=V1,V2,...",
+                    help="replaces or adds one parameter of the grid (an irbnav table option and its values)")
     a = ap.parse_args()
     walks = sorted(d for d in os.listdir(a.walks_dir) if os.path.exists(f"{a.walks_dir}/{d}/truth.csv"))
     if sorted({phone_of(w) for w in walks}) != sorted(PHONES):
         sys.exit(f"accuracy_cv.py: {a.walks_dir} must hold walks of {', '.join(PHONES)}")
     os.makedirs(f"{a.out_dir}/runs", exist_ok=True)
-    grid = GRIDS[a.grid]
+    grid = dict(GRIDS[a.grid])
+    for p in a.param:
+        name, _, values = p.partition("=")
+        grid[name] = values.split(",")
     configs = [tuple(zip(grid.keys(), values)) for values in itertools.product(*grid.values())]
     jobs = [("hold", s, w, ["--methods", "hold"] + sargs) for s, _, sargs in SETTINGS for w in walks]
     jobs += [(c, s, w, config_args(c) + sargs) for c in configs for s, _, sargs in SETTINGS for w in walks]

@@ -21,12 +21,15 @@ const char* aidName(AidId id) {
     case AidId::kAttitudeFix: return "attitude-fix";
     case AidId::kLevelWalking: return "level-walking";
     case AidId::kWalkingSpeed: return "walking-speed";
+    case AidId::kStandstill: return "standstill";
   }
   return "?";
 }
 
 AidGate positionFixGate(const FilterConfig& c) { return AidGate{c.gate_chi2, c.gate_floor_pos_m, c.gate_lockout}; }
-AidGate attitudeFixGate(const FilterConfig& c) { return AidGate{c.gate_chi2, c.gate_floor_att_rad, c.gate_lockout}; }
+AidGate attitudeFixGate(const FilterConfig& c) {
+  return AidGate{c.gate_chi2, c.gate_floor_att_rad, c.gate_lockout, c.attitude_reset_on_lockout};
+}
 
 template <typename S>
 BlockMeasurement<S> positionFixMeasurement(const NavState<S>& x, const Vec3<S>& p_n_m, double sigma_m,
@@ -39,6 +42,35 @@ BlockMeasurement<S> attitudeFixMeasurement(const NavState<S>& x, const Quat<S>& 
                                            const FilterConfig& c) {
   return BlockMeasurement<S>{kTh, logQuat<S>(q_nb.normalized() * x.q_nb.conjugate()),
                              static_cast<S>(std::fmax(sigma_rad, c.min_sigma_att_rad))};
+}
+
+int speedWindowSlots(const PedestrianConfig& pc) {
+  if (pc.speed_window_us <= 0 || pc.period_us <= 0) return 0;
+  const hal::DurationUs n = (pc.speed_window_us + pc.period_us / 2) / pc.period_us;
+  return static_cast<int>(n < 1 ? 1 : (n > kSpeedWindowSlots ? kSpeedWindowSlots : n));
+}
+
+template <typename S>
+void addTravel(PedestrianState<S>& ped, const Vec3<S>& dp_n_m, const PedestrianConfig& pc) {
+  if (speedWindowSlots(pc) > 0) ped.travel_now_n_m += dp_n_m.template head<2>();
+}
+
+template <typename S>
+void correctTravel(PedestrianState<S>& ped, const Vec3<S>& dv_n_mps, const PedestrianConfig& pc) {
+  if (speedWindowSlots(pc) == 0) return;
+  const Eigen::Matrix<S, 2, 1> dv = dv_n_mps.template head<2>();
+  const S period_s = static_cast<S>(hal::durationToSeconds(pc.period_us));
+  for (int i = 0; i < ped.travel_filled; ++i) ped.travel_n_m.col(i) += dv * period_s;
+  ped.travel_now_n_m += dv * static_cast<S>(hal::durationToSeconds(ped.since_update_us));
+}
+
+/// The mean horizontal velocity over the full window; false until the window has filled.
+template <typename S>
+bool walkingVelocity(const PedestrianState<S>& ped, const PedestrianConfig& pc, Eigen::Matrix<S, 2, 1>& v) {
+  const int n = speedWindowSlots(pc);
+  if (n == 0 || ped.travel_filled < n) return false;
+  v = ped.travel_n_m.leftCols(n).rowwise().sum() / static_cast<S>(n * hal::durationToSeconds(pc.period_us));
+  return true;
 }
 
 template <typename S>
@@ -55,10 +87,48 @@ bool pedestrianDue(PedestrianState<S>& ped, const hal::ImuSample& sample, hal::D
     const S a = static_cast<S>(std::fmin(1.0, static_cast<double>(dt_us) / static_cast<double>(pc.activity_tau_us)));
     ped.gyro_power_radps2 += a * (static_cast<S>(w2) - ped.gyro_power_radps2);
   }
+  if (pc.standstill) {
+    double f2 = 0.0;
+    for (std::size_t i = 0; i < 3; ++i) {
+      const double f = sample.kind == hal::ImuKind::kRate
+                           ? sample.f_b_mps2[i]
+                           : sample.dv_b_mps[i] / hal::durationToSeconds(sample.dt_us > 0 ? sample.dt_us : dt_us);
+      f2 += f * f;
+    }
+    const S f = static_cast<S>(std::sqrt(f2));
+    if (ped.accel_var_mps4 < S(0)) {
+      ped.accel_mean_mps2 = f;
+      ped.accel_var_mps4 = S(0);
+    } else {
+      const S a =
+          static_cast<S>(std::fmin(1.0, static_cast<double>(dt_us) / static_cast<double>(pc.standstill_tau_us)));
+      const S d = f - ped.accel_mean_mps2;
+      ped.accel_mean_mps2 += a * d;
+      ped.accel_var_mps4 += a * (d * d - ped.accel_var_mps4);
+    }
+  }
   ped.since_update_us += dt_us;
   if (ped.since_update_us < pc.period_us) return false;
   ped.since_update_us = 0;
+  const int n = speedWindowSlots(pc);
+  if (n > 0) {
+    ped.travel_n_m.col(ped.travel_head) = ped.travel_now_n_m;
+    ped.travel_now_n_m.setZero();
+    ped.travel_head = static_cast<std::int8_t>((ped.travel_head + 1) % n);
+    if (ped.travel_filled < n) ++ped.travel_filled;
+  }
   return true;
+}
+
+template <typename S>
+bool standing(const PedestrianState<S>& ped, const PedestrianConfig& pc) {
+  return pc.standstill && ped.accel_var_mps4 >= S(0) &&
+         ped.accel_var_mps4 < static_cast<S>(pc.standstill_accel_std_mps2 * pc.standstill_accel_std_mps2);
+}
+
+template <typename S>
+BlockMeasurement<S> standstillMeasurement(const NavState<S>& x, const PedestrianConfig& pc) {
+  return BlockMeasurement<S>{kV, -x.v_n_mps, static_cast<S>(pc.standstill_sigma_mps)};
 }
 
 template <typename S>
@@ -84,8 +154,9 @@ template <typename S>
 bool walkingSpeedMeasurement(const NavState<S>& x, const PedestrianState<S>& ped, const PedestrianConfig& pc,
                              RowMeasurement<S>& out) {
   if (ped.speed_samples < 3) return false;
-  const Vec3<S>& v = x.v_n_mps;
-  const S speed = v.template head<2>().norm();
+  Eigen::Matrix<S, 2, 1> v = x.v_n_mps.template head<2>();
+  if (speedWindowSlots(pc) > 0 && !walkingVelocity(ped, pc, v)) return false;
+  const S speed = v.norm();
   if (!(speed > S(0.2))) return false;  // standing: no direction to constrain along
   out.h.setZero();
   out.h(kV) = v.x() / speed;
@@ -99,7 +170,9 @@ template <typename S>
 void learnWalkingSpeed(const NavState<S>& x, const Mat15<S>& p, PedestrianState<S>& ped, const PedestrianConfig& pc) {
   const S sigma_vh = std::sqrt(std::fmax(p(kV, kV), p(kV + 1, kV + 1)));
   if (!(sigma_vh < static_cast<S>(pc.speed_learning_max_sigma_mps))) return;
-  const S v = x.v_n_mps.template head<2>().norm();
+  Eigen::Matrix<S, 2, 1> v_h = x.v_n_mps.template head<2>();
+  if (speedWindowSlots(pc) > 0 && !walkingVelocity(ped, pc, v_h)) return;
+  const S v = v_h.norm();
   const S rate = static_cast<S>(pc.speed_learning_rate);
   ped.walking_speed_mps = ped.speed_samples == 0 ? v : ped.walking_speed_mps + rate * (v - ped.walking_speed_mps);
   ++ped.speed_samples;
@@ -112,6 +185,11 @@ void learnWalkingSpeed(const NavState<S>& x, const Mat15<S>& p, PedestrianState<
                                                       const FilterConfig&);                                      \
   template bool pedestrianDue(PedestrianState<S>&, const hal::ImuSample&, hal::DurationUs, const PedestrianConfig&); \
   template bool pedestrianSteady(PedestrianState<S>&, const PedestrianConfig&);                                   \
+  template bool standing(const PedestrianState<S>&, const PedestrianConfig&);                                     \
+  template void addTravel(PedestrianState<S>&, const Vec3<S>&, const PedestrianConfig&);                          \
+  template void correctTravel(PedestrianState<S>&, const Vec3<S>&, const PedestrianConfig&);                      \
+  template bool walkingVelocity(const PedestrianState<S>&, const PedestrianConfig&, Eigen::Matrix<S, 2, 1>&);     \
+  template BlockMeasurement<S> standstillMeasurement(const NavState<S>&, const PedestrianConfig&);                \
   template RowMeasurement<S> levelWalkingMeasurement(const NavState<S>&, const PedestrianConfig&);                \
   template bool walkingSpeedMeasurement(const NavState<S>&, const PedestrianState<S>&, const PedestrianConfig&,   \
                                         RowMeasurement<S>&);                                                     \

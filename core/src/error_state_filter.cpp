@@ -1,6 +1,7 @@
 // The error-state filter (error_state_filter.hpp has the model; docs/eskf.md the derivation and tuning).
 #include "irbnav/core/error_state_filter.hpp"
 
+#include <algorithm>
 #include <cmath>
 
 #include "irbnav/core/so3.hpp"
@@ -114,6 +115,7 @@ void ErrorStateFilter<S>::accumulate(const NavState<S>& before, hal::Status st, 
   if (st == hal::Status::kOk) block.dv_n += sd.state().v_n_mps - before.v_n_mps - sd.gravityN() * dt;
   block.us += dt_us;
   if (st == hal::Status::kGap) {
+    coastAtWalkingVelocity(before, dt_us);
     flushBlock();  // the coasted position's growth from the velocity error, then the unmeasured motion's
     const double dv = config_.gap_accel_mps2 * hal::durationToSeconds(dt_us);
     const double dth = config_.gap_rate_radps * hal::durationToSeconds(dt_us);
@@ -122,10 +124,28 @@ void ErrorStateFilter<S>::accumulate(const NavState<S>& before, hal::Status st, 
   }
   if (block.us >= config_.covariance_period_us) flushBlock();
   const PedestrianConfig& pc = config_.pedestrian;
-  if (pedestrianOn(pc) && pedestrianDue(s_.pedestrian, sample, dt_us, pc)) {
+  if (!pedestrianOn(pc)) return;
+  if (st == hal::Status::kGap) {
+    clearTravel(s_.pedestrian);  // nothing was measured: the window starts again after the gap
+  } else {
+    addTravel<S>(s_.pedestrian, sd.state().p_n_m - before.p_n_m, pc);
+  }
+  if (pedestrianDue(s_.pedestrian, sample, dt_us, pc)) {
     flushBlock();
     applyPedestrian();
   }
+}
+
+template <typename S>
+void ErrorStateFilter<S>::coastAtWalkingVelocity(const NavState<S>& before, hal::DurationUs gap_us) {
+  Eigen::Matrix<S, 2, 1> v_walk;
+  if (!pedestrianOn(config_.pedestrian) || !walkingVelocity(s_.pedestrian, config_.pedestrian, v_walk)) return;
+  // The strapdown coasted at the last velocity, which for a swinging phone is the swing's, not the walker's.
+  const hal::DurationUs coast_us = std::min<hal::DurationUs>(gap_us, config_.strapdown.max_coast_us);
+  NavState<S> x = state();
+  x.p_n_m.template head<2>() += (v_walk - before.v_n_mps.template head<2>()) *
+                                static_cast<S>(hal::durationToSeconds(coast_us));
+  s_.strapdown.reset(x);
 }
 
 template <typename S>
@@ -221,8 +241,24 @@ template <typename S>
 UpdateResult ErrorStateFilter<S>::updateAttitude(const Quat<S>& q_nb, double sigma_rad) {
   if (!s_.initialised || !q_nb.coeffs().allFinite() || !std::isfinite(sigma_rad)) return UpdateResult{};
   flushBlock();
-  return fuse(AidId::kAttitudeFix, attitudeFixMeasurement<S>(state(), q_nb, sigma_rad, config_),
-              attitudeFixGate(config_));
+  const BlockMeasurement<S> m = attitudeFixMeasurement<S>(state(), q_nb, sigma_rad, config_);
+  const UpdateResult out = fuse(AidId::kAttitudeFix, m, attitudeFixGate(config_));
+  if (out.reset) resetAttitude(q_nb, m.sigma);
+  return out;
+}
+
+template <typename S>
+void ErrorStateFilter<S>::resetAttitude(const Quat<S>& q_nb, S sigma_rad) {
+  NavState<S> x = state();
+  x.q_nb = q_nb.normalized();
+  s_.strapdown.reset(x);
+  const S var_v = static_cast<S>(config_.init_sigma_vel_mps * config_.init_sigma_vel_mps);
+  for (const int k : {kV, kTh}) {
+    p_.template middleRows<3>(k).setZero();
+    p_.template middleCols<3>(k).setZero();
+  }
+  p_.template block<3, 3>(kV, kV) = Mat3<S>::Identity() * var_v;
+  p_.template block<3, 3>(kTh, kTh) = Mat3<S>::Identity() * (sigma_rad * sigma_rad);
 }
 
 template <typename S>
@@ -248,6 +284,7 @@ void ErrorStateFilter<S>::inject(const Vec15<S>& dx) {
   c.accel_bias_b_mps2 += dx.template segment<3>(kBa);
   c.gyro_drift_b_radps += dx.template segment<3>(kBg);
   sd.setCorrections(c);
+  correctTravel<S>(s_.pedestrian, dx.template segment<3>(kV), config_.pedestrian);
   const Mat3<S> g = Mat3<S>::Identity() - hat<S>(dth) / S(2);
   p_.template middleRows<3>(kTh) = g.lazyProduct(p_.template middleRows<3>(kTh)).eval();
   p_.template middleCols<3>(kTh) = p_.template middleCols<3>(kTh).lazyProduct(g.transpose()).eval();
@@ -291,11 +328,15 @@ void ErrorStateFilter<S>::restore(const FilterSnapshot<S>& in) {
 template <typename S>
 void ErrorStateFilter<S>::applyPedestrian() {
   const PedestrianConfig& pc = config_.pedestrian;
-  if (!pedestrianSteady(s_.pedestrian, pc)) return;
   const AidGate none{};
-  if (pc.level_walking) fuse(AidId::kLevelWalking, levelWalkingMeasurement<S>(state(), pc), none);
+  const bool stands = standing(s_.pedestrian, pc);
+  if (stands) fuse(AidId::kStandstill, standstillMeasurement<S>(state(), pc), none);
+  const bool steady = pedestrianSteady(s_.pedestrian, pc);
+  if (steady && pc.level_walking) fuse(AidId::kLevelWalking, levelWalkingMeasurement<S>(state(), pc), none);
+  // The window's mean velocity holds for a swinging phone too; the instantaneous one does not.
+  const bool speed_holds = steady || speedWindowSlots(pc) > 0;
   RowMeasurement<S> speed;
-  if (pc.walking_speed && walkingSpeedMeasurement<S>(state(), s_.pedestrian, pc, speed)) {
+  if (!stands && speed_holds && pc.walking_speed && walkingSpeedMeasurement<S>(state(), s_.pedestrian, pc, speed)) {
     fuse(AidId::kWalkingSpeed, speed, none);
   }
 }

@@ -47,6 +47,10 @@ UpdateResult fuseMeasurement(Mat15<S>& p, const BlockMeasurement<S>& m, const Ai
   const S floor = static_cast<S>(gate.floor);
   const Eigen::LLT<Mat3<S>> gated(s + Mat3<S>::Identity() * (floor * floor));
   if (!admit(gate, static_cast<double>(m.r.dot(gated.solve(m.r))), status, out)) return out;
+  if (out.outcome == UpdateOutcome::kForced && gate.reset_on_lockout) {
+    out.reset = true;
+    return out;
+  }
   const Eigen::Matrix<S, 15, 3> gain = p.template middleCols<3>(k).lazyProduct(s_inv);  // K = P Hᵀ S⁻¹
   dx = gain * m.r;
   // Joseph form with H selecting the block k, in place (no 15×15 temporary: the stack of the Cortex-M4F
@@ -70,6 +74,10 @@ UpdateResult fuseMeasurement(Mat15<S>& p, const RowMeasurement<S>& m, const AidG
   if (!(s > S(0))) return out;
   const S floor = static_cast<S>(gate.floor);
   if (!admit(gate, static_cast<double>(m.r * m.r / (s + floor * floor)), status, out)) return out;
+  if (out.outcome == UpdateOutcome::kForced && gate.reset_on_lockout) {
+    out.reset = true;
+    return out;
+  }
   const Vec15<S> gain = ph / s;
   // Joseph form in place, as for a block: A = P - K (h P) = P - K phᵀ (P symmetric), then
   // P' = A - (A hᵀ) Kᵀ + K r² Kᵀ.

@@ -19,9 +19,12 @@ struct FilterOptions {
   double accel_noise = 0.0;  ///< > 0: overrides the model's velocity random walk, m/s/√s
   double gyro_noise = 0.0;   ///< > 0: overrides the model's angle random walk, rad/√s
   double ped_vertical_sigma = 0.1;
-  double ped_speed_sigma = 0.2;
+  double ped_speed_sigma = 0.4;
   double ped_max_gyro_rms = 1.6;  ///< rad/s; 0 keeps the constraints on whatever the phone does
   double ped_noise_inflation = 1.4;
+  double ped_standstill_std = 0.3;  ///< m/s²; 0: no standstill detection
+  double ped_standstill_sigma = 0.2;
+  double ped_speed_window = 1.0;  ///< s; 0: the instantaneous speed
 };
 
 inline void addFilterOptions(CLI::App* cmd, FilterOptions& o) {
@@ -62,6 +65,20 @@ inline void addFilterOptions(CLI::App* cmd, FilterOptions& o) {
                   "eskf-ped: multiplies every noise density (on top of --noise-scale) while the constraints are on")
       ->check(CLI::Range(0.01, 100.0))
       ->capture_default_str();
+  cmd->add_option("--ped-standstill-std", o.ped_standstill_std,
+                  "eskf-ped: the walker stands while the specific force's magnitude varies by less than this "
+                  "(standard deviation over 0.5 s), m/s^2, and zero velocity is fused (0: never)")
+      ->check(CLI::Range(0.0, 10.0))
+      ->capture_default_str();
+  cmd->add_option("--ped-speed-window", o.ped_speed_window,
+                  "eskf-ped: the walking speed constrains the mean velocity over this window, s (0: the "
+                  "instantaneous velocity; at most 1 s)")
+      ->check(CLI::Range(0.0, 1.0))
+      ->capture_default_str();
+  cmd->add_option("--ped-standstill-sigma", o.ped_standstill_sigma,
+                  "eskf-ped: sigma of the zero velocity fused while standing, m/s")
+      ->check(CLI::Range(0.001, 10.0))
+      ->capture_default_str();
 }
 
 inline core::FilterNavigatorConfig filterConfig(const FilterOptions& o) {
@@ -83,6 +100,9 @@ inline core::FilterNavigatorConfig filterConfig(const FilterOptions& o) {
   c.filter.pedestrian.speed_sigma_mps = o.ped_speed_sigma;
   c.filter.pedestrian.max_gyro_rms_radps = o.ped_max_gyro_rms;
   c.filter.pedestrian.noise_inflation = o.ped_noise_inflation;
+  c.filter.pedestrian.standstill_accel_std_mps2 = o.ped_standstill_std;
+  c.filter.pedestrian.standstill_sigma_mps = o.ped_standstill_sigma;
+  c.filter.pedestrian.speed_window_us = hal::secondsToDuration(o.ped_speed_window);
   c.filter.min_sigma_att_rad = o.attitude_floor_deg * M_PI / 180.0;
   return c;
 }

@@ -8,7 +8,7 @@
 // Sizing for a 7 s horizon at 100 Hz (docs/firmware.md, "Memory for a 7 s horizon"): fixes every 1 s up
 // to 5 s late. The paper's navigator needs 2 intervals + the latency of history (7 s); the filter needs
 // the latency plus the spacing of its checkpoints (about one a second: 6 s, 7 checkpoints). 720 samples
-// = 7.2 s, 10 checkpoints, 10 fixes each (the paper's navigator holds the late fix, the 5 after it and
+// = 7.2 s, 9 checkpoints, 10 fixes each (the paper's navigator holds the late fix, the 5 after it and
 // two before). Everything is a member: no heap, no allocation after construction.
 // Producer side: pushFix() from the fix link (an ISR or a second core; one producer). Consumer side:
 // onImu() and step() from the loop. Neither reads a clock: the loop passes its time.
@@ -30,7 +30,7 @@ struct RigSizing {
   static constexpr double kMaxLatencyS = 5.0;
   static constexpr double kHorizonS = 2.0 * kFixIntervalS + kMaxLatencyS;  ///< 7 s
   static constexpr std::size_t kSamples = 720;  ///< The horizon plus 0.2 s of margin.
-  static constexpr std::size_t kCheckpoints = 10;
+  static constexpr std::size_t kCheckpoints = 9;
   static constexpr std::size_t kFixes = 10;
   static constexpr std::size_t kQueue = 8;
   static_assert(kSamples >= core::historyCapacityFor(kRateHz, kFixIntervalS, kMaxLatencyS, 0.2));

@@ -293,6 +293,8 @@ void checkSnapshotContinuesBitForBit() {
   cfg.pedestrian.level_walking = true;
   cfg.pedestrian.walking_speed = true;
   cfg.pedestrian.speed_learning_max_sigma_mps = 10.0;  // learn from every fix: the speed memory is saved too
+  cfg.pedestrian.standstill = true;                    // and the standstill detector's
+  cfg.pedestrian.standstill_accel_std_mps2 = 1.0;
   ErrorStateFilter<S> a(cfg);
   ErrorStateFilter<S> b(cfg);
   irbnav::core::FilterSnapshot<S> snap;
@@ -333,8 +335,10 @@ void checkSnapshotContinuesBitForBit() {
   CHECK(a.corrections().accel_bias_b_mps2 == b.corrections().accel_bias_b_mps2);
   CHECK(a.covariance() == b.covariance());
   CHECK(a.walkingSpeedMps() == b.walkingSpeedMps());
-  // The snapshot is the smaller record: no configuration, half the covariance.
-  CHECK(sizeof(irbnav::core::FilterSnapshot<S>) * 10 < sizeof(ErrorStateFilter<S>) * 6);
+  // The snapshot is the smaller record: no configuration, half the covariance (105 of its 225 values
+  // left out).
+  CHECK(sizeof(irbnav::core::FilterSnapshot<S>) + sizeof(FilterConfig) + 105 * sizeof(S) <=
+        sizeof(ErrorStateFilter<S>));
 }
 }  // namespace
 

@@ -141,6 +141,7 @@ struct FilterEngine final : ReplayRunner::Engine {
     if (c.method == ReplayMethod::kEskfPed) {
       f.filter.pedestrian.level_walking = true;
       f.filter.pedestrian.walking_speed = true;
+      f.filter.pedestrian.standstill = f.filter.pedestrian.standstill_accel_std_mps2 > 0.0;
     }
     return f;
   }

@@ -7,10 +7,17 @@
 ///   attitude fix:  H = [0 0 I 0 0], r = Log(q_fix ⊗ q̂_nb⁻¹) (the navigation-frame attitude error, Solà
 ///                  §7.2), σ = max(σ_fix, min_sigma_att_rad), χ² gate;
 ///   level walking: h δx = δv_u, r = -v̂_u, σ = vertical_sigma_mps (a floor, no stairs), no gate;
-///   walking speed: h δx = (v̂_h / |v̂_h|) · δv_h, r = s - |v̂_h|, σ = speed_sigma_mps, no gate, s learnt at
-///                  the position fixes (learnWalkingSpeed); only once 3 are in and while |v̂_h| > 0.2 m/s.
+///   walking speed: h δx = (v̄_h / |v̄_h|) · δv_h, r = s - |v̄_h|, σ = speed_sigma_mps, no gate, s learnt at
+///                  the position fixes (learnWalkingSpeed); only once 3 are in and while |v̄_h| > 0.2 m/s.
+///                  v̄_h is the instantaneous v̂_h, or (speed_window_us > 0) the mean velocity over the
+///                  window: the propagation's travel over its pedestrian periods (fixes and other updates
+///                  excluded) divided by their length, its error taken as δv_h's (the error constant over
+///                  the window: each injected δv_h is added to the travel of every period in it);
+///   standstill:    H = [0 I 0 0 0], r = -v̂_n, σ = standstill_sigma_mps, no gate, while the specific force's
+///                  magnitude is steady (standing: no steps), whatever the phone's rotation.
 /// The pedestrian sources share a schedule (every period_us of prediction) and an activity check: while the
-/// gyro's rms rate exceeds max_gyro_rms_radps the phone is swinging in the hand, and both pause (counted).
+/// gyro's rms rate exceeds max_gyro_rms_radps the phone is swinging in the hand, and the walking sources
+/// pause (counted); standstill is checked first, and a standing walker gets no walking-speed update.
 /// All state is plain (PedestrianState: part of the filter's state and checkpoints). Never allocates.
 
 #include <array>
@@ -24,19 +31,29 @@
 namespace irbnav::core {
 
 /// The aiding sources, indexing the filter's AidStatus array.
-enum class AidId : std::uint8_t { kPositionFix, kAttitudeFix, kLevelWalking, kWalkingSpeed };
-inline constexpr std::size_t kAidCount = 4;
+enum class AidId : std::uint8_t { kPositionFix, kAttitudeFix, kLevelWalking, kWalkingSpeed, kStandstill };
+inline constexpr std::size_t kAidCount = 5;
 /// A source's name, for reports ("position-fix", ...).
 const char* aidName(AidId id);
+
+/// The most pedestrian periods the walking speed's window holds (1 s at 250 ms).
+inline constexpr int kSpeedWindowSlots = 4;
 
 /// The pedestrian sources' memory.
 template <typename S>
 struct PedestrianState {
+  using Travel = Eigen::Matrix<S, 2, kSpeedWindowSlots>;
+  Travel travel_n_m = Travel::Zero();              ///< Horizontal travel of the last periods (ring).
+  Eigen::Matrix<S, 2, 1> travel_now_n_m = Eigen::Matrix<S, 2, 1>::Zero();  ///< Of the current period.
+  std::int8_t travel_head = 0;                     ///< The slot the next period goes into.
+  std::int8_t travel_filled = 0;
   hal::DurationUs since_update_us = 0;  ///< Prediction since the last pedestrian update.
   S walking_speed_mps = S(0);           ///< Learnt at the fixes.
   S gyro_power_radps2 = S(0);           ///< |ω|², exponential mean over activity_tau_us.
   std::uint32_t paused = 0;             ///< Updates skipped for a swinging phone.
   std::int32_t speed_samples = 0;       ///< Fixes that taught the walking speed.
+  S accel_mean_mps2 = S(0);             ///< |f|, exponential mean over standstill_tau_us (standstill on).
+  S accel_var_mps4 = S(-1);             ///< Its variance about that mean; < 0 before the first sample.
 };
 
 AidGate positionFixGate(const FilterConfig& c);
@@ -50,12 +67,36 @@ BlockMeasurement<S> attitudeFixMeasurement(const NavState<S>& x, const Quat<S>& 
                                            const FilterConfig& c);
 
 /// Whether the pedestrian sources run at all.
-inline bool pedestrianOn(const PedestrianConfig& pc) { return pc.level_walking || pc.walking_speed; }
+inline bool pedestrianOn(const PedestrianConfig& pc) { return pc.level_walking || pc.walking_speed || pc.standstill; }
+/// The number of periods in the walking speed's window (0: instantaneous speed).
+int speedWindowSlots(const PedestrianConfig& pc);
+/// Adds one propagation step's horizontal travel to the current period (speed window on).
+template <typename S>
+void addTravel(PedestrianState<S>& ped, const Vec3<S>& dp_n_m, const PedestrianConfig& pc);
+/// Empties the window (after a gap in the samples: the coasted travel was not measured).
+template <typename S>
+void clearTravel(PedestrianState<S>& ped) {
+  ped.travel_n_m.setZero();
+  ped.travel_now_n_m.setZero();
+  ped.travel_head = 0;
+  ped.travel_filled = 0;
+}
+/// An injected velocity correction, as if it had held over the window (speed window on).
+template <typename S>
+void correctTravel(PedestrianState<S>& ped, const Vec3<S>& dv_n_mps, const PedestrianConfig& pc);
+/// The mean horizontal velocity over the full window, m/s; false without a window or until it has filled.
+template <typename S>
+bool walkingVelocity(const PedestrianState<S>& ped, const PedestrianConfig& pc, Eigen::Matrix<S, 2, 1>& v);
 /// Feeds the activity check with one integrated interval (the sample's raw rate: the bias is far below
 /// the threshold) and advances the schedule; true when the pedestrian updates are due.
 template <typename S>
 bool pedestrianDue(PedestrianState<S>& ped, const hal::ImuSample& sample, hal::DurationUs dt_us,
                    const PedestrianConfig& pc);
+/// True while the walker stands (standstill on, the specific force's magnitude steady).
+template <typename S>
+bool standing(const PedestrianState<S>& ped, const PedestrianConfig& pc);
+template <typename S>
+BlockMeasurement<S> standstillMeasurement(const NavState<S>& x, const PedestrianConfig& pc);
 /// False (and counted) while the phone swings.
 template <typename S>
 bool pedestrianSteady(PedestrianState<S>& ped, const PedestrianConfig& pc);

@@ -16,7 +16,8 @@
 /// makes a measurement of δx, fused by the one gated Joseph-form update (measurement_update.hpp) with
 /// R = σ² I from the source (a fix's σ floored); the fix sources are gated by their Mahalanobis distance
 /// rᵀ (S + floor² I)⁻¹ r against `gate_chi2` (χ²(3) = 100 by default), and a rejected fix changes nothing
-/// unless it is the (gate_lockout + 1)-th of its kind in a row, which is fused (kForced).
+/// unless it is the (gate_lockout + 1)-th of its kind in a row, which is fused (kForced; an attitude resets
+/// the attitude to the fix's and the velocity's covariance instead: attitude_reset_on_lockout).
 /// After each update δx is injected into the nominal state and P is reset with G = I - [δθ/2]× on the
 /// attitude block (Solà §7.2.5). P is symmetrised after every propagation and every reset, so it is
 /// symmetric bit for bit.
@@ -127,10 +128,14 @@ class ErrorStateFilter {
  private:
   void flushBlock();
   void accumulate(const NavState<S>& before, hal::Status st, const hal::ImuSample& sample);
+  /// Across a gap, the coasted horizontal position at the walking speed's window velocity (when it has one).
+  void coastAtWalkingVelocity(const NavState<S>& before, hal::DurationUs gap_us);
   /// The one update: gates and fuses m through fuseMeasurement, counted in the source's status, and injects.
   template <typename M>
   UpdateResult fuse(AidId id, const M& m, const AidGate& gate);
   void inject(const Vec15<S>& dx);
+  /// The attitude to q_nb ± σ and the velocity to its initial σ, both uncorrelated (attitude_reset_on_lockout).
+  void resetAttitude(const Quat<S>& q_nb, S sigma_rad);
   void applyPedestrian();
   void symmetrise();
 

@@ -37,7 +37,7 @@ struct PedestrianConfig {
   bool level_walking = false;
   double vertical_sigma_mps = 0.1;
   bool walking_speed = false;
-  double speed_sigma_mps = 0.2;
+  double speed_sigma_mps = 0.4;
   double speed_learning_rate = 0.2;
   /// A fix teaches the speed only when the filter's horizontal velocity σ after it is below this: with
   /// sparse fixes its velocity is too poor a teacher (at 5 s intervals the constraint then drove the
@@ -55,6 +55,19 @@ struct PedestrianConfig {
   /// bound the velocity, so the filter can weigh the IMU less (tuned with the sigmas on the iPhone 5
   /// texting walk, docs/eskf.md).
   double noise_inflation = 1.4;
+  /// The walking speed's measure: 0 the filter's instantaneous horizontal speed; > 0 its mean velocity over
+  /// this window (whole pedestrian periods, at most kSpeedWindowSlots of them), which a phone swinging in
+  /// the hand carries along with the walker, so this form is not paused for swinging; the speed is then
+  /// also learnt from the window's mean.
+  hal::DurationUs speed_window_us = 1'000'000;
+  /// Standstill (zero velocity): while the specific force's magnitude varies by less than
+  /// standstill_accel_std_mps2 (its standard deviation, exponential over standstill_tau_us) the walker
+  /// stands (no steps: the phone may still turn in the hand), and v_n = 0 ± standstill_sigma_mps is fused
+  /// at each pedestrian update (a three-dimensional measurement, no gate), the walking speed not.
+  bool standstill = false;
+  double standstill_accel_std_mps2 = 0.3;
+  double standstill_sigma_mps = 0.2;
+  hal::DurationUs standstill_tau_us = 500'000;
 };
 
 struct FilterConfig {
@@ -81,6 +94,11 @@ struct FilterConfig {
   /// After this many consecutive gated updates of one kind the next is fused regardless (counted as
   /// kForced): a filter whose own error grew past the gate would otherwise reject every fix from then on.
   int gate_lockout = 3;
+  /// An attitude fix forced past the gate resets the attitude to the fix's (σ² I, uncorrelated) and the
+  /// velocity to 0 ± init_sigma_vel_mps (it was integrated with that wrong attitude) instead of a linearised
+  /// update: an attitude error of tens of degrees, which a gyro stream out of step with the motion causes
+  /// (docs/eskf.md), is beyond what the linearisation can correct.
+  bool attitude_reset_on_lockout = true;
   /// The motion nobody measured during an IMU gap (an unplug): the strapdown coasts across it, so the velocity
   /// and attitude errors grow by this acceleration and rate times the gap, (a Δt)² and (ω Δt)² on their
   /// variances, besides the sensor noise. A hand-held phone: 2 m/s² and 1 rad/s.

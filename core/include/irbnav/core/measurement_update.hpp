@@ -6,7 +6,8 @@
 ///   S = H P Hᵀ + R,  K = P Hᵀ S⁻¹,  δx = K r,  P ← (I - K H) P (I - K H)ᵀ + K R Kᵀ,
 /// with R = σ² I. The gate takes the Mahalanobis distance d² = rᵀ (S + floor² I)⁻¹ r against χ² (a floor
 /// keeps a filter optimistic about its own error from refusing a good measurement); a gated measurement
-/// changes nothing, unless it is the (lockout + 1)-th of its source in a row, which is fused (kForced).
+/// changes nothing, unless it is the (lockout + 1)-th of its source in a row, which is fused (kForced), or
+/// with reset_on_lockout handed back to the source for a reset of the states it measures.
 /// Two forms of H, each with its own arithmetic (both exact in what they leave out):
 ///   - a block: H selects three consecutive states (a position or an attitude fix), S⁻¹ by Cholesky;
 ///   - a row: a scalar measurement h δx (a pedestrian constraint), S a number.
@@ -34,6 +35,8 @@ enum class UpdateOutcome : std::uint8_t { kApplied, kGated, kForced, kInvalid };
 struct UpdateResult {
   UpdateOutcome outcome = UpdateOutcome::kInvalid;
   double mahalanobis2 = 0.0;  ///< rᵀ (S + floor² I)⁻¹ r, the gate's distance
+  /// kForced by a gate with reset_on_lockout: nothing fused, the caller resets the measured states.
+  bool reset = false;
 };
 
 /// A source's gate. chi2 ≤ 0: no gate (every valid measurement is fused).
@@ -41,6 +44,9 @@ struct AidGate {
   double chi2 = 0.0;
   double floor = 0.0;  ///< In the measurement's unit (m, rad, m/s).
   int lockout = 0;
+  /// After the lockout, the measurement is not fused but reported for a reset (UpdateResult::reset): a
+  /// linearised update of an innovation that large (an attitude tens of degrees off) is not to be trusted.
+  bool reset_on_lockout = false;
 };
 
 /// One aiding source's statistics (PX4 EKF2's estimator_aid_source). 16 bytes: it is in every checkpoint

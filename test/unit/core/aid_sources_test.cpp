@@ -1,0 +1,113 @@
+// The pedestrian aiding sources one by one: the standstill detector tells a steady specific force from
+// steps, the walking speed's window measures the mean velocity of its periods and follows an injected
+// correction, and an attitude fix forced past the gate resets the attitude instead of a linearised update.
+#include "irbnav/core/aid_sources.hpp"
+
+#include <cmath>
+
+#include "irbnav/core/error_state_filter.hpp"
+
+#include "CppUTest/TestHarness.h"
+
+using irbnav::core::AidId;
+using irbnav::core::ErrorStateFilter;
+using irbnav::core::FilterConfig;
+using irbnav::core::NavState;
+using irbnav::core::PedestrianConfig;
+using irbnav::core::PedestrianState;
+using irbnav::core::RowMeasurement;
+using irbnav::core::UpdateOutcome;
+using irbnav::hal::ImuSample;
+
+namespace {
+
+ImuSample rateSample(double f_up_mps2) {
+  ImuSample s;
+  s.f_b_mps2 = {0.0, 0.0, f_up_mps2};
+  return s;
+}
+
+/// Feeds 2 s of 100 Hz samples whose vertical specific force is g + wiggle(k); true if standing at the end.
+template <typename F>
+bool standsAfter(F wiggle) {
+  PedestrianConfig pc;
+  pc.standstill = true;
+  PedestrianState<double> ped;
+  for (int k = 0; k < 200; ++k) irbnav::core::pedestrianDue(ped, rateSample(9.81 + wiggle(k)), 10'000, pc);
+  return irbnav::core::standing(ped, pc);
+}
+
+}  // namespace
+
+TEST_GROUP(AidSources){};
+
+TEST(AidSources, StandstillIsASteadySpecificForceAndStepsAreNot) {
+  // A hand-held phone of a standing walker: a few cm/s² of tremor.
+  CHECK_TRUE(standsAfter([](int k) { return 0.05 * std::sin(0.7 * k); }));
+  // Steps at 2 Hz, ±2 m/s² on the vertical specific force.
+  CHECK_FALSE(standsAfter([](int k) { return 2.0 * std::sin(2.0 * M_PI * 2.0 * 0.01 * k); }));
+  PedestrianConfig off;
+  PedestrianState<double> ped;
+  for (int k = 0; k < 200; ++k) irbnav::core::pedestrianDue(ped, rateSample(9.81), 10'000, off);
+  CHECK_FALSE(irbnav::core::standing(ped, off));  // standstill off: never
+}
+
+TEST(AidSources, TheSpeedWindowMeasuresTheMeanVelocityOfItsPeriods) {
+  PedestrianConfig pc;
+  pc.walking_speed = true;
+  pc.speed_window_us = 1'000'000;
+  CHECK_EQUAL(4, irbnav::core::speedWindowSlots(pc));
+  PedestrianState<double> ped;
+  ped.speed_samples = 3;
+  ped.walking_speed_mps = 1.3;
+  NavState<double> x;
+  x.v_n_mps = Eigen::Vector3d(0.0, 5.0, 0.0);  // the instantaneous velocity, which the window ignores
+  RowMeasurement<double> m;
+  for (int k = 0; k < 100; ++k) {
+    CHECK_FALSE(irbnav::core::walkingSpeedMeasurement(x, ped, pc, m));  // until the window fills
+    irbnav::core::addTravel<double>(ped, Eigen::Vector3d(0.01, 0.0, 0.02), pc);  // 1 m/s east
+    irbnav::core::pedestrianDue(ped, rateSample(9.81), 10'000, pc);
+  }
+  CHECK_TRUE(irbnav::core::walkingSpeedMeasurement(x, ped, pc, m));
+  DOUBLES_EQUAL(1.0, m.h(3), 1e-12);
+  DOUBLES_EQUAL(0.0, m.h(4), 1e-12);
+  DOUBLES_EQUAL(0.3, m.r, 1e-9);
+  // A velocity correction of +0.5 m/s east is taken to have held over the whole window.
+  irbnav::core::correctTravel<double>(ped, Eigen::Vector3d(0.5, 0.0, 0.0), pc);
+  CHECK_TRUE(irbnav::core::walkingSpeedMeasurement(x, ped, pc, m));
+  DOUBLES_EQUAL(-0.2, m.r, 1e-9);
+  // Without a window the instantaneous velocity is measured.
+  pc.speed_window_us = 0;
+  CHECK_TRUE(irbnav::core::walkingSpeedMeasurement(x, ped, pc, m));
+  DOUBLES_EQUAL(1.0, m.h(4), 1e-12);
+  DOUBLES_EQUAL(1.3 - 5.0, m.r, 1e-12);
+}
+
+TEST(AidSources, AnAttitudeForcedPastTheGateResetsTheAttitude) {
+  FilterConfig cfg;
+  ErrorStateFilter<double> f(cfg);
+  irbnav::hal::AbsoluteFix fix;
+  fix.t_meas_us = 0;
+  fix.has_attitude = true;
+  fix.sigma_pos_m = 0.3;
+  fix.sigma_att_rad = 0.02;
+  CHECK(f.initialise(fix) == irbnav::hal::Status::kOk);
+  const Eigen::Quaterniond turned(Eigen::AngleAxisd(M_PI / 2.0, Eigen::Vector3d::UnitZ()));
+  for (int i = 0; i < cfg.gate_lockout; ++i) CHECK(f.updateAttitude(turned, 0.02).outcome == UpdateOutcome::kGated);
+  CHECK(f.updateAttitude(turned, 0.02).outcome == UpdateOutcome::kForced);
+  CHECK(f.state().q_nb.angularDistance(turned) < 1e-12);
+  const irbnav::core::Mat15<double> p = f.covariance();
+  const Eigen::Matrix3d att = p.block(6, 6, 3, 3);
+  const Eigen::Matrix3d vel = p.block(3, 3, 3, 3);
+  CHECK(att.isApprox(Eigen::Matrix3d::Identity() * (0.02 * 0.02)));
+  CHECK(vel.isApprox(Eigen::Matrix3d::Identity() * (cfg.init_sigma_vel_mps * cfg.init_sigma_vel_mps)));
+  const Eigen::Matrix<double, 3, 15> att_rows = p.middleRows(6, 3);
+  CHECK(att_rows.leftCols(6).isZero() && att_rows.rightCols(6).isZero());
+  CHECK_EQUAL(1u, f.aidStatus(AidId::kAttitudeFix).forced);
+  // Without the reset the forced fix is a linearised update, which leaves the attitude off.
+  cfg.attitude_reset_on_lockout = false;
+  ErrorStateFilter<double> g(cfg);
+  CHECK(g.initialise(fix) == irbnav::hal::Status::kOk);
+  for (int i = 0; i <= cfg.gate_lockout; ++i) g.updateAttitude(turned, 0.02);
+  CHECK(g.state().q_nb.angularDistance(turned) > 1e-3);
+}
