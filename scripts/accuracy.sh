@@ -5,10 +5,21 @@
 # stream's lag taken off (import-tyrex --stream-lags estimate), and formats the figures as Markdown. With --update-doc
 # it rewrites the part of docs/accuracy.md between its "tables" markers; otherwise it prints the Markdown.
 # Everything it writes goes to build/accuracy/.
+#
+# With --cv [quick|full] it runs the leave-one-phone-out cross-validation of eskf-ped's tuning on all 24 walks
+# instead (scripts/accuracy_cv.py: imports every walk, runs the grid, chooses on two phones and scores on the
+# third; the quick grid, the default, takes about 1 min on two cores, full about 30 min) and rewrites the part of
+# docs/accuracy.md between its "cv" markers.
 set -euo pipefail
 cd "$(dirname "$0")/.."
 update=0
-[ "${1:-}" = "--update-doc" ] && update=1
+cv=""
+case "${1:-}" in
+  --update-doc) update=1 ;;
+  --cv) cv="${2:-quick}" ;;
+  "") ;;
+  *) echo "usage: bash scripts/accuracy.sh [--update-doc | --cv [quick|full]]" >&2; exit 2 ;;
+esac
 data=../shared/data/tyrex
 [ -d "$data" ] || { echo "accuracy.sh: $data not found (the shared recordings are beside the checkout)" >&2; exit 1; }
 cmake --preset host-release > /dev/null
@@ -16,6 +27,26 @@ cmake --build --preset host-release --target irbnav > /dev/null
 irbnav=build/host-release/tools/irbnav/irbnav
 out=build/accuracy
 mkdir -p "$out"
+if [ -n "$cv" ]; then
+  for d in "$data"/ios/* "$data"/android/*; do
+    n=$(basename "$d")
+    [ -f "$data/qualisys/$n.mat" ] || continue
+    [ -f "$out/walks/$n/truth.csv" ] || "$irbnav" import-tyrex "$d" "$data/qualisys/$n.mat" --out "$out/walks/$n" > /dev/null
+  done
+  # The runs are cached by command line: a changed binary must not reuse the last one's.
+  rm -rf "$out/cv/runs"
+  /usr/bin/python3 scripts/accuracy_cv.py "$irbnav" "$out/walks" "$out/cv" --grid "$cv" > "$out/cv.md"
+  /usr/bin/python3 - "$out/cv.md" docs/accuracy.md <<'PY'
+import sys
+tables = open(sys.argv[1]).read()
+doc = open(sys.argv[2]).read()
+begin, end = "<!-- cv:begin (scripts/accuracy.sh --cv) -->", "<!-- cv:end -->"
+i, j = doc.index(begin) + len(begin), doc.index(end)
+open(sys.argv[2], "w").write(doc[:i] + "\n" + tables + "\n" + doc[j:])
+PY
+  echo "accuracy.sh: docs/accuracy.md's cross-validation updated ($cv grid)"
+  exit 0
+fi
 walks="ios/Thibaud_iPhone5_NoDist_Texting ios/Thibaud_iPhone5_NoDist_Swinging android/Thibaud_Nexus5_NoDist_Texting"
 for w in $walks; do
   n=$(basename "$w")

@@ -143,7 +143,9 @@ def main():
             pooled[s].append(statistics.median(errs))
     hold_all = medians(table, "hold", walks)
     best_all = min(configs, key=lambda c: score(table, c, walks))
+    per_walk = {w: {"best": table[(best_all, "irb-2", w)], "hold": table[("hold", "irb-2", w)]} for w in walks}
     result = {"grid": {k: v for k, v in grid.items()}, "folds": folds, "held_out_pooled": pooled,
+              "per_walk_irb_2": per_walk,
               "hold_all": hold_all, "in_sample_best": config_name(best_all),
               "in_sample_best_medians": medians(table, best_all, walks),
               "per_config": {config_name(c): {"score_all": score(table, c, walks),
@@ -158,7 +160,9 @@ def fmt3(v):
 
 
 def markdown(r):
-    out = ["| fold: held-out phone | chosen on the other two phones | setting | held out (1 / 2 / 5 s) | "
+    grid = "; ".join(f"`{k}` {', '.join(v)}" for k, v in r["grid"].items())
+    out = [f"Grid ({len(r['per_config'])} configurations): {grid}.", "",
+           "| fold: held-out phone | chosen on the other two phones | setting | held out (1 / 2 / 5 s) | "
            "hold the last fix | ratio | in sample |", "|---|---|---|---|---|---|---|"]
     for f in r["folds"]:
         for s, label, _ in SETTINGS:
@@ -171,7 +175,11 @@ def markdown(r):
         ho, h, ins = r["held_out_pooled"][s], r["hold_all"][s], r["in_sample_best_medians"][s]
         out.append(f'| {label} | {fmt3(ho)} | {fmt3(h)} | {" / ".join(f"{a / b:.2f}" for a, b in zip(ho, h))} | '
                    f'{fmt3(ins)} |')
-    out += ["", f'In sample, the best configuration on all 24 walks is `{r["in_sample_best"]}`.']
+    out += ["", f'In sample, the best configuration on all 24 walks is `{r["in_sample_best"]}`. Its figures walk by '
+                "walk, IRB-like fixes 2 s late (2D 67 %, m, at 1 / 2 / 5 s):", "",
+            "| walk | eskf-ped | hold the last fix |", "|---|---|---|"]
+    for w, v in r["per_walk_irb_2"].items():
+        out.append(f'| {w} | {fmt3([v["best"][t] for t in INTERVALS])} | {fmt3([v["hold"][t] for t in INTERVALS])} |')
     return "\n".join(out)
 
 
