@@ -4,7 +4,7 @@ Usage: accuracy_cv.py IRBNAV WALKS_DIR OUT_DIR [--jobs N] [--grid quick|full]   
 
 WALKS_DIR holds one imported walk per folder (imu.csv, truth.csv: `irbnav import-tyrex`), named
 Thibaud_<phone>_<Dist|NoDist>_<mode>. For every configuration of the grid, every walk and every setting
-(IRB-like fixes 2 s late, exact fixes on time, exact fixes 2 s late) it runs `irbnav table` once (intervals
+(IRB-like fixes 2 s late, exact fixes on time, exact fixes 2 s late, IRB-like fixes with 5 % outliers) it runs `irbnav table` once (intervals
 1, 2 and 5 s, measured after the third fix has arrived) and keeps the 2D 67 % error. Then, for each phone
 in turn, it chooses the configuration with the best score on the other two phones' walks and reports that
 configuration's figures on the held-out phone's walks. The score of a configuration on a set of walks is
@@ -31,6 +31,9 @@ SETTINGS = [
     ("irb-2", "IRB-like fixes (0.3 m, 1°), 2 s late", ["--latency", "2", "--sigma-pos", "0.3", "--sigma-att-deg", "1"]),
     ("exact-0", "exact fixes, on time", ["--latency", "0"]),
     ("exact-2", "exact fixes, 2 s late", ["--latency", "2"]),
+    ("irb-2-outliers", "IRB-like fixes 2 s late, 5 % of them 5 m and 20° off",
+     ["--latency", "2", "--sigma-pos", "0.3", "--sigma-att-deg", "1", "--outliers", "0.05", "--outlier-m", "5",
+      "--outlier-deg", "20"]),
 ]
 # The parameters tuned, each an `irbnav table` option, and the values tried. The method is a parameter too.
 GRIDS = {
@@ -39,6 +42,7 @@ GRIDS = {
         "--ped-standstill-std": ["0", "0.3"],
         "--ped-speed-sigma": ["0.2", "0.4"],
         "--ped-speed-window": ["0", "1"],
+        "--huber": ["0", "2"],
     },
     "full": {
         "--methods": ["eskf-ped"],
@@ -48,6 +52,7 @@ GRIDS = {
         "--ped-standstill-sigma": ["0.05", "0.2"],
         "--ped-speed-sigma": ["0.2", "0.4"],
         "--ped-speed-window": ["0", "1"],
+        "--huber": ["0", "2"],
     },
 }
 

@@ -26,9 +26,11 @@ const char* aidName(AidId id) {
   return "?";
 }
 
-AidGate positionFixGate(const FilterConfig& c) { return AidGate{c.gate_chi2, c.gate_floor_pos_m, c.gate_lockout}; }
+AidGate positionFixGate(const FilterConfig& c) {
+  return AidGate{c.gate_chi2, c.gate_floor_pos_m, c.gate_lockout, false, c.fix_huber_k};
+}
 AidGate attitudeFixGate(const FilterConfig& c) {
-  return AidGate{c.gate_chi2, c.gate_floor_att_rad, c.gate_lockout, c.attitude_reset_on_lockout};
+  return AidGate{c.gate_chi2, c.gate_floor_att_rad, c.gate_lockout, c.attitude_reset_on_lockout, c.fix_huber_k};
 }
 
 template <typename S>

@@ -2,6 +2,7 @@
 #include "irbnav/core/measurement_update.hpp"
 
 #include <Eigen/Cholesky>  // LLT of the 3×3 innovation covariance (fixed size: no heap)
+#include <cmath>
 
 namespace irbnav::core {
 
@@ -34,8 +35,7 @@ UpdateResult fuseMeasurement(Mat15<S>& p, const BlockMeasurement<S>& m, const Ai
                              Vec15<S>& dx) {
   UpdateResult out;
   const int k = m.first;
-  const S r2 = m.sigma * m.sigma;
-  const Mat3<S> s = p.template block<3, 3>(k, k) + Mat3<S>::Identity() * r2;
+  const Mat3<S> s = p.template block<3, 3>(k, k) + Mat3<S>::Identity() * (m.sigma * m.sigma);
   // S is symmetric positive definite; Cholesky has no absolute determinant threshold (the LU inverse's
   // 1e-5 in float rejected every attitude update: det S ≈ (1e-3 rad)⁶).
   const Eigen::LLT<Mat3<S>> llt(s);
@@ -50,6 +50,18 @@ UpdateResult fuseMeasurement(Mat15<S>& p, const BlockMeasurement<S>& m, const Ai
   if (out.outcome == UpdateOutcome::kForced && gate.reset_on_lockout) {
     out.reset = true;
     return out;
+  }
+  S r2 = m.sigma * m.sigma;
+  if (gate.huber_k > 0.0) {
+    const double d2 = static_cast<double>(m.r.dot(s_inv * m.r));
+    const double limit = gate.huber_k * gate.huber_k * 3.0;
+    if (d2 > limit) {
+      // R / w with w = k √3 / d_S: S and its inverse again with the inflated R.
+      r2 = static_cast<S>(static_cast<double>(r2) * std::sqrt(d2 / limit));
+      const Eigen::LLT<Mat3<S>> weighted(p.template block<3, 3>(k, k) + Mat3<S>::Identity() * r2);
+      if (weighted.info() != Eigen::Success) return UpdateResult{};
+      for (int c = 0; c < 3; ++c) s_inv.col(c) = weighted.solve(Vec3<S>::Unit(c));
+    }
   }
   const Eigen::Matrix<S, 15, 3> gain = p.template middleCols<3>(k).lazyProduct(s_inv);  // K = P Hᵀ S⁻¹
   dx = gain * m.r;

@@ -38,7 +38,7 @@ constexpr Bounds kWalks[] = {
 
 double replayWalk(const tools::TyrexImport& w, tools::ReplayMethod method, double interval_s, double latency_s,
                   tools::EvalResult& ev, double sigma_pos_m = 0.0, double sigma_att_rad = 0.0,
-                  double after_s = 0.0) {
+                  double after_s = 0.0, double outlier_fraction = 0.0) {
   std::vector<tools::ReferencePose> truth;
   std::string err;
   CHECK_TRUE_TEXT(tools::readReference(w.truth_csv, truth, err), err.c_str());
@@ -47,6 +47,9 @@ double replayWalk(const tools::TyrexImport& w, tools::ReplayMethod method, doubl
   plan.latency_s = latency_s;
   plan.sigma_pos_m = sigma_pos_m;
   plan.sigma_att_rad = sigma_att_rad;
+  plan.outlier_fraction = outlier_fraction;  // a wrong scene match: 5 m and 20° off, its σ unchanged
+  plan.outlier_pos_m = 5.0;
+  plan.outlier_att_deg = 20.0;
   tools::ReplayConfig cfg;
   cfg.method = method;
   tools::ReplayRunner runner(cfg, tools::generateFixes(truth, plan));
@@ -138,15 +141,16 @@ TEST(TyrexAccuracy, TheErrorStateFilterOnTheRealWalksMeetsItsDocumentedFigures) 
 
 // eskf-ped with its defaults (chosen by scripts/accuracy_cv.py on the 24 walks) on all 24 walks of
 // ../shared/data/tyrex: the real-time 2D error at 67 %, median over the walks, measured once the third fix
-// has arrived, at fix intervals of 1 / 2 / 5 s, for IRB-like fixes (0.3 m, 1°) 2 s late, exact fixes on time
-// and exact fixes 2 s late, against docs/accuracy.md's figures (× 1.15) and against holding the last fix.
+// has arrived, at fix intervals of 1 / 2 / 5 s, for IRB-like fixes (0.3 m, 1°) 2 s late, exact fixes on time,
+// exact fixes 2 s late, and IRB-like fixes 2 s late of which 5 % are 5 m and 20° off (a wrong scene match),
+// against docs/accuracy.md's figures (× 1.15) and against holding the last fix.
 // The held-out figures of the cross-validation are the script's to report (docs/accuracy.md); this test
 // keeps the defaults from moving unnoticed.
 namespace {
 
 struct CvSetting {
   const char* name;
-  double latency_s, sigma_pos_m, sigma_att_deg;
+  double latency_s, sigma_pos_m, sigma_att_deg, outliers;
   double figure_m[3];    // docs/accuracy.md, eskf-ped's defaults, median over the 24 walks
   double max_ratio[3];   // of holding the last fix's median
 };
@@ -178,32 +182,36 @@ TEST(TyrexAccuracy, ThePedestrianFilterOnThe24WalksHoldsItsFigures) {
   std::string root;
   if (!tyrexRoot(root)) return;
   constexpr CvSetting kSettings[] = {
-      {"IRB-like fixes, 2 s late", 2.0, 0.3, 1.0, {0.83, 1.03, 1.36}, {0.6, 0.65, 0.75}},
-      {"exact fixes, on time", 0.0, 0.0, 0.0, {0.04, 0.10, 0.50}, {0.2, 0.2, 0.45}},
-      {"exact fixes, 2 s late", 2.0, 0.0, 0.0, {0.28, 0.40, 0.89}, {0.25, 0.3, 0.55}},
+      {"IRB-like fixes, 2 s late", 2.0, 0.3, 1.0, 0.0, {0.82, 1.02, 1.38}, {0.6, 0.65, 0.75}},
+      {"exact fixes, on time", 0.0, 0.0, 0.0, 0.0, {0.04, 0.10, 0.52}, {0.2, 0.2, 0.45}},
+      {"exact fixes, 2 s late", 2.0, 0.0, 0.0, 0.0, {0.28, 0.39, 0.90}, {0.25, 0.3, 0.55}},
+      {"IRB-like fixes, 2 s late, 5 % outliers", 2.0, 0.3, 1.0, 0.05, {0.92, 1.21, 1.69}, {0.6, 0.75, 0.85}},
   };
   constexpr double kIntervals[3] = {1.0, 2.0, 5.0};
   const auto walks = allWalks(root);
   CHECK_EQUAL(24u, walks.size());
-  std::vector<double> ped[3][3], hold[3][3];  // [setting][interval], one value per walk
+  constexpr int kNumSettings = 4;
+  std::vector<double> ped[kNumSettings][3], hold[kNumSettings][3];  // [setting][interval], one value per walk
   for (const auto& [platform, walk] : walks) {
     tools::TyrexImport w;
     if (!importWalk(root, platform.c_str(), walk.c_str(), w)) continue;
-    for (int s = 0; s < 3; ++s) {
+    for (int s = 0; s < kNumSettings; ++s) {
       for (int i = 0; i < 3; ++i) {
         const CvSetting& st = kSettings[s];
         const double after_s = 2.0 * kIntervals[i] + st.latency_s;  // the third fix's arrival
         const double att = st.sigma_att_deg * 3.14159265358979323846 / 180.0;
         tools::EvalResult ev, h;
-        replayWalk(w, tools::ReplayMethod::kEskfPed, kIntervals[i], st.latency_s, ev, st.sigma_pos_m, att, after_s);
-        replayWalk(w, tools::ReplayMethod::kHold, kIntervals[i], st.latency_s, h, st.sigma_pos_m, att, after_s);
+        replayWalk(w, tools::ReplayMethod::kEskfPed, kIntervals[i], st.latency_s, ev, st.sigma_pos_m, att, after_s,
+                   st.outliers);
+        replayWalk(w, tools::ReplayMethod::kHold, kIntervals[i], st.latency_s, h, st.sigma_pos_m, att, after_s,
+                   st.outliers);
         ped[s][i].push_back(ev.horizontal.p67_m);
         hold[s][i].push_back(h.horizontal.p67_m);
       }
     }
     std::filesystem::remove_all(scratchFor(walk.c_str()));
   }
-  for (int s = 0; s < 3; ++s) {
+  for (int s = 0; s < kNumSettings; ++s) {
     std::printf("\neskf-ped, %s, median of %zu walks, 2D 67 %%:", kSettings[s].name, ped[s][0].size());
     for (int i = 0; i < 3; ++i) {
       const double m = medianOf(ped[s][i]);

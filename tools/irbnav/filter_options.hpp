@@ -25,6 +25,7 @@ struct FilterOptions {
   double ped_standstill_std = 0.3;  ///< m/s²; 0: no standstill detection
   double ped_standstill_sigma = 0.2;
   double ped_speed_window = 1.0;  ///< s; 0: the instantaneous speed
+  double huber_k = 2.0;           ///< 0: fixes fused in full within the gate
 };
 
 inline void addFilterOptions(CLI::App* cmd, FilterOptions& o) {
@@ -38,6 +39,11 @@ inline void addFilterOptions(CLI::App* cmd, FilterOptions& o) {
       ->capture_default_str();
   cmd->add_option("--gate", o.gate_chi2, "eskf: innovation gate, chi-square of 3 degrees of freedom (0: off)")
       ->check(CLI::Range(0.0, 1e6))
+      ->capture_default_str();
+  cmd->add_option("--huber", o.huber_k,
+                  "eskf: a fix farther than this many sigma from the estimate is weighed down (Huber), not fused in "
+                  "full (0: off)")
+      ->check(CLI::Range(0.0, 100.0))
       ->capture_default_str();
   cmd->add_option("--attitude-floor-deg", o.attitude_floor_deg,
                   "eskf: least attitude sigma a fix is trusted with, deg (the fix frame's misalignment and time offset)")
@@ -96,6 +102,7 @@ inline core::FilterNavigatorConfig filterConfig(const FilterOptions& o) {
   if (o.accel_noise > 0.0) c.filter.noise.accel_white_mps2_per_sqrt_hz = o.accel_noise;
   if (o.gyro_noise > 0.0) c.filter.noise.gyro_white_radps_per_sqrt_hz = o.gyro_noise;
   c.filter.gate_chi2 = o.gate_chi2;
+  c.filter.fix_huber_k = o.huber_k;
   c.filter.pedestrian.vertical_sigma_mps = o.ped_vertical_sigma;
   c.filter.pedestrian.speed_sigma_mps = o.ped_speed_sigma;
   c.filter.pedestrian.max_gyro_rms_radps = o.ped_max_gyro_rms;

@@ -1,6 +1,6 @@
 #pragma once
 // The options that shape IRB-like fixes, shared by `fixes`, `sim` and `table` (tools/nav/fix_generator.hpp):
-// --latency, --jitter, --sigma-pos, --sigma-att-deg, --no-attitude. The interval and the seed stay with each
+// --latency, --jitter, --sigma-pos, --sigma-att-deg, --no-attitude, --outliers, --outlier-m, --outlier-deg. The interval and the seed stay with each
 // command (one takes an interval, another a list of them).
 #include <cmath>
 
@@ -49,6 +49,17 @@ inline void addFixNoiseOptions(CLI::App* cmd, FixPlan& plan, FixNoiseOptions& ex
       ->check(zeroOrRange(limits.min_sigma_att_rad / hal::kRadPerDeg, limits.max_sigma_att_rad / hal::kRadPerDeg))
       ->capture_default_str();
   cmd->add_flag("--no-attitude", extra.no_attitude, "Position-only fixes");
+  cmd->add_option("--outliers", plan.outlier_fraction,
+                  "Fraction of the fixes that are outliers (a wrong scene match), displaced by --outlier-m and "
+                  "turned by --outlier-deg, their sigma unchanged")
+      ->check(CLI::Range(0.0, 1.0))
+      ->capture_default_str();
+  cmd->add_option("--outlier-m", plan.outlier_pos_m, "An outlier's horizontal displacement, m")
+      ->check(CLI::Range(0.0, 1000.0))
+      ->capture_default_str();
+  cmd->add_option("--outlier-deg", plan.outlier_att_deg, "An outlier's attitude error, deg")
+      ->check(CLI::Range(0.0, 180.0))
+      ->capture_default_str();
 }
 
 inline void applyFixNoiseOptions(const FixNoiseOptions& extra, FixPlan& plan) {

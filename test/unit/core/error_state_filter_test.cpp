@@ -412,3 +412,25 @@ TEST(ErrorStateFilter, AGapGrowsTheVelocityAndAttitudeVariancesByTheUnmeasuredMo
   }
   CHECK(after(0, 0) > before(0, 0));  // the coasted position, from the velocity error over the gap
 }
+
+// A wrong scene match claims the usual σ: 5 % of the fixes displaced by 5 m pass the gate (its 1 m floor
+// puts it near 10 m), and the Huber weight keeps them from pulling the estimate their whole way.
+TEST(ErrorStateFilter, HuberWeightingLimitsWhatFivePercentOfFiveMetreOutliersDo) {
+  ScenarioSpec spec;
+  spec.duration_s = 60.0;
+  spec.fix_sigma_pos_m = 0.3;
+  spec.fix_sigma_att_rad = 0.017;
+  Scenario sc(spec);
+  for (std::size_t i = 3; i < sc.fixes().size(); i += 20) sc.fixes()[i].p_n_m[0] += 5.0;
+  FilterConfig full = biasedWalkConfig();
+  full.fix_huber_k = 0.0;
+  FilterConfig huber = biasedWalkConfig();
+  huber.fix_huber_k = 2.0;
+  const RunStats a = runFilter<double>(sc, full);
+  const RunStats b = runFilter<double>(sc, huber);
+  if (verbose()) {
+    std::printf("\n  rms at the fixes: fused in full %.3f m, Huber %.3f m", a.rms_pos_at_fixes_m, b.rms_pos_at_fixes_m);
+  }
+  CHECK(b.rms_pos_at_fixes_m < 0.8 * a.rms_pos_at_fixes_m);
+  CHECK(b.min_eigen > -1e-9);
+}

@@ -141,3 +141,33 @@ TEST(MeasurementUpdate, TheFiltersSourcesCountAndTheirCountsAreInTheCheckpoint) 
   CHECK_EQUAL(1, g.aidStatus(AidId::kPositionFix).gated_in_a_row);
   STRCMP_EQUAL("walking-speed", irbnav::core::aidName(AidId::kWalkingSpeed));
 }
+
+TEST(MeasurementUpdate, HuberWeighsAFarMeasurementDownAsTheDenseUpdateWithRInflated) {
+  const Mat15<double> p0 = someCovariance();
+  BlockMeasurement<double> m{0, Eigen::Vector3d(6.0, -4.0, 2.0), 0.3};
+  AidStatus st;
+  Vec15<double> dx_full, dx_huber, dx_ref;
+  Mat15<double> p_full = p0, p_huber = p0, q = p0;
+  fuseMeasurement<double>(p_full, m, AidGate{}, st, dx_full);
+  const AidGate huber{0.0, 0.0, 0, false, 2.0};
+  CHECK(fuseMeasurement<double>(p_huber, m, huber, st, dx_huber).outcome == UpdateOutcome::kApplied);
+  // The weight the kernel applies: d_S² against S = P_pp + σ² I, w = k √3 / d_S.
+  const Eigen::Matrix3d s = p0.block<3, 3>(0, 0) + Eigen::Matrix3d::Identity() * (m.sigma * m.sigma);
+  const double d2 = m.r.dot(s.inverse() * m.r);
+  CHECK(d2 > 12.0);  // beyond 2 √3 σ: weighed down
+  const double sigma_w = std::sqrt(m.sigma * m.sigma * std::sqrt(d2 / 12.0));
+  Eigen::Matrix<double, 3, 15> h = Eigen::Matrix<double, 3, 15>::Zero();
+  h.block<3, 3>(0, 0).setIdentity();
+  denseUpdate<3>(q, h, m.r, sigma_w, dx_ref);
+  CHECK((dx_huber - dx_ref).norm() < 1e-10 * dx_ref.norm());
+  CHECK((p_huber - q).norm() < 1e-9 * q.norm());
+  CHECK(dx_huber.head<3>().norm() < dx_full.head<3>().norm());
+  // A measurement within 2 √3 σ is fused in full.
+  BlockMeasurement<double> near{0, Eigen::Vector3d(0.05, 0.02, 0.0), 0.3};
+  Mat15<double> p_a = p0, p_b = p0;
+  Vec15<double> dx_a, dx_b;
+  fuseMeasurement<double>(p_a, near, AidGate{}, st, dx_a);
+  fuseMeasurement<double>(p_b, near, huber, st, dx_b);
+  CHECK(dx_a == dx_b);
+  CHECK(p_a == p_b);
+}

@@ -7,10 +7,30 @@
 
 namespace irbnav::tools {
 
+namespace {
+
+void makeOutlier(hal::AbsoluteFix& f, const FixPlan& plan, core::Pcg32& rng) {
+  const double heading = 2.0 * M_PI * rng.uniform();
+  f.p_n_m[0] += plan.outlier_pos_m * std::cos(heading);
+  f.p_n_m[1] += plan.outlier_pos_m * std::sin(heading);
+  if (f.has_attitude && plan.outlier_att_deg > 0.0) {
+    Eigen::Vector3d axis(rng.gaussian(), rng.gaussian(), rng.gaussian());
+    if (axis.norm() == 0.0) axis = Eigen::Vector3d::UnitZ();
+    const Eigen::Quaterniond turn(Eigen::AngleAxisd(plan.outlier_att_deg * M_PI / 180.0, axis.normalized()));
+    Eigen::Quaterniond q = Eigen::Quaterniond(f.q_nb[0], f.q_nb[1], f.q_nb[2], f.q_nb[3]) * turn;
+    q.normalize();
+    if (q.w() < 0.0) q.coeffs() = -q.coeffs();
+    f.q_nb = {q.w(), q.x(), q.y(), q.z()};
+  }
+}
+
+}  // namespace
+
 std::vector<hal::AbsoluteFix> generateFixes(const std::vector<ReferencePose>& reference, const FixPlan& plan) {
   std::vector<hal::AbsoluteFix> out;
   if (reference.size() < 2 || plan.interval_s <= 0.0) return out;
   core::Pcg32 rng(plan.seed, 0x1eb5u);
+  core::Pcg32 outliers(plan.seed, 0x0d1eu);
   const hal::TimeUs t0 = reference.front().t_us + hal::secondsToDuration(plan.first_s);
   const hal::DurationUs step = hal::secondsToDuration(plan.interval_s);
   std::size_t hint = 0;
@@ -39,6 +59,7 @@ std::vector<hal::AbsoluteFix> generateFixes(const std::vector<ReferencePose>& re
       f.q_nb = {q.w(), q.x(), q.y(), q.z()};
       f.sigma_att_rad = plan.sigma_att_rad;
     }
+    if (plan.outlier_fraction > 0.0 && outliers.uniform() < plan.outlier_fraction) makeOutlier(f, plan, outliers);
     f.sequence = static_cast<std::uint32_t>(out.size());
     out.push_back(f);
   }

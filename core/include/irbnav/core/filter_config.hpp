@@ -99,6 +99,9 @@ struct FilterConfig {
   /// update: an attitude error of tens of degrees, which a gyro stream out of step with the motion causes
   /// (docs/eskf.md), is beyond what the linearisation can correct.
   bool attitude_reset_on_lockout = true;
+  /// Huber weighting of the fixes (measurement_update.hpp): a fix beyond huber_k σ of its innovation is
+  /// weighed down instead of fused in full (an IRB fix from a wrong scene claims its usual σ). 0: off.
+  double fix_huber_k = 2.0;
   /// The motion nobody measured during an IMU gap (an unplug): the strapdown coasts across it, so the velocity
   /// and attitude errors grow by this acceleration and rate times the gap, (a Δt)² and (ω Δt)² on their
   /// variances, besides the sensor noise. A hand-held phone: 2 m/s² and 1 rad/s.

@@ -47,6 +47,10 @@ struct AidGate {
   /// After the lockout, the measurement is not fused but reported for a reset (UpdateResult::reset): a
   /// linearised update of an innovation that large (an attitude tens of degrees off) is not to be trusted.
   bool reset_on_lockout = false;
+  /// Huber weighting (block measurements): a fused measurement whose distance against S alone,
+  /// d_S² = rᵀ S⁻¹ r, exceeds k² m (m = 3) is fused with R / w, w = k √m / d_S, so its weight falls as its
+  /// distance grows instead of dropping to zero at the gate (0: off).
+  double huber_k = 0.0;
 };
 
 /// One aiding source's statistics (PX4 EKF2's estimator_aid_source). 16 bytes: it is in every checkpoint

@@ -5,6 +5,9 @@
 /// the reference (linear interpolation) plus N(0, σ_pos²) per axis; attitude: the reference (slerp) turned
 /// by a body-frame rotation vector drawn N(0, σ_att²) per axis (q_fix = q_ref ⊗ exp(δθ/2)). Arrival:
 /// capture + latency + jitter·U(−1, 1), never before the capture. The fix's sigma fields are the σ used.
+/// Outliers (a wrong scene match): each fix with probability outlier_fraction is displaced horizontally by
+/// outlier_pos_m in a uniformly random direction and turned by outlier_att_deg about a uniformly random
+/// axis, its stated σ unchanged; drawn from a stream of their own, so the other fixes' noise stays the same.
 /// Deterministic: the same seed gives the same fixes on every platform (core's PCG32).
 /// Tools layer: allocates.
 
@@ -23,6 +26,9 @@ struct FixPlan {
   double sigma_pos_m = 0.0;
   double sigma_att_rad = 0.0;
   bool attitude = true;        ///< False: position-only fixes.
+  double outlier_fraction = 0.0;
+  double outlier_pos_m = 0.0;
+  double outlier_att_deg = 0.0;
   std::uint64_t seed = 1;
 };
 
