@@ -13,6 +13,20 @@ constexpr int kP = 0;   // δp rows of the error state
 constexpr int kV = 3;   // δv
 constexpr int kTh = 6;  // δθ
 
+/// |x|² of one of a sample's readings (raw): the rate itself, or the increment over its interval (the
+/// integrated interval dt_us when the sample states none).
+double squaredReading(const hal::ImuSample& sample, const std::array<double, 3>& rate,
+                      const std::array<double, 3>& increment, hal::DurationUs dt_us) {
+  double sum = 0.0;
+  for (std::size_t i = 0; i < 3; ++i) {
+    const double x = sample.kind == hal::ImuKind::kRate
+                         ? rate[i]
+                         : increment[i] / hal::durationToSeconds(sample.dt_us > 0 ? sample.dt_us : dt_us);
+    sum += x * x;
+  }
+  return sum;
+}
+
 }  // namespace
 
 const char* aidName(AidId id) {
@@ -79,25 +93,12 @@ template <typename S>
 bool pedestrianDue(PedestrianState<S>& ped, const hal::ImuSample& sample, hal::DurationUs dt_us,
                    const PedestrianConfig& pc) {
   if (pc.max_gyro_rms_radps > 0.0) {
-    double w2 = 0.0;
-    for (std::size_t i = 0; i < 3; ++i) {
-      const double w = sample.kind == hal::ImuKind::kRate
-                           ? sample.omega_b_radps[i]
-                           : sample.dtheta_b_rad[i] / hal::durationToSeconds(sample.dt_us > 0 ? sample.dt_us : dt_us);
-      w2 += w * w;
-    }
+    const double w2 = squaredReading(sample, sample.omega_b_radps, sample.dtheta_b_rad, dt_us);
     const S a = static_cast<S>(std::fmin(1.0, static_cast<double>(dt_us) / static_cast<double>(pc.activity_tau_us)));
     ped.gyro_power_radps2 += a * (static_cast<S>(w2) - ped.gyro_power_radps2);
   }
   if (pc.standstill) {
-    double f2 = 0.0;
-    for (std::size_t i = 0; i < 3; ++i) {
-      const double f = sample.kind == hal::ImuKind::kRate
-                           ? sample.f_b_mps2[i]
-                           : sample.dv_b_mps[i] / hal::durationToSeconds(sample.dt_us > 0 ? sample.dt_us : dt_us);
-      f2 += f * f;
-    }
-    const S f = static_cast<S>(std::sqrt(f2));
+    const S f = static_cast<S>(std::sqrt(squaredReading(sample, sample.f_b_mps2, sample.dv_b_mps, dt_us)));
     if (ped.accel_var_mps4 < S(0)) {
       ped.accel_mean_mps2 = f;
       ped.accel_var_mps4 = S(0);

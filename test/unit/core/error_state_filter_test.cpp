@@ -93,6 +93,15 @@ RunStats runFilter(Scenario& sc, const FilterConfig& cfg, ErrorStateFilter<S>* l
   return st;
 }
 
+/// A minute of the hand-held walk with IRB-like fixes every second (0.3 m, 1°).
+ScenarioSpec noisyMinute() {
+  ScenarioSpec spec;
+  spec.duration_s = 60.0;
+  spec.fix_sigma_pos_m = 0.3;
+  spec.fix_sigma_att_rad = 0.017;
+  return spec;
+}
+
 FilterConfig biasedWalkConfig() {
   FilterConfig cfg;
   cfg.init_sigma_gyro_bias_radps = 0.05;  // the scenario's drift is 0.027 rad/s
@@ -169,11 +178,7 @@ TEST(ErrorStateFilter, AnOutlierIsGatedAndChangesNothing) {
 }
 
 TEST(ErrorStateFilter, FloatFollowsDouble) {
-  ScenarioSpec spec;
-  spec.duration_s = 60.0;
-  spec.fix_sigma_pos_m = 0.3;
-  spec.fix_sigma_att_rad = 0.017;
-  Scenario sc(spec);
+  Scenario sc(noisyMinute());
   ErrorStateFilter<double> d;
   ErrorStateFilter<float> s;
   runFilter<double>(sc, biasedWalkConfig(), &d);
@@ -416,11 +421,7 @@ TEST(ErrorStateFilter, AGapGrowsTheVelocityAndAttitudeVariancesByTheUnmeasuredMo
 // A wrong scene match claims the usual σ: 5 % of the fixes displaced by 5 m pass the gate (its 1 m floor
 // puts it near 10 m), and the Huber weight keeps them from pulling the estimate their whole way.
 TEST(ErrorStateFilter, HuberWeightingLimitsWhatFivePercentOfFiveMetreOutliersDo) {
-  ScenarioSpec spec;
-  spec.duration_s = 60.0;
-  spec.fix_sigma_pos_m = 0.3;
-  spec.fix_sigma_att_rad = 0.017;
-  Scenario sc(spec);
+  Scenario sc(noisyMinute());
   for (std::size_t i = 3; i < sc.fixes().size(); i += 20) sc.fixes()[i].p_n_m[0] += 5.0;
   FilterConfig full = biasedWalkConfig();
   full.fix_huber_k = 0.0;

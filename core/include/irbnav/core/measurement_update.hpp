@@ -22,13 +22,6 @@
 
 namespace irbnav::core {
 
-template <typename S>
-using Mat15 = Eigen::Matrix<S, 15, 15>;
-template <typename S>
-using Vec15 = Eigen::Matrix<S, 15, 1>;
-template <typename S>
-using Row15 = Eigen::Matrix<S, 1, 15>;
-
 /// kForced: beyond the gate, fused anyway after the gate's lockout rejections in a row.
 enum class UpdateOutcome : std::uint8_t { kApplied, kGated, kForced, kInvalid };
 

@@ -14,6 +14,13 @@ template <typename S>
 using Vec3 = Eigen::Matrix<S, 3, 1>;
 template <typename S>
 using Mat3 = Eigen::Matrix<S, 3, 3>;
+/// The error-state filter's 15-dimensional error state, its covariance and a measurement row.
+template <typename S>
+using Vec15 = Eigen::Matrix<S, 15, 1>;
+template <typename S>
+using Mat15 = Eigen::Matrix<S, 15, 15>;
+template <typename S>
+using Row15 = Eigen::Matrix<S, 1, 15>;
 /// Hamilton quaternion, scalar first in every external form (w, x, y, z); Eigen stores x, y, z, w.
 template <typename S>
 using Quat = Eigen::Quaternion<S>;
