@@ -139,9 +139,9 @@ TEST(TyrexAccuracy, TheErrorStateFilterOnTheRealWalksMeetsItsDocumentedFigures) 
   }
 }
 
-// eskf-ped with its defaults (chosen by scripts/accuracy_cv.py on the 24 walks) on all 24 walks of
-// ../shared/data/tyrex: the real-time 2D error at 67 %, median over the walks, measured once the third fix
-// has arrived, at fix intervals of 1 / 2 / 5 s, for IRB-like fixes (0.3 m, 1°) 2 s late, exact fixes on time,
+// eskf-ped with its defaults (chosen by scripts/accuracy_cv.py) on all 24 walks of the shared Tyrex set
+// (docs/accuracy.md): the real-time 2D error at 67 %, median over the walks, once the third fix has
+// arrived, at fix intervals of 1 / 2 / 5 s, for IRB-like fixes (0.3 m, 1°) 2 s late, exact fixes on time,
 // exact fixes 2 s late, and IRB-like fixes 2 s late of which 5 % are 5 m and 20° off (a wrong scene match),
 // against docs/accuracy.md's figures (× 1.15) and against holding the last fix.
 // The held-out figures of the cross-validation are the script's to report (docs/accuracy.md); this test

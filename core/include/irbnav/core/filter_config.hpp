@@ -26,13 +26,16 @@ struct ProcessNoise {
 /// `inflation` multiplies every density (unmodelled errors: vibration, scale factor, time lags).
 ProcessNoise processNoiseFromGrade(const SensorGrade& grade, double inflation = 1.0);
 
-/// Pedestrian pseudo-measurements (issue 8 §2; docs/eskf.md has what each does on the real walks), fused
-/// every period_us of prediction, each a scalar update without gate:
+/// The pedestrian aiding sources (aid_sources.hpp has their measurements; docs/eskf.md what each does on the
+/// real walks), fused every period_us of prediction without a gate:
 ///   level walking: v_u = 0 ± vertical_sigma_mps (a floor, no stairs);
-///   walking speed: |v_h| = s ± speed_sigma_mps, s learnt at the position fixes as an exponential mean of
-///     the filter's own horizontal speed just after each (rate speed_learning_rate; only when its velocity
-///     σ is below speed_learning_max_sigma_mps), used once 3 are in and
-///     only while |v_h| > 0.2 m/s (a direction to constrain along).
+///   walking speed: |v̄_h| = s ± speed_sigma_mps, v̄_h the mean horizontal velocity over speed_window_us (or
+///     the instantaneous one), s learnt at the position fixes as an exponential mean of the filter's own
+///     speed just after each (rate speed_learning_rate; only when its velocity σ is below
+///     speed_learning_max_sigma_mps), used once 3 are in and only while |v̄_h| > 0.2 m/s;
+///   standstill: v = 0 ± standstill_sigma_mps while the specific force's magnitude is steady.
+/// The defaults are eskf-ped's, chosen by cross-validation on the 24 Tyrex walks (docs/accuracy.md); each
+/// source is off until its switch is set.
 struct PedestrianConfig {
   bool level_walking = false;
   double vertical_sigma_mps = 0.1;
