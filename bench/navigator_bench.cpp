@@ -6,7 +6,8 @@
 // Each iteration feeds one fix interval of samples (not timed), then times the one onFix() call
 // (manual timing). Counters: steps replayed per fix and per second, bytes of history (and checkpoints).
 // BM_FilterPredict: the filter's cost per IMU sample (strapdown step plus its share of the 20 Hz
-// covariance propagation), the live path's.
+// covariance propagation), the live path's; /pedestrian with eskf-ped's aiding sources (their detectors
+// per sample, their updates every 250 ms). BM_PedFilterFixArrival: a late fix's replay with them.
 #include <chrono>
 #include <memory>
 #include <vector>
@@ -34,13 +35,22 @@ struct Rig {
   static constexpr std::size_t kExtraBytes = 0;
 };
 
-template <typename S, std::size_t NSamples>
+/// eskf-ped's aiding sources on (level walking, the walking speed's window, standstill), or off (eskf).
+irbnav::core::FilterNavigatorConfig filterConfig(bool pedestrian) {
+  irbnav::core::FilterNavigatorConfig c;
+  c.filter.pedestrian.level_walking = pedestrian;
+  c.filter.pedestrian.walking_speed = pedestrian;
+  c.filter.pedestrian.standstill = pedestrian;
+  return c;
+}
+
+template <typename S, std::size_t NSamples, bool Pedestrian = false>
 struct FilterRig {
   using Samples = irbnav::core::SampleHistory<S, NSamples>;
   irbnav::core::SampleHistory<S, NSamples> samples;
   irbnav::core::FixHistory<S, 16> fixes;
   irbnav::core::CheckpointHistory<S, 16> checkpoints;
-  irbnav::core::FilterNavigator<S> nav{irbnav::core::FilterNavigatorConfig{}, samples, fixes, checkpoints};
+  irbnav::core::FilterNavigator<S> nav{filterConfig(Pedestrian), samples, fixes, checkpoints};
   static constexpr std::size_t kExtraBytes = irbnav::core::CheckpointHistory<S, 16>::kBytes;
 };
 
@@ -98,8 +108,14 @@ void BM_FilterFixArrival_100Hz_2sLate_Float(benchmark::State& s) { fixArrival<Fi
 void BM_FilterFixArrival_100Hz_2sLate_Double(benchmark::State& s) { fixArrival<FilterRig<double, 512>>(s, 100, 2'000'000); }
 void BM_FilterFixArrival_100Hz_5sLate_Float(benchmark::State& s) { fixArrival<FilterRig<float, 1024>>(s, 100, 5'000'000); }
 void BM_FilterFixArrival_100Hz_5sLate_Double(benchmark::State& s) { fixArrival<FilterRig<double, 1024>>(s, 100, 5'000'000); }
+void BM_PedFilterFixArrival_100Hz_2sLate_Float(benchmark::State& s) {
+  fixArrival<FilterRig<float, 512, true>>(s, 100, 2'000'000);
+}
+void BM_PedFilterFixArrival_100Hz_5sLate_Float(benchmark::State& s) {
+  fixArrival<FilterRig<float, 1024, true>>(s, 100, 5'000'000);
+}
 
-template <typename S>
+template <typename S, bool Pedestrian>
 void BM_FilterPredict(benchmark::State& state) {
   const SyntheticImu imu(SyntheticMotion::handheldWalk(), 10'000, irbnav::hal::ImuKind::kRate,
                          irbnav::core::kStandardGravityMps2);
@@ -109,7 +125,7 @@ void BM_FilterPredict(benchmark::State& state) {
   f.t_meas_us = 0;
   f.has_attitude = true;
   for (auto _ : state) {
-    irbnav::core::ErrorStateFilter<S> filter;
+    irbnav::core::ErrorStateFilter<S> filter(filterConfig(Pedestrian).filter);
     filter.primeSample(samples[0]);
     filter.initialise(f);
     for (std::size_t k = 1; k < samples.size(); ++k) filter.predict(samples[k]);
@@ -119,8 +135,10 @@ void BM_FilterPredict(benchmark::State& state) {
       static_cast<double>(samples.size() - 1), benchmark::Counter::kIsIterationInvariantRate | benchmark::Counter::kInvert);
   state.counters["checkpoint_B"] = static_cast<double>(sizeof(irbnav::core::FilterCheckpoint<S>));
 }
-BENCHMARK(BM_FilterPredict<float>)->Name("FilterPredict/float")->Unit(benchmark::kMillisecond);
-BENCHMARK(BM_FilterPredict<double>)->Name("FilterPredict/double")->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_FilterPredict<float, false>)->Name("FilterPredict/float")->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_FilterPredict<double, false>)->Name("FilterPredict/double")->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_FilterPredict<float, true>)->Name("FilterPredict/pedestrian/float")->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_FilterPredict<double, true>)->Name("FilterPredict/pedestrian/double")->Unit(benchmark::kMillisecond);
 
 }  // namespace
 
@@ -132,3 +150,5 @@ BENCHMARK(BM_FilterFixArrival_100Hz_2sLate_Float)->UseManualTime()->Iterations(6
 BENCHMARK(BM_FilterFixArrival_100Hz_2sLate_Double)->UseManualTime()->Iterations(60)->Unit(benchmark::kMicrosecond);
 BENCHMARK(BM_FilterFixArrival_100Hz_5sLate_Float)->UseManualTime()->Iterations(60)->Unit(benchmark::kMicrosecond);
 BENCHMARK(BM_FilterFixArrival_100Hz_5sLate_Double)->UseManualTime()->Iterations(60)->Unit(benchmark::kMicrosecond);
+BENCHMARK(BM_PedFilterFixArrival_100Hz_2sLate_Float)->UseManualTime()->Iterations(60)->Unit(benchmark::kMicrosecond);
+BENCHMARK(BM_PedFilterFixArrival_100Hz_5sLate_Float)->UseManualTime()->Iterations(60)->Unit(benchmark::kMicrosecond);
