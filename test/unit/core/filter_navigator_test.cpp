@@ -3,6 +3,8 @@
 // counted, position-only fixes before the first attitude wait, and whole runs never touch the heap.
 #include "irbnav/core/filter_navigator.hpp"
 
+#include <algorithm>
+
 #include "nav_scenario.hpp"
 
 #include "heap_guard.hpp"
@@ -148,6 +150,8 @@ TEST(FilterNavigator, PedestrianConstraintsReplayBitForBitToo) {
   irbnav::core::FilterNavigatorConfig cfg = walkConfig();
   cfg.filter.pedestrian.level_walking = true;
   cfg.filter.pedestrian.walking_speed = true;
+  cfg.filter.pedestrian.standstill = true;  // with the speed window (a default), its detector's memory too
+  cfg.filter.pedestrian.standstill_accel_std_mps2 = 1.0;
   checkLateEqualsOnTime<double>(
       sc, [](std::size_t i) { return i % 2 == 0 ? DurationUs{2'500'000} : DurationUs{700'000}; },
       irbnav::core::NavLoopConfig{}, cfg);
@@ -203,3 +207,73 @@ void runWithoutHeap() {
 
 IRBNAV_HEAP_TEST(FilterNavigator, WholeRunWithReplaysNeverAllocatesDouble) { runWithoutHeap<double>(); }
 IRBNAV_HEAP_TEST(FilterNavigator, WholeRunWithReplaysNeverAllocatesFloat) { runWithoutHeap<float>(); }
+
+// Fix dropouts of 10 s and 30 s (a camera covered, no scene recognised): the status says coasting once the
+// newest fix is older than coast_after_us, the next fixes bring the estimate back and the status to
+// tracking, and the real-time error grows smoothly: with eskf it never rises by more than 5 cm from one
+// sample to the next; with eskf-ped's sources it rises by up to about 0.24 m at some of their updates (every
+// 250 ms) late in a long dropout, which docs/eskf.md records as a limit.
+namespace {
+
+struct DropoutRun {
+  double worst_rise_m = 0.0;  // the largest rise of the error between two samples inside a dropout
+  double worst_10_m = 0.0, worst_30_m = 0.0, after_m = 0.0;
+  bool coasting_in_each = true, tracking_after_each = true;
+};
+
+bool inDropout(irbnav::hal::TimeUs t) {
+  return (t >= 30 * kUsPerS && t < 40 * kUsPerS) || (t >= 50 * kUsPerS && t < 80 * kUsPerS);
+}
+
+DropoutRun runDropouts(bool pedestrian) {
+  ScenarioSpec spec = noisySpec();
+  spec.duration_s = 100.0;
+  Scenario sc(spec);
+  std::vector<irbnav::hal::AbsoluteFix>& fixes = sc.fixes();
+  fixes.erase(std::remove_if(fixes.begin(), fixes.end(),
+                             [](const irbnav::hal::AbsoluteFix& f) { return inDropout(f.t_meas_us); }),
+              fixes.end());
+  irbnav::core::FilterNavigatorConfig cfg = walkConfig();
+  cfg.filter.pedestrian.level_walking = pedestrian;
+  cfg.filter.pedestrian.walking_speed = pedestrian;
+  cfg.filter.pedestrian.standstill = pedestrian;
+  auto rig = std::make_unique<FilterRig<double>>(cfg);
+  rig->run(sc.samples(), sc.byArrival());
+  DropoutRun r;
+  double prev_err = -1.0;
+  for (const auto& o : rig->outputs) {
+    if (!o.position_valid) continue;
+    const irbnav::hal::TimeUs t = o.state.t_us;
+    const double err = (o.state.p_n_m - sc.truthAt(t).p_n_m).head<2>().norm();
+    if (inDropout(t - kUsPerS / 2) && prev_err >= 0.0) {  // after the last fix before it has been fused
+      r.worst_rise_m = std::fmax(r.worst_rise_m, err - prev_err);
+      double& worst = t < 45 * kUsPerS ? r.worst_10_m : r.worst_30_m;
+      worst = std::fmax(worst, err);
+    }
+    prev_err = err;
+    const bool deep = (t >= 34 * kUsPerS && t < 40 * kUsPerS) || (t >= 54 * kUsPerS && t < 80 * kUsPerS);
+    if (deep && o.status != NavStatus::kCoasting) r.coasting_in_each = false;
+    const bool back = (t >= 45 * kUsPerS && t < 50 * kUsPerS) || t >= 85 * kUsPerS;
+    if (back && o.status != NavStatus::kTracking) r.tracking_after_each = false;
+    if (back) r.after_m = std::fmax(r.after_m, err);
+  }
+  if (std::getenv("IRBNAV_TEST_VERBOSE") != nullptr) {
+    std::printf("\n  %s dropouts: worst 2D error %.2f m (10 s), %.2f m (30 s); worst rise %.3f m; after %.2f m",
+                pedestrian ? "eskf-ped" : "eskf", r.worst_10_m, r.worst_30_m, r.worst_rise_m, r.after_m);
+  }
+  return r;
+}
+
+}  // namespace
+
+TEST(FilterNavigator, FixDropoutsOf10And30SecondsCoastSmoothlyAndSaySo) {
+  for (const bool pedestrian : {false, true}) {
+    const DropoutRun r = runDropouts(pedestrian);
+    CHECK(r.coasting_in_each);
+    CHECK(r.tracking_after_each);
+    CHECK(r.worst_rise_m < (pedestrian ? 0.3 : 0.05));  // 100 Hz at walking speed: about 0.015 m a sample
+    CHECK(r.worst_10_m < 10.0);
+    CHECK(r.worst_30_m < 60.0);
+    CHECK(r.after_m < 2.0);  // back within the fixes' reach 5 s after each dropout
+  }
+}
