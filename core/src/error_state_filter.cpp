@@ -264,9 +264,11 @@ void ErrorStateFilter<S>::resetAttitude(const Quat<S>& q_nb, S sigma_rad) {
 template <typename S>
 template <typename M>
 UpdateResult ErrorStateFilter<S>::fuse(AidId id, const M& m, const AidGate& gate) {
-  Vec15<S> dx;
+  Vec15<S> dx = Vec15<S>::Zero();
   const UpdateResult out = fuseMeasurement<S>(p_, m, gate, s_.aid[static_cast<std::size_t>(id)], dx);
-  if (out.outcome == UpdateOutcome::kApplied || out.outcome == UpdateOutcome::kForced) inject(dx);
+  // A measurement handed back for a reset fused nothing: the caller resets, nothing is injected.
+  const bool fused = out.outcome == UpdateOutcome::kApplied || out.outcome == UpdateOutcome::kForced;
+  if (fused && !out.reset) inject(dx);
   return out;
 }
 

@@ -182,10 +182,10 @@ TEST(TyrexAccuracy, ThePedestrianFilterOnThe24WalksHoldsItsFigures) {
   std::string root;
   if (!tyrexRoot(root)) return;
   constexpr CvSetting kSettings[] = {
-      {"IRB-like fixes, 2 s late", 2.0, 0.3, 1.0, 0.0, {0.82, 1.02, 1.38}, {0.6, 0.65, 0.75}},
+      {"IRB-like fixes, 2 s late", 2.0, 0.3, 1.0, 0.0, {0.79, 1.02, 1.38}, {0.6, 0.65, 0.75}},
       {"exact fixes, on time", 0.0, 0.0, 0.0, 0.0, {0.04, 0.10, 0.52}, {0.2, 0.2, 0.45}},
       {"exact fixes, 2 s late", 2.0, 0.0, 0.0, 0.0, {0.28, 0.39, 0.90}, {0.25, 0.3, 0.55}},
-      {"IRB-like fixes, 2 s late, 5 % outliers", 2.0, 0.3, 1.0, 0.05, {0.92, 1.21, 1.69}, {0.6, 0.75, 0.85}},
+      {"IRB-like fixes, 2 s late, 5 % outliers", 2.0, 0.3, 1.0, 0.05, {0.89, 1.16, 1.69}, {0.6, 0.75, 0.85}},
   };
   constexpr double kIntervals[3] = {1.0, 2.0, 5.0};
   const auto walks = allWalks(root);

@@ -96,6 +96,9 @@ TEST(AidSources, AnAttitudeForcedPastTheGateResetsTheAttitude) {
   for (int i = 0; i < cfg.gate_lockout; ++i) CHECK(f.updateAttitude(turned, 0.02).outcome == UpdateOutcome::kGated);
   CHECK(f.updateAttitude(turned, 0.02).outcome == UpdateOutcome::kForced);
   CHECK(f.state().q_nb.angularDistance(turned) < 1e-12);
+  CHECK(f.state().p_n_m.isZero());                      // nothing else moved: nothing was injected
+  CHECK(f.corrections().accel_bias_b_mps2.isZero());
+  CHECK(f.corrections().gyro_drift_b_radps.isZero());
   const irbnav::core::Mat15<double> p = f.covariance();
   const Eigen::Matrix3d att = p.block(6, 6, 3, 3);
   const Eigen::Matrix3d vel = p.block(3, 3, 3, 3);
