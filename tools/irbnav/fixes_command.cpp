@@ -33,10 +33,15 @@ int run(FixesOptions o) {
                hal::durationToSeconds(ref.back().t_us - ref.front().t_us));
     return 1;
   }
-  const std::string comment = fmt::format(
+  std::string comment = fmt::format(
       "irbnav {} fixes from {}: every {} s from +{} s, latency {} s, jitter ±{} s, sigma {} m / {} deg, {}, seed {}",
       IRBNAV_VERSION, o.truth, o.plan.interval_s, o.plan.first_s, o.plan.latency_s, o.plan.jitter_s,
       o.plan.sigma_pos_m, o.noise.sigma_att_deg, o.plan.attitude ? "with attitude" : "position only", o.plan.seed);
+  if (o.plan.outlier_fraction > 0.0) {
+    // The file says what it holds: outliers claim the usual sigma, so nothing else would tell.
+    comment += fmt::format(", outliers {} ({} m, {} deg)", o.plan.outlier_fraction, o.plan.outlier_pos_m,
+                           o.plan.outlier_att_deg);
+  }
   if (!writeFixes(o.out, fixes, comment, err)) {
     fmt::print(stderr, "irbnav fixes: {}\n", err);
     return 1;
