@@ -4,6 +4,7 @@
 #include <algorithm>
 #include <cmath>
 
+#include "irbnav/core/horizontal_radius.hpp"
 #include "irbnav/core/so3.hpp"
 
 namespace irbnav::core {
@@ -220,6 +221,17 @@ Mat15<S> ErrorStateFilter<S>::covariance() const {
 }
 
 template <typename S>
+S ErrorStateFilter<S>::horizontalRadius95M() const {
+  if (!s_.initialised) return S(-1);
+  const S t = static_cast<S>(hal::durationToSeconds(s_.block.us));
+  const Eigen::Matrix<S, 2, 2> pv = p_.template block<2, 2>(kP, kV);
+  const Eigen::Matrix<S, 2, 2> c =
+      p_.template block<2, 2>(kP, kP) + t * (pv + pv.transpose()) + (t * t) * p_.template block<2, 2>(kV, kV);
+  const S r = horizontalRadius95<S>(c(0, 0), c(0, 1), c(1, 1));
+  return r < S(0) ? r : r * radiusScale();
+}
+
+template <typename S>
 IntegrityFault ErrorStateFilter<S>::integrity(const IntegrityLimits& limits) const {
   if (!s_.initialised) return IntegrityFault::kNone;
   const IntegrityFault f = checkNavState<S>(state(), limits);
@@ -230,8 +242,10 @@ template <typename S>
 UpdateResult ErrorStateFilter<S>::updatePosition(const Vec3<S>& p_n_m, double sigma_m) {
   if (!s_.initialised || !p_n_m.allFinite() || !std::isfinite(sigma_m)) return UpdateResult{};
   flushBlock();
-  const UpdateResult out = fuse(AidId::kPositionFix, positionFixMeasurement<S>(state(), p_n_m, sigma_m, config_),
-                                positionFixGate(config_));
+  const BlockMeasurement<S> m = positionFixMeasurement<S>(state(), p_n_m, sigma_m, config_);
+  learnRadiusScale<S>(s_.radius, m.r.template head<2>(), p_.template block<2, 2>(kP, kP), m.sigma,
+                      config_.radius_learning_fixes);
+  const UpdateResult out = fuse(AidId::kPositionFix, m, positionFixGate(config_));
   const bool fused = out.outcome == UpdateOutcome::kApplied || out.outcome == UpdateOutcome::kForced;
   if (fused && config_.pedestrian.walking_speed) learnWalkingSpeed<S>(state(), p_, s_.pedestrian, config_.pedestrian);
   return out;

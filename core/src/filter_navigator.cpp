@@ -296,6 +296,7 @@ void FilterNavigator<S>::updateOutput() {
     output_.status = lost_ ? NavStatus::kLost : NavStatus::kInitialising;
     output_.position_valid = false;
     output_.fix_age_us = -1;
+    output_.r95_m = S(-1);
     return;
   }
   output_.state = live_.filter.state();
@@ -309,6 +310,7 @@ void FilterNavigator<S>::updateOutput() {
     output_.status = NavStatus::kTracking;
   }
   output_.position_valid = output_.status != NavStatus::kInitialising;
+  output_.r95_m = output_.position_valid ? live_.filter.horizontalRadius95M() : S(-1);
 }
 
 template class FilterNavigator<float>;

@@ -340,6 +340,9 @@ void checkSnapshotContinuesBitForBit() {
   CHECK(a.corrections().accel_bias_b_mps2 == b.corrections().accel_bias_b_mps2);
   CHECK(a.covariance() == b.covariance());
   CHECK(a.walkingSpeedMps() == b.walkingSpeedMps());
+  CHECK(a.radiusScale() == b.radiusScale());  // the radius's learnt scale is in the snapshot too
+  CHECK(a.radiusScale() != static_cast<S>(cfg.radius_scale));
+  CHECK(a.horizontalRadius95M() == b.horizontalRadius95M());
   // The snapshot is the smaller record: no configuration, half the covariance (105 of its 225 values
   // left out).
   CHECK(sizeof(irbnav::core::FilterSnapshot<S>) + sizeof(FilterConfig) + 105 * sizeof(S) <=
@@ -434,4 +437,83 @@ TEST(ErrorStateFilter, HuberWeightingLimitsWhatFivePercentOfFiveMetreOutliersDo)
   }
   CHECK(b.rms_pos_at_fixes_m < 0.8 * a.rms_pos_at_fixes_m);
   CHECK(b.min_eigen > -1e-9);
+}
+
+namespace {
+struct RadiusRun {
+  double within = 0.0;        // share of the samples whose horizontal error is inside the radius
+  double grew_between = 0.0;  // share of the fix intervals over which the radius grew
+  double scale = 0.0;         // the learnt factor at the end
+};
+
+/// The noisy walk with IRB-like fixes every `interval_s` s on time: at every sample, the true horizontal
+/// error against the reported radius.
+RadiusRun runRadius(double interval_s, double radius_scale, int learning, double stated_sigma_factor = 1.0) {
+  ScenarioSpec spec = noisyMinute();
+  spec.fix_interval_s = interval_s;
+  Scenario sc(spec);
+  FilterConfig cfg = biasedWalkConfig();
+  cfg.radius_scale = radius_scale;
+  cfg.radius_learning_fixes = learning;
+  ErrorStateFilter<double> f(cfg);
+  RadiusRun out;
+  std::size_t next_fix = 0, inside = 0, counted = 0, intervals = 0, grew = 0;
+  double r_after_fix = -1.0, r_before_fix = -1.0;
+  for (const irbnav::hal::ImuSample& s : sc.samples()) {
+    f.predict(s);
+    if (f.initialised()) r_before_fix = f.horizontalRadius95M();
+    while (next_fix < sc.fixes().size() && sc.fixes()[next_fix].t_meas_us == s.t_meas_us) {
+      const AbsoluteFix& fx = sc.fixes()[next_fix++];
+      if (!f.initialised()) {
+        f.initialise(fx);
+      } else {
+        f.updatePosition(irbnav::core::toVec3<double>(fx.p_n_m), fx.sigma_pos_m * stated_sigma_factor);
+        f.updateAttitude(irbnav::core::Quat<double>(fx.q_nb[0], fx.q_nb[1], fx.q_nb[2], fx.q_nb[3]), fx.sigma_att_rad);
+        if (r_after_fix > 0.0) {
+          ++intervals;
+          grew += r_before_fix > r_after_fix ? 1 : 0;
+        }
+      }
+      r_after_fix = f.horizontalRadius95M();
+    }
+    if (!f.initialised() || s.t_meas_us < 5'000'000) continue;  // once the biases have settled
+    const double r = f.horizontalRadius95M();
+    CHECK(r > 0.0 && std::isfinite(r));
+    const Eigen::Vector3d e = f.state().p_n_m - sc.truthAt(s.t_meas_us).p_n_m;
+    ++counted;
+    inside += e.head<2>().norm() <= r ? 1 : 0;
+  }
+  out.within = static_cast<double>(inside) / static_cast<double>(counted);
+  out.grew_between = static_cast<double>(grew) / static_cast<double>(intervals);
+  out.scale = f.radiusScale();
+  return out;
+}
+}  // namespace
+
+TEST(ErrorStateFilter, TheRadiusGrowsBetweenFixesAndCoversTheErrorOfASimulatedWalk) {
+  // The simulated walk's sensor is the filter's own noise model, so the covariance is near the error's:
+  // the radius as the covariance says (λ = 1) covers about 95 %, and the learnt λ stays near 1.
+  for (double interval_s : {1.0, 2.0}) {
+    const RadiusRun plain = runRadius(interval_s, 1.0, 0);
+    const RadiusRun learnt = runRadius(interval_s, 1.0, 5);
+    if (verbose()) {
+      std::printf("interval %.0f s: within %.3f (learnt %.3f, lambda %.2f), grew over %.2f of the intervals\n",
+                  interval_s, plain.within, learnt.within, learnt.scale, plain.grew_between);
+    }
+    CHECK(plain.grew_between > 0.99);
+    CHECK(plain.within > 0.90 && plain.within < 0.995);
+    CHECK(learnt.within > 0.85 && learnt.within < 0.995);  // λ from 5 fixes is noisy: ±20 %
+    CHECK(learnt.scale > 0.7 && learnt.scale < 1.5);
+  }
+  // Fixes that state a third of their noise make the filter understate its error: its radius covers much
+  // less, and the scale learnt from the fixes' innovations brings it back.
+  const RadiusRun over = runRadius(1.0, 1.0, 0, 1.0 / 3.0);
+  const RadiusRun over_learnt = runRadius(1.0, 1.0, 5, 1.0 / 3.0);
+  if (verbose()) {
+    std::printf("overconfident: within %.3f, learnt %.3f (lambda %.2f)\n", over.within, over_learnt.within,
+                over_learnt.scale);
+  }
+  CHECK(over.within < 0.85);
+  CHECK(over_learnt.scale > 1.3);
+  CHECK(over_learnt.within > over.within + 0.05);
 }

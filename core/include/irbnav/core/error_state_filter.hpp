@@ -33,6 +33,7 @@
 
 #include "irbnav/core/aid_sources.hpp"
 #include "irbnav/core/filter_config.hpp"
+#include "irbnav/core/horizontal_radius.hpp"
 #include "irbnav/core/integrity.hpp"
 #include "irbnav/core/measurement_update.hpp"
 #include "irbnav/core/nav_state.hpp"
@@ -69,6 +70,7 @@ struct FilterState {
   CovarianceBlock<S> block{};
   PedestrianState<S> pedestrian{};
   std::array<AidStatus, kAidCount> aid{};
+  RadiusCalibration<S> radius{};
   bool initialised = false;
 };
 
@@ -107,6 +109,13 @@ class ErrorStateFilter {
   const ImuCorrections<S>& corrections() const { return s_.strapdown.corrections(); }
   /// The covariance with the pending block propagated (a copy: the filter's own is advanced lazily).
   Mat15<S> covariance() const;
+  /// The horizontal 95 % radius of the position error, m (horizontal_radius.hpp), times radiusScale():
+  /// from the covariance as last propagated with the pending block's δp += T δv (cheap enough for every
+  /// sample); negative before initialise().
+  S horizontalRadius95M() const;
+  /// The factor of the reported radius over the covariance's: FilterConfig::radius_scale times the scale λ
+  /// learnt from the fixes (1 while radius_learning_fixes is 0).
+  S radiusScale() const { return static_cast<S>(config_.radius_scale) * core::radiusScale(s_.radius); }
   /// The nominal state and the covariance's diagonal against the integrity limits (integrity.hpp): cheap
   /// enough for every sample (the covariance as last propagated, at most one block behind).
   IntegrityFault integrity(const IntegrityLimits& limits) const;

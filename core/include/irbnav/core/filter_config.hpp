@@ -110,6 +110,14 @@ struct FilterConfig {
   /// variances, besides the sensor noise. A hand-held phone: 2 m/s² and 1 rad/s.
   double gap_accel_mps2 = 2.0;
   double gap_rate_radps = 1.0;
+  /// The reported horizontal 95 % radius (ErrorStateFilter::horizontalRadius95M) is radius_scale × λ times
+  /// the covariance's: the covariance of a filter tuned for accuracy is not the error's. λ is learnt from
+  /// the position fixes' innovations (horizontal_radius.hpp), settling over radius_learning_fixes fixes
+  /// (0: λ = 1); radius_scale is for what the innovations do not show (the latency's part of the horizon,
+  /// the tails). docs/accuracy.md, "Uncertainty", says how both were chosen and what the radius covers on
+  /// walks they were not chosen on.
+  double radius_scale = 1.45;
+  int radius_learning_fixes = 5;
   PedestrianConfig pedestrian{};
 };
 

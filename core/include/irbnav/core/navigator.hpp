@@ -128,6 +128,9 @@ struct NavOutput {
   NavStatus status = NavStatus::kInitialising;
   hal::DurationUs fix_age_us = -1;  ///< State time minus the newest applied fix's capture time; -1 before any fix.
   bool position_valid = false;      ///< False while initialising.
+  /// The horizontal 95 % radius of the position error, m (the error-state filter's: horizontal_radius.hpp);
+  /// negative when the estimator has no covariance (the paper's method) or the position is not valid.
+  S r95_m = S(-1);
   bool replay_pending = false;      ///< A fix was accepted but its replay has not caught up yet.
 };
 
