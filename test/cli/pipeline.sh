@@ -27,6 +27,13 @@ expect 0 "^2D +[0-9.]+ +[0-9.]+ +[0-9.]+" "${irbnav[@]}" eval --truth "$dir/w/tr
   --after 5 --plot "$dir/p.svg" --fixes "$dir/f2.csv"
 grep -q "<svg" "$dir/p.svg" || fail "eval --plot wrote no SVG"
 expect 0 '"horizontal": \{' "${irbnav[@]}" eval --truth "$dir/w/truth.csv" --traj "$dir/t.csv" --json
+# The filter's rows carry the 95 % radius, and eval measures what it covers; the paper's method has none.
+expect 0 "fixes: 31 in the file" "${irbnav[@]}" replay --imu "$dir/w/imu.bin" --fixes "$dir/f2.csv" --method eskf \
+  --out "$dir/te.csv" --quiet
+awk -F, '$14 == "tracking" && !($13 > 0) { bad = 1 } END { exit bad }' "$dir/te.csv" || fail "an eskf row without r95_m"
+expect 0 "2D error within the 95 % radius \(r95_m\): [0-9.]+ % of [0-9]+ rows" "${irbnav[@]}" eval \
+  --truth "$dir/w/truth.csv" --traj "$dir/te.csv" --after 5
+grep -v '^#' "$dir/t.csv" | awk -F, 'NR > 1 && $13 != "" { bad = 1 } END { exit bad }' || fail "a dabove row with r95_m"
 expect 0 "method hold" "${irbnav[@]}" replay --imu "$dir/w/imu.csv" --fixes "$dir/w/fixes.csv" --method hold \
   --out "$dir/th.csv"
 expect 0 "### table-4" "${irbnav[@]}" table --imu "$dir/w/imu.bin" --truth "$dir/w/truth.csv" --intervals 1,5 \

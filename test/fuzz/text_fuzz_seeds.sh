@@ -28,6 +28,11 @@ t_s,e_m,n_m,u_m,qw,qx,qy,qz,ve_mps,vn_mps,vu_mps,fix_age_s,status
 0.000000,,,,,,,,,,,,initialising
 0.010000,0.1,0.2,1.3,1.000000000,0.000000000,0.000000000,0.000000000,1.0,0.0,0.0,0.010000,tracking
 CSV
+seed 2 <<'CSV'
+t_s,e_m,n_m,u_m,qw,qx,qy,qz,ve_mps,vn_mps,vu_mps,fix_age_s,r95_m,status
+0.000000,,,,,,,,,,,,,initialising
+0.010000,0.1,0.2,1.3,1.000000000,0.000000000,0.000000000,0.000000000,1.0,0.0,0.0,0.010000,0.8125,tracking
+CSV
 seed 3 <<'CSV'
 t_s,ax_mps2,ay_mps2,az_mps2,gx_radps,gy_radps,gz_radps
 0.000000,0.1,0.2,9.8,0.01,0.02,0.03

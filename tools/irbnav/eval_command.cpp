@@ -50,7 +50,10 @@ int run(const EvalOptions& o) {
                               {"rows_outside_reference", r.rows_outside},
                               {"east", statsJson(r.east)},
                               {"north", statsJson(r.north)},
-                              {"horizontal", statsJson(r.horizontal)}};
+                              {"horizontal", statsJson(r.horizontal)},
+                              {"rows_with_r95", r.rows_with_radius},
+                              {"within_r95", r.rows_with_radius == 0 ? nlohmann::json(nullptr)
+                                                                     : nlohmann::json(r.withinRadius())}};
     fmt::print(report, "{}\n", j.dump(2));
   } else {
     fmt::print(report, "irbnav eval: {} against {} (after {} s)\n", o.traj, o.truth, o.after_s);
@@ -60,6 +63,10 @@ int run(const EvalOptions& o) {
     for (const auto& [name, s] : {std::pair<const char*, const ErrorStats&>{"E", r.east}, {"N", r.north},
                                   {"2D", r.horizontal}}) {
       fmt::print(report, "{:<6} {:>9.3f} {:>9.3f} {:>9.3f} {:>9.3f}\n", name, s.mean_m, s.p67_m, s.p95_m, s.max_m);
+    }
+    if (r.rows_with_radius > 0) {
+      fmt::print(report, "2D error within the 95 % radius (r95_m): {:.1f} % of {} rows\n", 100.0 * r.withinRadius(),
+                 r.rows_with_radius);
     }
   }
   if (!o.plot.empty()) {

@@ -26,6 +26,8 @@ struct FilterOptions {
   double ped_standstill_sigma = 0.2;
   double ped_speed_window = 1.0;  ///< s; 0: the instantaneous speed
   double huber_k = 2.0;           ///< 0: fixes fused in full within the gate
+  double radius_scale = core::FilterConfig{}.radius_scale;  ///< The reported radius over the learnt one
+  int radius_learning = core::FilterConfig{}.radius_learning_fixes;  ///< 0: the scale is not learnt
 };
 
 inline void addFilterOptions(CLI::App* cmd, FilterOptions& o) {
@@ -44,6 +46,16 @@ inline void addFilterOptions(CLI::App* cmd, FilterOptions& o) {
                   "eskf: a fix farther than this many sigma from the estimate is weighed down (Huber), not fused in "
                   "full (0: off)")
       ->check(CLI::Range(0.0, 100.0))
+      ->capture_default_str();
+  cmd->add_option("--radius-scale", o.radius_scale,
+                  "eskf: the r95_m column is this times the 95 % radius of the covariance scaled as learnt (docs/accuracy.md, "
+                  "\"Uncertainty\")")
+      ->check(CLI::Range(0.01, 100.0))
+      ->capture_default_str();
+  cmd->add_option("--radius-learning", o.radius_learning,
+                  "eskf: the radius's scale is learnt from the fixes' innovations, settling over this many fixes "
+                  "(0: it stays --radius-scale)")
+      ->check(CLI::Range(0, 1000))
       ->capture_default_str();
   cmd->add_option("--attitude-floor-deg", o.attitude_floor_deg,
                   "eskf: least attitude sigma a fix is trusted with, deg (the fix frame's misalignment and time offset)")
@@ -103,6 +115,8 @@ inline core::FilterNavigatorConfig filterConfig(const FilterOptions& o) {
   if (o.gyro_noise > 0.0) c.filter.noise.gyro_white_radps_per_sqrt_hz = o.gyro_noise;
   c.filter.gate_chi2 = o.gate_chi2;
   c.filter.fix_huber_k = o.huber_k;
+  c.filter.radius_scale = o.radius_scale;
+  c.filter.radius_learning_fixes = o.radius_learning;
   c.filter.pedestrian.vertical_sigma_mps = o.ped_vertical_sigma;
   c.filter.pedestrian.speed_sigma_mps = o.ped_speed_sigma;
   c.filter.pedestrian.max_gyro_rms_radps = o.ped_max_gyro_rms;

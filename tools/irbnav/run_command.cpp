@@ -261,10 +261,13 @@ int runLive(const RunOptions& o) {
     const double span = hal::durationToSeconds(now - t0);
     const LiveFixCounters& fc = live.fixCounters();
     const std::string age = live.latest().fix_age_s >= 0 ? fmt::format("{:.1f} s", live.latest().fix_age_s) : "-";
+    const std::string r95 = live.latest().position_valid && live.latest().r95_m >= 0
+                                ? fmt::format("  r95 {:.2f} m", live.latest().r95_m)
+                                : std::string();
     const std::string line = fmt::format(
-        "{:7.1f} s  imu {:.1f} Hz  {}  fixes {} applied, {} rejected  last fix {}  late max {} µs  overruns {}  "
+        "{:7.1f} s  imu {:.1f} Hz  {}{}  fixes {} applied, {} rejected  last fix {}  late max {} µs  overruns {}  "
         "worst replay {} steps{}",
-        span, span > 0 ? static_cast<double>(s.samples) / span : 0.0, live.latest().status, s.applied,
+        span, span > 0 ? static_cast<double>(s.samples) / span : 0.0, live.latest().status, r95, s.applied,
         fixes_rejected() + fc.before_imu + fc.refused_as_read, age, lateness.maxUs(), overruns, s.replay_steps_max,
         source->reconnects() ? fmt::format("  {} reconnects", source->reconnects()) : std::string());
     if (tty && !final_line) {

@@ -82,7 +82,7 @@ CommandAction addTableCommand(CLI::App& app) {
       ->capture_default_str();
   cmd->add_flag("--increments", o->spec.input.prefer_increments, "GX3-35: integrate delta theta / delta velocity");
   cmd->add_option("--markdown", o->markdown, "Also write the Markdown tables to a file");
-  cmd->add_option("--csv", o->csv, "Write the figures as CSV (case,interval_s,error,mean_m,p67_m,p95_m,rows,status)");
+  cmd->add_option("--csv", o->csv, "Write the figures as CSV (case,interval_s,error,mean_m,p67_m,p95_m,rows,within_r95,status)");
   cmd->footer("Exit codes: 0 done; 1 unreadable input or a write failure; 2 bad usage.\n"
               "table-3 denoises the whole recording first (db4, level 7, offline as the paper did). A configuration\n"
               "this input cannot run is listed with the reason (table-5 needs a GX3-35 capture with the device's\n"

@@ -1,6 +1,8 @@
 // The paper's accuracy figures: mean, 67 % and 95 % of absolute errors, and which rows are measured.
 #include "irbnav/tools/error_stats.hpp"
 
+#include <algorithm>
+
 #include "CppUTest/TestHarness.h"
 
 using namespace irbnav;
@@ -49,4 +51,35 @@ TEST(ErrorStats, EvaluateMeasuresAbsoluteEastNorthAnd2DAndCountsTheRowsLeftOut) 
   DOUBLES_EQUAL(0.3, ev.series[0].e_m, 1e-9);  // k = 2: signed, estimate minus reference
   CHECK_FALSE(tools::evaluate(ref, traj, 20'000'000, ev, err));
   STRCMP_CONTAINS("no trajectory row to evaluate: 1 initialising, 0 lost, 10 before --after", err.c_str());
+}
+
+TEST(ErrorStats, TheShareWithinTheRadiusCountsOnlyTheMeasuredRowsThatHaveOne) {
+  std::vector<tools::ReferencePose> ref(2);
+  ref[1].t_us = 10'000'000;
+  std::vector<tools::TrajectoryRow> traj;
+  // Errors of 0.5 m east; radii 1, 0.5 (on the edge: inside), 0.25, none; and one row before --after.
+  for (double radius : {1.0, 0.5, 0.25, -1.0, 5.0}) {
+    tools::TrajectoryRow r;
+    r.t_us = static_cast<irbnav::hal::TimeUs>(traj.size() + 1) * 1'000'000;
+    r.position_valid = true;
+    r.p_n_m = {0.5, 0.0, 0.0};
+    r.r95_m = radius;
+    r.status = "tracking";
+    traj.push_back(r);
+  }
+  traj.back().t_us = 500'000;  // the 5 m radius, before --after
+  std::rotate(traj.begin(), traj.end() - 1, traj.end());
+  tools::EvalResult e;
+  std::string err;
+  CHECK_TRUE_TEXT(tools::evaluate(ref, traj, 900'000, e, err), err.c_str());
+  LONGS_EQUAL(4, e.rows_used);
+  LONGS_EQUAL(3, e.rows_with_radius);
+  LONGS_EQUAL(2, e.rows_within_radius);
+  DOUBLES_EQUAL(2.0 / 3.0, e.withinRadius(), 1e-12);
+  tools::EvalResult none;
+  traj.resize(1);
+  traj[0].t_us = 2'000'000;
+  traj[0].r95_m = -1.0;
+  CHECK_TRUE(tools::evaluate(ref, traj, 0, none, err));
+  CHECK(none.withinRadius() < 0.0);  // no radius at all: not 0 %
 }

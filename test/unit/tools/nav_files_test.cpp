@@ -138,6 +138,7 @@ TEST(NavFiles, TrajectoryRowsRoundTripIncludingInitialisingRows) {
   b.p_n_m = {1.5, 2.5, -0.5};
   b.v_n_mps = {0.25, 0, 1};
   b.fix_age_s = 0.75;
+  b.r95_m = 0.8125;
   b.status = "tracking";
   const std::string path = scratchFile("traj.csv", std::string("# x\n") + tools::kTrajectoryHeader + "\n" +
                                                       tools::formatTrajectoryRow(a) + "\n" +
@@ -153,7 +154,41 @@ TEST(NavFiles, TrajectoryRowsRoundTripIncludingInitialisingRows) {
   DOUBLES_EQUAL(2.5, rows[1].p_n_m.y(), 1e-9);
   DOUBLES_EQUAL(1.0, rows[1].v_n_mps.z(), 1e-9);
   DOUBLES_EQUAL(0.75, rows[1].fix_age_s, 1e-9);
+  DOUBLES_EQUAL(0.8125, rows[1].r95_m, 0.0);
+  DOUBLES_EQUAL(-1.0, rows[0].r95_m, 0.0);
   STRCMP_EQUAL("tracking", rows[1].status.c_str());
+}
+
+TEST(NavFiles, ATrajectoryOfTheFormatBeforeTheRadiusIsStillRead) {
+  const std::string path = scratchFile("traj-v1.csv",
+                                       "t_s,e_m,n_m,u_m,qw,qx,qy,qz,ve_mps,vn_mps,vu_mps,fix_age_s,status\n"
+                                       "0.000000,,,,,,,,,,,,initialising\n"
+                                       "0.010000,0.1,0.2,1.3,1,0,0,0,1.0,0.0,0.0,0.010000,tracking\n");
+  std::vector<tools::TrajectoryRow> rows;
+  std::string err;
+  CHECK_TRUE_TEXT(tools::readTrajectory(path, rows, err), err.c_str());
+  LONGS_EQUAL(2, rows.size());
+  DOUBLES_EQUAL(0.2, rows[1].p_n_m.y(), 1e-12);
+  DOUBLES_EQUAL(0.01, rows[1].fix_age_s, 1e-12);
+  DOUBLES_EQUAL(-1.0, rows[1].r95_m, 0.0);  // no radius in that format
+  STRCMP_EQUAL("tracking", rows[1].status.c_str());
+}
+
+TEST(NavFiles, ARadiusThatIsNegativeOrWithoutAPositionIsRefusedWithItsColumn) {
+  const std::string head = std::string(tools::kTrajectoryHeader) + "\n";
+  std::vector<tools::TrajectoryRow> rows;
+  std::string err;
+  CHECK_FALSE(tools::readTrajectory(
+      scratchFile("traj-neg.csv", head + "0.010000,0.1,0.2,1.3,1,0,0,0,1.0,0.0,0.0,0.010000,-0.5,tracking\n"), rows,
+      err));
+  STRCMP_CONTAINS(":2: column 13 'r95_m': a radius of at least 0", err.c_str());
+  CHECK_FALSE(
+      tools::readTrajectory(scratchFile("traj-nopos.csv", head + "0.000000,,,,,,,,,,,,0.5,initialising\n"), rows, err));
+  STRCMP_CONTAINS("column 13 'r95_m': no radius without a position", err.c_str());
+  CHECK_FALSE(tools::readTrajectory(
+      scratchFile("traj-inf.csv", head + "0.010000,0.1,0.2,1.3,1,0,0,0,1.0,0.0,0.0,0.010000,1e999,tracking\n"), rows,
+      err));
+  STRCMP_CONTAINS("'r95_m'", err.c_str());
 }
 
 TEST(NavFiles, AWriteThatFailsIsReportedNotSilent) {
@@ -173,18 +208,20 @@ TEST(NavFiles, ATrajectoryRowIsAlwaysTextAndNeverANonFiniteNumber) {
   r.position_valid = true;
   r.p_n_m = {1e300, -2.5, 0.0};  // finite: every digit written, nothing else (it once appended stack bytes)
   r.fix_age_s = 0.25;
+  r.r95_m = std::numeric_limits<double>::infinity();  // never written: an empty cell
   r.status = "tracking";
   const std::string big = tools::formatTrajectoryRow(r);
+  STRCMP_CONTAINS(",0.250000,,tracking", big.c_str());
   CHECK(big.size() > 300);
   for (char c : big) CHECK(c == ',' || c == '.' || c == '-' || (c >= '0' && c <= '9') || (c >= 'a' && c <= 'z'));
   STRCMP_CONTAINS(",-2.500000,", big.c_str());
   r.p_n_m.x() = std::numeric_limits<double>::quiet_NaN();
-  STRCMP_EQUAL("1.500000,,,,,,,,,,,,lost", tools::formatTrajectoryRow(r).c_str());
+  STRCMP_EQUAL("1.500000,,,,,,,,,,,,,lost", tools::formatTrajectoryRow(r).c_str());
   r.p_n_m.x() = 0.0;
   r.fix_age_s = std::numeric_limits<double>::infinity();
-  STRCMP_EQUAL("1.500000,,,,,,,,,,,,lost", tools::formatTrajectoryRow(r).c_str());
+  STRCMP_EQUAL("1.500000,,,,,,,,,,,,,lost", tools::formatTrajectoryRow(r).c_str());
   r.position_valid = false;
   r.fix_age_s = -1.0;
   r.status = "initialising";
-  STRCMP_EQUAL("1.500000,,,,,,,,,,,,initialising", tools::formatTrajectoryRow(r).c_str());
+  STRCMP_EQUAL("1.500000,,,,,,,,,,,,,initialising", tools::formatTrajectoryRow(r).c_str());
 }

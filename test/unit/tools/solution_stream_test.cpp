@@ -28,6 +28,7 @@ TEST(SolutionStream, AValidSolutionCarriesEveryDocumentedField) {
   m.row.v_n_mps = {0.0, 1.25, 0.0};
   m.row.q_nb = Eigen::Quaterniond::Identity();  // body x along ENU's x: east, a heading of 90° from north
   m.row.fix_age_s = 0.75;
+  m.row.r95_m = 0.625;
   m.row.status = "tracking";
   m.fixes_applied = 7;
   m.fixes_rejected = 3;
@@ -43,6 +44,7 @@ TEST(SolutionStream, AValidSolutionCarriesEveryDocumentedField) {
   CHECK_EQUAL(4u, j["q_nb"].size());
   DOUBLES_EQUAL(90.0, j["yaw_deg"].get<double>(), 1e-9);  // body x east: 90° from north
   DOUBLES_EQUAL(0.75, j["fix_age_s"].get<double>(), 1e-12);
+  CHECK_EQUAL(0.625, j["r95_m"].get<double>());
   CHECK_EQUAL(7u, j["fixes_applied"].get<std::uint64_t>());
   CHECK_EQUAL(3u, j["fixes_rejected"].get<std::uint64_t>());
   CHECK_TRUE(j["corrected"].get<bool>());
@@ -63,6 +65,7 @@ TEST(SolutionStream, NothingIsInventedWhileInitialising) {
   CHECK_TRUE(j["q_nb"].is_null());
   CHECK_TRUE(j["yaw_deg"].is_null());
   CHECK_TRUE(j["fix_age_s"].is_null());  // no fix yet
+  CHECK_TRUE(j["r95_m"].is_null());
 }
 
 TEST(SolutionStream, TheHistogramsQuantilesLandInTheirBins) {
@@ -91,6 +94,7 @@ TEST(SolutionStream, TheBinaryRecordRoundTripsAndRefusesOthers) {
   m.row.v_n_mps = {0.5, -0.25, 0.125};
   m.row.q_nb = Eigen::Quaterniond(0.5, 0.5, -0.5, 0.5);
   m.row.fix_age_s = 1.5;
+  m.row.r95_m = 2.375;
   m.row.status = "coasting";
   m.fixes_applied = 12;
   m.fixes_rejected = 4;
@@ -98,9 +102,9 @@ TEST(SolutionStream, TheBinaryRecordRoundTripsAndRefusesOthers) {
   std::array<std::uint8_t, irbnav::tools::kSolutionBinaryBytes> b{};
   irbnav::tools::encodeSolutionBinary(m, b);
   CHECK_EQUAL(0, std::memcmp(b.data(), "IRBS", 4));
-  CHECK_EQUAL(1, b[4]);
+  CHECK_EQUAL(2, b[4]);        // version 2: with the radius
   CHECK_EQUAL(2, b[5]);        // coasting
-  CHECK_EQUAL(0x07, b[6]);     // valid, corrected, fix age known
+  CHECK_EQUAL(0x0F, b[6]);     // valid, corrected, fix age known, radius known
   CHECK_EQUAL(0x08, b[8]);     // seq, little-endian
   SolutionMessage d;
   CHECK_TRUE(irbnav::tools::decodeSolutionBinary(b, d));
@@ -111,6 +115,7 @@ TEST(SolutionStream, TheBinaryRecordRoundTripsAndRefusesOthers) {
   CHECK_EQUAL(0.125, d.row.v_n_mps.z());
   CHECK_EQUAL(-0.5, d.row.q_nb.y());
   DOUBLES_EQUAL(1.5, d.row.fix_age_s, 1e-7);
+  CHECK_EQUAL(2.375, d.row.r95_m);  // exact in f32
   STRCMP_EQUAL("coasting", d.row.status.c_str());
   CHECK_TRUE(d.corrected);
   CHECK_EQUAL(12u, d.fixes_applied);
@@ -121,6 +126,23 @@ TEST(SolutionStream, TheBinaryRecordRoundTripsAndRefusesOthers) {
   bad[6] |= 0x10;  // an unknown flag
   CHECK_FALSE(irbnav::tools::decodeSolutionBinary(bad, d));
   CHECK_FALSE(irbnav::tools::decodeSolutionBinary(std::span<const std::uint8_t>(b.data(), 95), d));
+  bad = b;
+  const float negative = -1.0f;
+  std::memcpy(bad.data() + 96, &negative, 4);  // flagged known, but not a radius
+  CHECK_FALSE(irbnav::tools::decodeSolutionBinary(bad, d));
+  // A version-1 record (the first 96 bytes, version 1, no radius flag) is still read, without a radius.
+  std::array<std::uint8_t, irbnav::tools::kSolutionBinaryV1Bytes> v1{};
+  std::memcpy(v1.data(), b.data(), v1.size());
+  v1[4] = 1;
+  v1[6] = 0x07;
+  CHECK_TRUE(irbnav::tools::decodeSolutionBinary(v1, d));
+  CHECK(d.row.p_n_m == m.row.p_n_m);
+  CHECK_EQUAL(-1.0, d.row.r95_m);
+  v1[6] = 0x0F;  // version 1 had no radius
+  CHECK_FALSE(irbnav::tools::decodeSolutionBinary(v1, d));
+  std::array<std::uint8_t, irbnav::tools::kSolutionBinaryBytes> v2_as_v1 = b;
+  v2_as_v1[4] = 1;  // 100 bytes claiming version 1
+  CHECK_FALSE(irbnav::tools::decodeSolutionBinary(v2_as_v1, d));
 }
 
 TEST(SolutionStream, NmeaSentencesCarryTheRightChecksumPositionAndHeading) {

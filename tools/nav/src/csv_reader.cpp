@@ -1,5 +1,7 @@
 #include "irbnav/tools/csv_reader.hpp"
 
+#include <algorithm>
+
 #include <fmt/format.h>
 
 namespace irbnav::tools {
@@ -40,8 +42,10 @@ bool CsvReader::readLine(std::string_view& out) {
   return false;
 }
 
-bool CsvReader::open(const std::string& path, std::span<const std::string_view> columns) {
+bool CsvReader::open(const std::string& path, std::span<const std::string_view> columns,
+                     std::span<const std::string_view> earlier) {
   path_ = path;
+  legacy_ = false;
   if (!in_.open(path, error_)) return false;
   std::string_view head;
   if (!readLine(head)) {
@@ -53,6 +57,12 @@ bool CsvReader::open(const std::string& path, std::span<const std::string_view> 
     error_ = fmt::format("{}:{}: more than {} columns in the header, expected {} ('{}')", path, line_no_, pm::kMaxFields,
                          columns.size(), fmt::join(columns, ","));
     return false;
+  }
+  if (!earlier.empty() && split_.count == earlier.size() &&
+      std::equal(earlier.begin(), earlier.end(), split_.fields.begin())) {
+    names_.assign(earlier.begin(), earlier.end());
+    legacy_ = true;
+    return true;
   }
   for (std::size_t i = 0; i < columns.size(); ++i) {
     if (i >= split_.count || split_.fields[i] != columns[i]) {

@@ -53,6 +53,10 @@ bool evaluate(const std::vector<ReferencePose>& reference, const std::vector<Tra
     e.push_back(std::abs(de));
     n.push_back(std::abs(dn));
     h.push_back(std::hypot(de, dn));
+    if (r.r95_m >= 0.0) {
+      ++out.rows_with_radius;
+      if (h.back() <= r.r95_m) ++out.rows_within_radius;
+    }
   }
   out.rows_used = out.series.size();
   if (out.rows_used == 0) {

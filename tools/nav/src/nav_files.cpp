@@ -20,9 +20,11 @@ constexpr std::array<std::string_view, 8> kReferenceColumns{"t_s", "e_m", "n_m",
 constexpr std::array<std::string_view, 11> kFixColumns{"t_capture_s", "t_arrival_s", "e_m", "n_m",
                                                        "u_m",         "qw",          "qx",  "qy",
                                                        "qz",          "sigma_pos_m", "sigma_att_rad"};
-constexpr std::array<std::string_view, 13> kTrajectoryColumns{"t_s",    "e_m",    "n_m",    "u_m",       "qw",
-                                                              "qx",     "qy",     "qz",     "ve_mps",    "vn_mps",
-                                                              "vu_mps", "fix_age_s", "status"};
+constexpr std::array<std::string_view, 14> kTrajectoryColumns{
+    "t_s", "e_m", "n_m", "u_m", "qw", "qx", "qy", "qz", "ve_mps", "vn_mps", "vu_mps", "fix_age_s", "r95_m", "status"};
+// Before the 95 % radius.
+constexpr std::array<std::string_view, 13> kTrajectoryColumnsV1{
+    "t_s", "e_m", "n_m", "u_m", "qw", "qx", "qy", "qz", "ve_mps", "vn_mps", "vu_mps", "fix_age_s", "status"};
 
 // Reads fields [first, first + n) as numbers.
 template <int N>
@@ -353,6 +355,11 @@ std::string formatTrajectoryRow(const TrajectoryRow& r) {
   } else {
     fixed(r.fix_age_s, 6);
   }
+  if (!valid || !std::isfinite(r.r95_m) || r.r95_m < 0.0) {
+    out += ',';
+  } else {
+    fixed(r.r95_m, 4);
+  }
   out += ',';
   out += r.position_valid && !valid ? std::string("lost") : r.status;
   return out;
@@ -379,10 +386,11 @@ std::string formatImuRow(const hal::ImuSample& s) {
 bool readTrajectory(const std::string& path, std::vector<TrajectoryRow>& out, std::string& error) {
   CsvReader r;
   out.clear();
-  if (!r.open(path, kTrajectoryColumns)) {
+  if (!r.open(path, kTrajectoryColumns, kTrajectoryColumnsV1)) {
     error = r.error();
     return false;
   }
+  const std::size_t status_col = r.legacy() ? 12 : 13;
   while (r.next()) {
     TrajectoryRow t;
     if (!r.seconds(0, t.t_us)) break;
@@ -394,7 +402,14 @@ bool readTrajectory(const std::string& path, std::vector<TrajectoryRow>& out, st
       t.v_n_mps = v;
     }
     if (!r.empty(11) && !r.number(11, t.fix_age_s)) break;
-    t.status = std::string(r.text(12));
+    if (!r.legacy() && !r.empty(12)) {
+      if (!r.number(12, t.r95_m)) break;
+      if (t.r95_m < 0.0 || !t.position_valid) {
+        r.fail(12, t.position_valid ? "a radius of at least 0" : "no radius without a position");
+        break;
+      }
+    }
+    t.status = std::string(r.text(status_col));
     if (!out.empty() && t.t_us <= out.back().t_us) {
       r.fail(0, "time does not increase");
       break;

@@ -198,7 +198,7 @@ std::string tablesMarkdown(const TableSpec& spec, const TableResult& r) {
 }
 
 std::string tablesCsv(const TableSpec& spec, const TableResult& r) {
-  std::string s = "case,interval_s,error,mean_m,p67_m,p95_m,rows,status\n";
+  std::string s = "case,interval_s,error,mean_m,p67_m,p95_m,rows,within_r95,status\n";
   const std::vector<TableCase>& cases = r.cases;
   for (std::size_t c = 0; c < cases.size(); ++c) {
     for (std::size_t j = 0; j < spec.intervals_s.size(); ++j) {
@@ -206,12 +206,13 @@ std::string tablesCsv(const TableSpec& spec, const TableResult& r) {
       for (int axis = 0; axis < 3; ++axis) {
         const char* name = axis == 0 ? "E" : (axis == 1 ? "N" : "2D");
         if (!cell.ran) {
-          s += fmt::format("{},{},{},,,,0,\"not run: {}\"\n", cases[c].id, spec.intervals_s[j], name, cell.why_not);
+          s += fmt::format("{},{},{},,,,0,,\"not run: {}\"\n", cases[c].id, spec.intervals_s[j], name, cell.why_not);
           continue;
         }
         const ErrorStats& e = axis == 0 ? cell.eval.east : (axis == 1 ? cell.eval.north : cell.eval.horizontal);
-        s += fmt::format("{},{},{},{:.4f},{:.4f},{:.4f},{},ok\n", cases[c].id, spec.intervals_s[j], name, e.mean_m,
-                         e.p67_m, e.p95_m, cell.eval.rows_used);
+        const double within = axis == 2 ? cell.eval.withinRadius() : -1.0;
+        s += fmt::format("{},{},{},{:.4f},{:.4f},{:.4f},{},{},ok\n", cases[c].id, spec.intervals_s[j], name, e.mean_m,
+                         e.p67_m, e.p95_m, cell.eval.rows_used, within < 0.0 ? std::string() : fmt::format("{:.4f}", within));
       }
     }
   }

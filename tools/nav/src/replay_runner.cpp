@@ -51,6 +51,7 @@ void fillRow(const core::NavOutput<S>& o, hal::TimeUs t_us, TrajectoryRow& row) 
   row.v_n_mps = o.state.v_n_mps.template cast<double>();
   row.q_nb = o.state.q_nb.template cast<double>();
   row.fix_age_s = o.fix_age_us < 0 ? -1.0 : hal::durationToSeconds(o.fix_age_us);
+  row.r95_m = o.position_valid ? static_cast<double>(o.r95_m) : -1.0;
   row.status = core::navStatusName(o.status);
 }
 

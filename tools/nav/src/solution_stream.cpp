@@ -57,9 +57,11 @@ double headingDeg(const Eigen::Quaterniond& q_nb) {
 void encodeSolutionBinary(const SolutionMessage& m, std::span<std::uint8_t, kSolutionBinaryBytes> out) {
   std::uint8_t* p = out.data();
   std::memcpy(p, kMagic, 4);
-  p[4] = 1;
+  const bool radius = m.row.position_valid && std::isfinite(m.row.r95_m) && m.row.r95_m >= 0.0;
+  p[4] = 2;
   p[5] = statusCode(m.row.status);
-  p[6] = static_cast<std::uint8_t>((m.row.position_valid ? 1 : 0) | (m.corrected ? 2 : 0) | (m.row.fix_age_s >= 0 ? 4 : 0));
+  p[6] = static_cast<std::uint8_t>((m.row.position_valid ? 1 : 0) | (m.corrected ? 2 : 0) |
+                                   (m.row.fix_age_s >= 0 ? 4 : 0) | (radius ? 8 : 0));
   p[7] = 0;
   put<std::uint64_t>(p + 8, m.seq);
   put<std::int64_t>(p + 16, m.t_mono_us);
@@ -72,12 +74,16 @@ void encodeSolutionBinary(const SolutionMessage& m, std::span<std::uint8_t, kSol
   put<float>(p + 84, m.row.fix_age_s >= 0 ? static_cast<float>(m.row.fix_age_s) : -1.0f);
   put<std::uint32_t>(p + 88, static_cast<std::uint32_t>(m.fixes_applied));
   put<std::uint32_t>(p + 92, static_cast<std::uint32_t>(m.fixes_rejected));
+  put<float>(p + 96, radius ? static_cast<float>(m.row.r95_m) : -1.0f);
 }
 
 bool decodeSolutionBinary(std::span<const std::uint8_t> bytes, SolutionMessage& out) {
-  if (bytes.size() != kSolutionBinaryBytes) return false;
+  const bool v1 = bytes.size() == kSolutionBinaryV1Bytes;
+  if (bytes.size() != kSolutionBinaryBytes && !v1) return false;
   const std::uint8_t* p = bytes.data();
-  if (std::memcmp(p, kMagic, 4) != 0 || p[4] != 1 || (p[6] & ~0x07u) != 0 || p[7] != 0) return false;
+  if (std::memcmp(p, kMagic, 4) != 0 || p[4] != (v1 ? 1 : 2) || (p[6] & (v1 ? ~0x07u : ~0x0Fu)) != 0 || p[7] != 0) {
+    return false;
+  }
   SolutionMessage m;
   m.row.status = statusFromCode(p[5]);
   m.row.position_valid = (p[6] & 1u) != 0;
@@ -91,6 +97,11 @@ bool decodeSolutionBinary(std::span<const std::uint8_t> bytes, SolutionMessage& 
   m.row.fix_age_s = (p[6] & 4u) != 0 ? static_cast<double>(get<float>(p + 84)) : -1.0;
   m.fixes_applied = get<std::uint32_t>(p + 88);
   m.fixes_rejected = get<std::uint32_t>(p + 92);
+  if ((p[6] & 8u) != 0) {
+    const float r = get<float>(p + 96);
+    if (!std::isfinite(r) || r < 0.0f) return false;
+    m.row.r95_m = static_cast<double>(r);
+  }
   out = m;
   return true;
 }
@@ -152,6 +163,11 @@ std::string formatSolutionJson(const SolutionMessage& m) {
     j["fix_age_s"] = m.row.fix_age_s;
   } else {
     j["fix_age_s"] = nullptr;
+  }
+  if (m.row.position_valid && std::isfinite(m.row.r95_m) && m.row.r95_m >= 0.0) {
+    j["r95_m"] = m.row.r95_m;
+  } else {
+    j["r95_m"] = nullptr;
   }
   j["fixes_applied"] = m.fixes_applied;
   j["fixes_rejected"] = m.fixes_rejected;

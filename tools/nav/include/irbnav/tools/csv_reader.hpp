@@ -24,8 +24,12 @@ namespace irbnav::tools {
 
 class CsvReader {
  public:
-  /// Opens `path` and checks its header against `columns`. False with error().
-  bool open(const std::string& path, std::span<const std::string_view> columns);
+  /// Opens `path` and checks its header against `columns`, or against `earlier` (the columns of the format's
+  /// earlier version, still read; legacy() tells). False with error(), which names `columns`.
+  bool open(const std::string& path, std::span<const std::string_view> columns,
+            std::span<const std::string_view> earlier = {});
+  /// The header was the earlier version's.
+  bool legacy() const { return legacy_; }
   /// The next data row: true with a row, false at the end (error() empty) or on a malformed row (error() set).
   bool next();
 
@@ -57,6 +61,7 @@ class CsvReader {
   std::vector<std::string> names_, header_comments_;
   drivers::phone_mems::FieldSplit split_{};
   std::size_t line_no_ = 0, rows_ = 0, blank_ = 0, comments_ = 0;
+  bool legacy_ = false;
 };
 
 }  // namespace irbnav::tools

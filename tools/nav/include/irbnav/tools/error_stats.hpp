@@ -36,6 +36,13 @@ struct EvalResult {
   std::size_t rows_lost = 0;           ///< No position: the estimate failed its integrity checks.
   std::size_t rows_before_after = 0;   ///< Before the --after time.
   std::size_t rows_outside = 0;        ///< Outside the reference's span.
+  /// Of the used rows: those with a 95 % radius, and of those the rows whose 2D error is within it.
+  std::size_t rows_with_radius = 0;
+  std::size_t rows_within_radius = 0;
+  /// rows_within_radius / rows_with_radius, or negative when no row has a radius.
+  double withinRadius() const {
+    return rows_with_radius == 0 ? -1.0 : static_cast<double>(rows_within_radius) / static_cast<double>(rows_with_radius);
+  }
   std::vector<ErrorSample> series;     ///< Every used row (for plots).
 };
 

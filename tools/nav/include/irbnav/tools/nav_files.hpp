@@ -60,7 +60,8 @@ bool fixAsRead(hal::AbsoluteFix& f, const hal::FixLimits& limits, std::size_t& c
 /// The quaternion rule alone (w, x, y, z).
 bool unitQuaternionAsRead(Eigen::Vector4d& wxyz, std::string& why);
 
-/// One row of a trajectory out: `t_s,e_m,n_m,u_m,qw,qx,qy,qz,ve_mps,vn_mps,vu_mps,fix_age_s,status`.
+/// One row of a trajectory out: `t_s,e_m,n_m,u_m,qw,qx,qy,qz,ve_mps,vn_mps,vu_mps,fix_age_s,r95_m,status`
+/// (files without `r95_m`, of earlier versions, are read too).
 struct TrajectoryRow {
   hal::TimeUs t_us = 0;
   bool position_valid = false;  ///< False while initialising: the position, attitude and velocity cells are empty.
@@ -68,6 +69,8 @@ struct TrajectoryRow {
   Eigen::Quaterniond q_nb = Eigen::Quaterniond::Identity();
   Eigen::Vector3d v_n_mps = Eigen::Vector3d::Zero();
   double fix_age_s = -1.0;      ///< Negative (an empty cell) before any fix.
+  /// The horizontal 95 % radius, m; negative (an empty cell) without a covariance or a valid position.
+  double r95_m = -1.0;
   std::string status;           ///< initialising, tracking, coasting, or hold / constant-velocity baselines.
 };
 
@@ -107,7 +110,7 @@ bool writeTextFile(const std::string& path, const std::string& text, std::string
 /// `# comment` lines then the header; empty comment lines are left out.
 void writeHeader(TextWriter& w, const std::string& comment, const char* header);
 
-inline constexpr const char* kTrajectoryHeader = "t_s,e_m,n_m,u_m,qw,qx,qy,qz,ve_mps,vn_mps,vu_mps,fix_age_s,status";
+inline constexpr const char* kTrajectoryHeader = "t_s,e_m,n_m,u_m,qw,qx,qy,qz,ve_mps,vn_mps,vu_mps,fix_age_s,r95_m,status";
 inline constexpr const char* kImuCsvHeader = "t_s,ax_mps2,ay_mps2,az_mps2,gx_radps,gy_radps,gz_radps";
 
 /// Every number of the row is finite.

@@ -77,7 +77,7 @@ bool runTables(const TableSpec& spec, TableResult& out, const std::function<void
                std::string& error);
 
 std::string tablesMarkdown(const TableSpec& spec, const TableResult& r);
-/// One row per case, interval and error (E, N, 2D): case,interval_s,error,mean_m,p67_m,p95_m,rows,status.
+/// One row per case, interval and error (E, N, 2D): case,interval_s,error,mean_m,p67_m,p95_m,rows,within_r95,status.
 std::string tablesCsv(const TableSpec& spec, const TableResult& r);
 
 }  // namespace irbnav::tools

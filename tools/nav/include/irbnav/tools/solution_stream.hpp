@@ -2,7 +2,7 @@
 /// @file
 /// The solution stream of `irbnav run` (issue 9 §3; docs/formats.md, "Solution stream"): one message per
 /// published solution and one UDP datagram each, in one of three forms: a JSON line, a compact 96-byte
-/// little-endian binary record ("IRBS"), or NMEA-0183 sentences (GGA and HDT) for tools that read them. Frames and units as everywhere: ENU metres,
+/// little-endian binary record ("IRBS", version 2: 100 bytes), or NMEA-0183 sentences (GGA and HDT) for tools that read them. Frames and units as everywhere: ENU metres,
 /// q_nb body → ENU (w, x, y, z), velocity ENU m/s, yaw = heading of the body x axis from north, clockwise,
 /// degrees. Times: t_s on the IMU's time base (the record's), t_mono_us on the rig's monotonic clock.
 /// Tools layer: allocates the string.
@@ -28,22 +28,26 @@ struct SolutionMessage {
 };
 
 /// {"seq":…,"t_s":…,"t_mono_us":…,"status":"tracking","valid":true,"p_enu_m":[…],"v_enu_mps":[…],
-///  "q_nb":[…],"yaw_deg":…,"fix_age_s":…,"fixes_applied":…,"fixes_rejected":…,"corrected":false}
-/// Position, velocity and attitude are null while not valid; fix_age_s is null before the first fix.
+///  "q_nb":[…],"yaw_deg":…,"fix_age_s":…,"r95_m":…,"fixes_applied":…,"fixes_rejected":…,"corrected":false}
+/// Position, velocity and attitude are null while not valid; fix_age_s is null before the first fix; r95_m
+/// (the horizontal 95 % radius, m) is null without a radius.
 std::string formatSolutionJson(const SolutionMessage& m);
 
 /// The heading of the body x axis, degrees from north, clockwise, in [0, 360).
 double headingDeg(const Eigen::Quaterniond& q_nb);
 
 /// The binary form, little-endian:
-///   0 magic "IRBS" | 4 version u8 (1) | 5 status u8 (0 initialising, 1 tracking, 2 coasting, 3 lost, 255 other)
-///   6 flags u8: bit 0 valid, bit 1 corrected, bit 2 fix age known | 7 reserved u8 (0)
+///   0 magic "IRBS" | 4 version u8 (2) | 5 status u8 (0 initialising, 1 tracking, 2 coasting, 3 lost, 255 other)
+///   6 flags u8: bit 0 valid, bit 1 corrected, bit 2 fix age known, bit 3 radius known | 7 reserved u8 (0)
 ///   8 seq u64 | 16 t_mono_us i64 | 24 t_us i64 (IMU time base) | 32 position ENU f64 × 3, m
 ///   56 velocity ENU f32 × 3, m/s | 68 q_nb f32 × 4 (w, x, y, z) | 84 fix age f32, s
-///   88 fixes applied u32 | 92 fixes rejected u32 | 96 bytes in all.
-inline constexpr std::size_t kSolutionBinaryBytes = 96;
+///   88 fixes applied u32 | 92 fixes rejected u32 | 96 horizontal 95 % radius f32, m (−1 unknown)
+///   | 100 bytes in all. Version 1 was the first 96 bytes (no radius, flag bit 3 zero).
+inline constexpr std::size_t kSolutionBinaryBytes = 100;
+inline constexpr std::size_t kSolutionBinaryV1Bytes = 96;
 void encodeSolutionBinary(const SolutionMessage& m, std::span<std::uint8_t, kSolutionBinaryBytes> out);
-/// False when the bytes are not a version-1 record (length, magic, version, reserved bits).
+/// False when the bytes are not a version-2 record, or a version-1 one (of 96 bytes: read without a radius)
+/// (length, magic, version, reserved bits, a radius that is not finite and ≥ 0).
 bool decodeSolutionBinary(std::span<const std::uint8_t> bytes, SolutionMessage& out);
 
 /// NMEA-0183: a GGA (position; quality 6 = estimated, dead reckoning, or 0 = invalid; satellites 00; the
