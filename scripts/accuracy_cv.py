@@ -9,7 +9,10 @@ Thibaud_<phone>_<Dist|NoDist>_<mode>. For every configuration of the grid, every
 in turn, it chooses the configuration with the best score on the other two phones' walks and reports that
 configuration's figures on the held-out phone's walks. The score of a configuration on a set of walks is
 the mean, over settings and intervals, of log(median over the walks of its error / median of holding the
-last fix): every setting weighs alike, whatever its scale. Results are cached in OUT_DIR/runs (a run is
+last fix): every setting weighs alike, whatever its scale. Then, for the configurations chosen, it runs
+the grid of the 95 % radius's two parameters (they do not move the estimate), chooses per fold the pair
+whose pooled share of rows within the radius is nearest 94 % in its worst (setting, interval) cell on the
+training walks, and reports that share on the held-out walks. Results are cached in OUT_DIR/runs (a run is
 named by its command line), so a second call only runs what changed. Writes OUT_DIR/cv.json and prints
 the Markdown of docs/accuracy.md's cross-validation section.
 """
@@ -69,13 +72,38 @@ def run_table(irbnav, walk_dir, out_dir, args):
     if not os.path.exists(path):
         subprocess.run(cmd + ["--csv", path + ".tmp"], check=True, stdout=subprocess.DEVNULL)
         os.replace(path + ".tmp", path)
-    errors = {}
+    errors, cover = {}, {}
     with open(path) as f:
         for r in csv.DictReader(f):
             if r["error"] == "2D":
                 t = r["interval_s"].split(".")[0]
                 errors[t] = float(r["p67_m"]) if r["status"] == "ok" else math.inf
-    return errors
+                rows = int(r["rows"]) if r["status"] == "ok" else 0
+                within = float(r["within_r95"]) if r.get("within_r95") else 0.0
+                cover[t] = (within * rows, rows)
+    return errors, cover
+
+
+# The reported 95 % radius's two parameters, chosen after the accuracy's (they do not move the estimate): the
+# pair whose pooled coverage, over every setting and interval of the training walks, is nearest 94 % at worst.
+RADIUS_GRID = {"--radius-scale": ["1.3", "1.45", "1.6", "2"], "--radius-learning": ["0", "5", "10"]}
+RADIUS_TARGET = 0.94
+
+
+def coverage(cover, config, radius, walks):
+    """Pooled share of rows within the radius, per setting, [1 s, 2 s, 5 s]."""
+    out = {}
+    for s, _, _ in SETTINGS:
+        out[s] = []
+        for t in INTERVALS:
+            inside = sum(cover[(config, radius, s, w)][t][0] for w in walks)
+            rows = sum(cover[(config, radius, s, w)][t][1] for w in walks)
+            out[s].append(inside / rows if rows else 0.0)
+    return out
+
+
+def radius_miss(cover, config, radius, walks):
+    return max(abs(c - RADIUS_TARGET) for v in coverage(cover, config, radius, walks).values() for c in v)
 
 
 def config_args(config):
@@ -127,7 +155,7 @@ def main():
         futures = {pool.submit(run_table, a.irbnav, f"{a.walks_dir}/{w}", a.out_dir, args): (c, s, w)
                    for c, s, w, args in jobs}
         for n, f in enumerate(concurrent.futures.as_completed(futures), 1):
-            table[futures[f]] = f.result()
+            table[futures[f]] = f.result()[0]
             if n % 200 == 0 or n == len(jobs):
                 print(f"accuracy_cv.py: {n}/{len(jobs)} runs", file=sys.stderr)
     folds = []
@@ -148,16 +176,58 @@ def main():
             pooled[s].append(statistics.median(errs))
     hold_all = medians(table, "hold", walks)
     best_all = min(configs, key=lambda c: score(table, c, walks))
+    radius = radius_cv(a, configs, folds, best_all, walks)
     per_walk = {w: {"best": table[(best_all, "irb-2", w)], "hold": table[("hold", "irb-2", w)]} for w in walks}
     result = {"grid": {k: v for k, v in grid.items()}, "folds": folds, "held_out_pooled": pooled,
               "per_walk_irb_2": per_walk,
-              "hold_all": hold_all, "in_sample_best": config_name(best_all),
+              "hold_all": hold_all, "in_sample_best": config_name(best_all), "radius": radius,
               "in_sample_best_medians": medians(table, best_all, walks),
               "per_config": {config_name(c): {"score_all": score(table, c, walks),
                                               "medians_all": medians(table, c, walks)} for c in configs}}
     with open(f"{a.out_dir}/cv.json", "w") as f:
         json.dump(result, f, indent=1)
     print(markdown(result))
+
+
+def radius_cv(a, configs, folds, best_all, walks):
+    """The radius's parameters per fold, for the configuration the fold chose; coverage held out and in sample."""
+    radii = [tuple(zip(RADIUS_GRID.keys(), v)) for v in itertools.product(*RADIUS_GRID.values())]
+    by_name = {config_name(c): c for c in configs}
+    chosen = {by_name[f["chosen"]] for f in folds} | {best_all}
+    jobs = [(c, r, s, w, config_args(c) + config_args(r) + sargs)
+            for c in chosen for r in radii for s, _, sargs in SETTINGS for w in walks]
+    cover = {}
+    with concurrent.futures.ThreadPoolExecutor(a.jobs) as pool:
+        futures = {pool.submit(run_table, a.irbnav, f"{a.walks_dir}/{w}", a.out_dir, args): (c, r, s, w)
+                   for c, r, s, w, args in jobs}
+        for n, f in enumerate(concurrent.futures.as_completed(futures), 1):
+            cover[futures[f]] = f.result()[1]
+            if n % 200 == 0 or n == len(jobs):
+                print(f"accuracy_cv.py: radius {n}/{len(jobs)} runs", file=sys.stderr)
+    out = {"grid": RADIUS_GRID, "target": RADIUS_TARGET, "folds": []}
+    inside = {s: [[0.0, 0] for _ in INTERVALS] for s, _, _ in SETTINGS}
+    for f in folds:
+        c = by_name[f["chosen"]]
+        train = [w for w in walks if w not in f["test_walks"]]
+        best = min(radii, key=lambda r: radius_miss(cover, c, r, train))
+        out["folds"].append({"held_out": f["held_out"], "chosen": config_name(best),
+                             "held_out_coverage": coverage(cover, c, best, f["test_walks"]),
+                             "in_sample_coverage": coverage(cover, c, best, train)})
+        for s, _, _ in SETTINGS:
+            for i, t in enumerate(INTERVALS):
+                for w in f["test_walks"]:
+                    inside[s][i][0] += cover[(c, best, s, w)][t][0]
+                    inside[s][i][1] += cover[(c, best, s, w)][t][1]
+    out["held_out_pooled"] = {s: [x / n if n else 0.0 for x, n in v] for s, v in inside.items()}
+    best = min(radii, key=lambda r: radius_miss(cover, best_all, r, walks))
+    out["in_sample_best"] = config_name(best)
+    out["in_sample_coverage"] = coverage(cover, best_all, best, walks)
+    out["per_radius_all"] = {config_name(r): coverage(cover, best_all, r, walks) for r in radii}
+    return out
+
+
+def pct3(v):
+    return " / ".join(f"{100 * x:.1f}" for x in v)
 
 
 def fmt3(v):
@@ -185,6 +255,26 @@ def markdown(r):
             "| walk | eskf-ped | hold the last fix |", "|---|---|---|"]
     for w, v in r["per_walk_irb_2"].items():
         out.append(f'| {w} | {fmt3([v["best"][t] for t in INTERVALS])} | {fmt3([v["hold"][t] for t in INTERVALS])} |')
+    rad = r["radius"]
+    grid = "; ".join(f"`{k}` {', '.join(v)}" for k, v in rad["grid"].items())
+    out += ["", f"The 95 % radius (`r95_m`): share of the rows whose 2D error is within it, %, pooled over the walks, "
+                f"at 1 / 2 / 5 s. Its parameters ({grid}) are chosen per fold, after the accuracy's, on the two "
+                f"training phones: the pair whose worst setting and interval is nearest {100 * rad['target']:.0f} %.",
+            "", "| fold: held-out phone | radius chosen on the other two phones | setting | held out | in sample |",
+            "|---|---|---|---|---|"]
+    for f in rad["folds"]:
+        for s, label, _ in SETTINGS:
+            out.append(f'| {f["held_out"]} | `{f["chosen"]}` | {label} | {pct3(f["held_out_coverage"][s])} | '
+                       f'{pct3(f["in_sample_coverage"][s])} |')
+    out += ["", "| all 24 walks, each scored held out | within the radius, held out | in sample (best on all 24) |",
+            "|---|---|---|"]
+    for s, label, _ in SETTINGS:
+        out.append(f'| {label} | {pct3(rad["held_out_pooled"][s])} | {pct3(rad["in_sample_coverage"][s])} |')
+    out += ["", f'In sample, the best radius parameters on all 24 walks are `{rad["in_sample_best"]}`; every pair '
+                "tried, on all 24 walks (IRB-like fixes 2 s late · exact on time · exact 2 s late · with outliers):",
+            "", "| radius parameters | within the radius, % |", "|---|---|"]
+    for name, cov in rad["per_radius_all"].items():
+        out.append(f'| `{name}` | {" · ".join(pct3(cov[s]) for s, _, _ in SETTINGS)} |')
     return "\n".join(out)
 
 

@@ -192,6 +192,7 @@ TEST(TyrexAccuracy, ThePedestrianFilterOnThe24WalksHoldsItsFigures) {
   CHECK_EQUAL(24u, walks.size());
   constexpr int kNumSettings = 4;
   std::vector<double> ped[kNumSettings][3], hold[kNumSettings][3];  // [setting][interval], one value per walk
+  std::size_t within[kNumSettings][3] = {}, with_radius[kNumSettings][3] = {};  // rows, pooled over the walks
   for (const auto& [platform, walk] : walks) {
     tools::TyrexImport w;
     if (!importWalk(root, platform.c_str(), walk.c_str(), w)) continue;
@@ -207,6 +208,9 @@ TEST(TyrexAccuracy, ThePedestrianFilterOnThe24WalksHoldsItsFigures) {
                    st.outliers);
         ped[s][i].push_back(ev.horizontal.p67_m);
         hold[s][i].push_back(h.horizontal.p67_m);
+        within[s][i] += ev.rows_within_radius;
+        with_radius[s][i] += ev.rows_with_radius;
+        CHECK_EQUAL(ev.rows_used, ev.rows_with_radius);  // every measured row has a radius
       }
     }
     std::filesystem::remove_all(scratchFor(walk.c_str()));
@@ -220,6 +224,13 @@ TEST(TyrexAccuracy, ThePedestrianFilterOnThe24WalksHoldsItsFigures) {
                   kSettings[s].figure_m[i], h, m / h);
       CHECK(m <= 1.15 * kSettings[s].figure_m[i]);
       CHECK(m <= kSettings[s].max_ratio[i] * h);
+    }
+    // The 95 % radius (docs/accuracy.md, "Uncertainty"): the true 2D error inside it for 90-98 % of the rows.
+    std::printf("\n  within the 95 %% radius:");
+    for (int i = 0; i < 3; ++i) {
+      const double share = static_cast<double>(within[s][i]) / static_cast<double>(with_radius[s][i]);
+      std::printf(" %.1f %% (%g s)", 100.0 * share, kIntervals[i]);
+      CHECK(share >= 0.90 && share <= 0.98);
     }
   }
   std::printf("\n");
