@@ -29,6 +29,8 @@ inline constexpr std::array<double, 17> kRadius95Table = {
 /// not finite or not positive semi-definite (within rounding).
 template <typename S>
 S horizontalRadius95(S c_ee, S c_en, S c_nn) {
+  // Tested before any arithmetic: no floating-point exception for an input that is not finite.
+  if (!std::isfinite(c_ee) || !std::isfinite(c_en) || !std::isfinite(c_nn)) return S(-1);
   const S half_trace = (c_ee + c_nn) / S(2);
   const S half_diff = (c_ee - c_nn) / S(2);
   const S root = std::sqrt(half_diff * half_diff + c_en * c_en);
@@ -67,11 +69,14 @@ struct RadiusCalibration {
 template <typename S>
 void learnRadiusScale(RadiusCalibration<S>& cal, const Eigen::Matrix<S, 2, 1>& r, const Eigen::Matrix<S, 2, 2>& p_h,
                       S sigma_m, int n_max) {
+  for (int i = 0; i < 4; ++i) {
+    if (!std::isfinite(p_h(i))) return;
+  }
   Eigen::Matrix<S, 2, 2> s = p_h;
   s(0, 0) += sigma_m * sigma_m;
   s(1, 1) += sigma_m * sigma_m;
   const S det = s(0, 0) * s(1, 1) - s(0, 1) * s(1, 0);
-  if (!(det > S(0)) || !std::isfinite(det) || !r.allFinite() || n_max < 1) return;
+  if (n_max < 1 || !std::isfinite(r(0)) || !std::isfinite(r(1)) || !std::isfinite(det) || !(det > S(0))) return;
   const S q = (s(1, 1) * r(0) * r(0) - (s(0, 1) + s(1, 0)) * r(0) * r(1) + s(0, 0) * r(1) * r(1)) / det;
   const S ln_q = std::fmin(std::fmax(std::log(std::fmax(q, S(1e-30))), S(-6.2146)), S(2.6247));  // ln 0.002, ln 13.8
   const S mean_ln_chi2_of_2 = S(0.1159315);                                                         // ln 2 − γ
