@@ -11,6 +11,7 @@
 #include <utility>
 #include <vector>
 
+#include "irbnav/core/carrying_mode.hpp"
 #include "irbnav/tools/error_stats.hpp"
 #include "irbnav/tools/fix_generator.hpp"
 #include "irbnav/tools/replay_runner.hpp"
@@ -232,6 +233,52 @@ TEST(TyrexAccuracy, ThePedestrianFilterOnThe24WalksHoldsItsFigures) {
       std::printf(" %.1f %% (%g s)", 100.0 * share, kIntervals[i]);
       CHECK(share >= 0.90 && share <= 0.98);
     }
+  }
+  std::printf("\n");
+}
+
+// How each walk was carried, detected from its IMU alone (core/carrying_mode.hpp), against its label:
+// Texting and AR are steady in front, Phoning at the ear, Swinging in the swinging hand. The detector's
+// thresholds come from the motions (docs/eskf.md, "Carrying mode"), not from a fit to these walks' labels.
+TEST(TyrexAccuracy, TheCarryingModeDetectedOnThe24WalksIsTheirLabel) {
+  std::string root;
+  if (!tyrexRoot(root)) return;
+  const auto walks = allWalks(root);
+  CHECK_EQUAL(24u, walks.size());
+  using core::CarryingMode;
+  std::size_t right[4] = {}, all[4] = {};  // by label, pooled over the walks
+  for (const auto& [platform, walk] : walks) {
+    tools::TyrexImport w;
+    if (!importWalk(root, platform.c_str(), walk.c_str(), w)) continue;
+    const std::string mode_label = walk.substr(walk.rfind('_') + 1);
+    const CarryingMode label = mode_label == "Phoning"    ? CarryingMode::kAtEar
+                               : mode_label == "Swinging" ? CarryingMode::kSwinging
+                                                          : CarryingMode::kSteady;
+    std::string err;
+    auto in = tools::openImuInput(tools::InputOptions{{w.imu_csv}, "csv", false}, err);
+    CHECK_TEXT(in != nullptr, err.c_str());
+    core::CarryingModeDetector<float> detector;  // as on the rig
+    std::size_t count[4] = {};
+    tools::InputEvent e;
+    while (in->next(e)) {
+      if (e.kind == tools::InputEvent::Kind::kImu) ++count[static_cast<int>(detector.update(e.imu))];
+    }
+    const std::size_t known = count[1] + count[2] + count[3];
+    const int majority = count[1] >= count[2] && count[1] >= count[3] ? 1 : (count[2] >= count[3] ? 2 : 3);
+    std::printf("\n%s (%s): steady %.1f %%, at the ear %.1f %%, swinging %.1f %% of %zu samples", walk.c_str(),
+                core::carryingModeName(label), 100.0 * count[1] / known, 100.0 * count[2] / known,
+                100.0 * count[3] / known, known);
+    CHECK(known > 10'000);
+    CHECK_EQUAL(static_cast<int>(label), majority);
+    right[static_cast<int>(label)] += count[static_cast<int>(label)];
+    all[static_cast<int>(label)] += known;
+    std::filesystem::remove_all(scratchFor(walk.c_str()));
+  }
+  for (int m = 1; m <= 3; ++m) {
+    const double share = static_cast<double>(right[m]) / static_cast<double>(all[m]);
+    std::printf("\n%s walks: %.1f %% of their samples detected as such", core::carryingModeName(static_cast<CarryingMode>(m)),
+                100.0 * share);
+    CHECK(share >= 0.9);
   }
   std::printf("\n");
 }
