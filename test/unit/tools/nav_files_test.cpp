@@ -181,7 +181,11 @@ TEST(NavFiles, ARadiusThatIsNegativeOrWithoutAPositionIsRefusedWithItsColumn) {
   CHECK_FALSE(tools::readTrajectory(
       scratchFile("traj-neg.csv", head + "0.010000,0.1,0.2,1.3,1,0,0,0,1.0,0.0,0.0,0.010000,-0.5,tracking\n"), rows,
       err));
-  STRCMP_CONTAINS(":2: column 13 'r95_m': a radius of at least 0", err.c_str());
+  STRCMP_CONTAINS(":2: column 13 'r95_m': a radius from 0 to 1e6 m", err.c_str());
+  CHECK_FALSE(tools::readTrajectory(
+      scratchFile("traj-huge.csv", head + "0.010000,0.1,0.2,1.3,1,0,0,0,1.0,0.0,0.0,0.010000,1e300,tracking\n"), rows,
+      err));
+  STRCMP_CONTAINS("column 13 'r95_m': a radius from 0 to 1e6 m", err.c_str());
   CHECK_FALSE(
       tools::readTrajectory(scratchFile("traj-nopos.csv", head + "0.000000,,,,,,,,,,,,0.5,initialising\n"), rows, err));
   STRCMP_CONTAINS("column 13 'r95_m': no radius without a position", err.c_str());
@@ -212,6 +216,10 @@ TEST(NavFiles, ATrajectoryRowIsAlwaysTextAndNeverANonFiniteNumber) {
   r.status = "tracking";
   const std::string big = tools::formatTrajectoryRow(r);
   STRCMP_CONTAINS(",0.250000,,tracking", big.c_str());
+  r.r95_m = 1e300;  // implausible: not written either
+  STRCMP_CONTAINS(",0.250000,,tracking", tools::formatTrajectoryRow(r).c_str());
+  r.r95_m = 0.5;
+  STRCMP_CONTAINS(",0.250000,0.5000,tracking", tools::formatTrajectoryRow(r).c_str());
   CHECK(big.size() > 300);
   for (char c : big) CHECK(c == ',' || c == '.' || c == '-' || (c >= '0' && c <= '9') || (c >= 'a' && c <= 'z'));
   STRCMP_CONTAINS(",-2.500000,", big.c_str());

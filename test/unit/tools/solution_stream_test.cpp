@@ -45,6 +45,9 @@ TEST(SolutionStream, AValidSolutionCarriesEveryDocumentedField) {
   DOUBLES_EQUAL(90.0, j["yaw_deg"].get<double>(), 1e-9);  // body x east: 90° from north
   DOUBLES_EQUAL(0.75, j["fix_age_s"].get<double>(), 1e-12);
   CHECK_EQUAL(0.625, j["r95_m"].get<double>());
+  m.row.r95_m = 1e300;  // implausible: not sent
+  CHECK_TRUE(nlohmann::json::parse(formatSolutionJson(m))["r95_m"].is_null());
+  m.row.r95_m = 0.625;
   CHECK_EQUAL(7u, j["fixes_applied"].get<std::uint64_t>());
   CHECK_EQUAL(3u, j["fixes_rejected"].get<std::uint64_t>());
   CHECK_TRUE(j["corrected"].get<bool>());
@@ -129,6 +132,9 @@ TEST(SolutionStream, TheBinaryRecordRoundTripsAndRefusesOthers) {
   bad = b;
   const float negative = -1.0f;
   std::memcpy(bad.data() + 96, &negative, 4);  // flagged known, but not a radius
+  CHECK_FALSE(irbnav::tools::decodeSolutionBinary(bad, d));
+  const float huge = 1e30f;
+  std::memcpy(bad.data() + 96, &huge, 4);  // beyond any radius
   CHECK_FALSE(irbnav::tools::decodeSolutionBinary(bad, d));
   // A version-1 record (the first 96 bytes, version 1, no radius flag) is still read, without a radius.
   std::array<std::uint8_t, irbnav::tools::kSolutionBinaryV1Bytes> v1{};

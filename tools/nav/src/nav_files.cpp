@@ -355,7 +355,7 @@ std::string formatTrajectoryRow(const TrajectoryRow& r) {
   } else {
     fixed(r.fix_age_s, 6);
   }
-  if (!valid || !std::isfinite(r.r95_m) || r.r95_m < 0.0) {
+  if (!valid || !hal::isPlausibleRadius(r.r95_m)) {
     out += ',';
   } else {
     fixed(r.r95_m, 4);
@@ -404,8 +404,8 @@ bool readTrajectory(const std::string& path, std::vector<TrajectoryRow>& out, st
     if (!r.empty(11) && !r.number(11, t.fix_age_s)) break;
     if (!r.legacy() && !r.empty(12)) {
       if (!r.number(12, t.r95_m)) break;
-      if (t.r95_m < 0.0 || !t.position_valid) {
-        r.fail(12, t.position_valid ? "a radius of at least 0" : "no radius without a position");
+      if (!hal::isPlausibleRadius(t.r95_m) || !t.position_valid) {
+        r.fail(12, t.position_valid ? "a radius from 0 to 1e6 m" : "no radius without a position");
         break;
       }
     }

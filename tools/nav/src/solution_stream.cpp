@@ -1,6 +1,8 @@
 // The solution stream's JSON lines (solution_stream.hpp).
 #include "irbnav/tools/solution_stream.hpp"
 
+#include "irbnav/hal/plausibility.hpp"
+
 #include <cmath>
 #include <bit>
 #include <cstring>
@@ -57,7 +59,7 @@ double headingDeg(const Eigen::Quaterniond& q_nb) {
 void encodeSolutionBinary(const SolutionMessage& m, std::span<std::uint8_t, kSolutionBinaryBytes> out) {
   std::uint8_t* p = out.data();
   std::memcpy(p, kMagic, 4);
-  const bool radius = m.row.position_valid && std::isfinite(m.row.r95_m) && m.row.r95_m >= 0.0;
+  const bool radius = m.row.position_valid && hal::isPlausibleRadius(m.row.r95_m);
   p[4] = 2;
   p[5] = statusCode(m.row.status);
   p[6] = static_cast<std::uint8_t>((m.row.position_valid ? 1 : 0) | (m.corrected ? 2 : 0) |
@@ -99,7 +101,7 @@ bool decodeSolutionBinary(std::span<const std::uint8_t> bytes, SolutionMessage& 
   m.fixes_rejected = get<std::uint32_t>(p + 92);
   if ((p[6] & 8u) != 0) {
     const float r = get<float>(p + 96);
-    if (!std::isfinite(r) || r < 0.0f) return false;
+    if (!hal::isPlausibleRadius(static_cast<double>(r))) return false;
     m.row.r95_m = static_cast<double>(r);
   }
   out = m;
@@ -164,7 +166,7 @@ std::string formatSolutionJson(const SolutionMessage& m) {
   } else {
     j["fix_age_s"] = nullptr;
   }
-  if (m.row.position_valid && std::isfinite(m.row.r95_m) && m.row.r95_m >= 0.0) {
+  if (m.row.position_valid && hal::isPlausibleRadius(m.row.r95_m)) {
     j["r95_m"] = m.row.r95_m;
   } else {
     j["r95_m"] = nullptr;

@@ -126,6 +126,11 @@ inline bool isUnitQuaternion(const std::array<double, 4>& q, double* norm = null
   return std::isfinite(n) && std::fabs(n - 1.0) <= kQuatNormTolerance;
 }
 
+/// A horizontal 95 % radius (a trajectory's r95_m, the solution stream's), m: finite, ≥ 0 and within
+/// 1,000 km. The estimators' integrity limits (a covariance within 10 km) keep a real one far below.
+inline constexpr double kMaxRadiusM = 1e6;
+inline bool isPlausibleRadius(double r_m) { return std::isfinite(r_m) && r_m >= 0.0 && r_m <= kMaxRadiusM; }
+
 struct FixLimits {
   double max_position_m = 100'000.0;  ///< Working area: each ENU axis within ± this of the origin.
   double min_sigma_pos_m = 1e-3, max_sigma_pos_m = 1e3;

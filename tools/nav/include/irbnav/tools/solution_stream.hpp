@@ -47,7 +47,7 @@ inline constexpr std::size_t kSolutionBinaryBytes = 100;
 inline constexpr std::size_t kSolutionBinaryV1Bytes = 96;
 void encodeSolutionBinary(const SolutionMessage& m, std::span<std::uint8_t, kSolutionBinaryBytes> out);
 /// False when the bytes are not a version-2 record, or a version-1 one (of 96 bytes: read without a radius)
-/// (length, magic, version, reserved bits, a radius that is not finite and ≥ 0).
+/// (length, magic, version, reserved bits, a radius flagged known outside 0 to 1e6 m: hal/plausibility.hpp).
 bool decodeSolutionBinary(std::span<const std::uint8_t> bytes, SolutionMessage& out);
 
 /// NMEA-0183: a GGA (position; quality 6 = estimated, dead reckoning, or 0 = invalid; satellites 00; the
