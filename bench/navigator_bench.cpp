@@ -35,12 +35,14 @@ struct Rig {
   static constexpr std::size_t kExtraBytes = 0;
 };
 
-/// eskf-ped's aiding sources on (level walking, the walking speed's window, standstill), or off (eskf).
+/// eskf-ped's aiding sources on (level walking, the walking speed's window, standstill, the walking
+/// direction), or off (eskf).
 irbnav::core::FilterNavigatorConfig filterConfig(bool pedestrian) {
   irbnav::core::FilterNavigatorConfig c;
   c.filter.pedestrian.level_walking = pedestrian;
   c.filter.pedestrian.walking_speed = pedestrian;
   c.filter.pedestrian.standstill = pedestrian;
+  c.filter.pedestrian.walking_direction = pedestrian;
   return c;
 }
 

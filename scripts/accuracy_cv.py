@@ -45,7 +45,7 @@ GRIDS = {
         "--ped-standstill-std": ["0", "0.3"],
         "--ped-speed-sigma": ["0.2", "0.4"],
         "--ped-speed-window": ["0", "1"],
-        "--huber": ["0", "2"],
+        "--ped-direction-sigma": ["0", "0.3", "0.6", "1"],
     },
     "full": {
         "--methods": ["eskf-ped"],
@@ -55,6 +55,7 @@ GRIDS = {
         "--ped-standstill-sigma": ["0.05", "0.2"],
         "--ped-speed-sigma": ["0.2", "0.4"],
         "--ped-speed-window": ["0", "1"],
+        "--ped-direction-sigma": ["0", "0.6"],
         "--huber": ["0", "2"],
     },
 }

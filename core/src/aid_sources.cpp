@@ -36,6 +36,7 @@ const char* aidName(AidId id) {
     case AidId::kLevelWalking: return "level-walking";
     case AidId::kWalkingSpeed: return "walking-speed";
     case AidId::kStandstill: return "standstill";
+    case AidId::kWalkingDirection: return "walking-direction";
   }
   return "?";
 }
@@ -80,6 +81,22 @@ void correctTravel(PedestrianState<S>& ped, const Vec3<S>& dv_n_mps, const Pedes
   ped.travel_now_n_m += dv * static_cast<S>(hal::durationToSeconds(ped.since_update_us));
 }
 
+template <typename S>
+void addHeading(PedestrianState<S>& ped, const Quat<S>& q_nb, S dt_s, const PedestrianConfig& pc) {
+  if (!pc.walking_direction || ped.direction_samples == 0 || speedWindowSlots(pc) == 0) return;
+  ped.heading_now_n += dt_s * (q_nb * ped.walk_dir_b).template head<2>();
+}
+
+template <typename S>
+void correctHeading(PedestrianState<S>& ped, S dtheta_u_rad) {
+  // A heading correction turns every direction summed over the window with it (small angle: w += δθ_u u × w).
+  const auto turn = [dtheta_u_rad](Eigen::Matrix<S, 2, 1> w) {
+    return Eigen::Matrix<S, 2, 1>(w.x() - dtheta_u_rad * w.y(), w.y() + dtheta_u_rad * w.x());
+  };
+  for (int i = 0; i < ped.travel_filled; ++i) ped.heading_n.col(i) = turn(ped.heading_n.col(i));
+  ped.heading_now_n = turn(ped.heading_now_n);
+}
+
 /// The mean horizontal velocity over the full window; false until the window has filled.
 template <typename S>
 bool walkingVelocity(const PedestrianState<S>& ped, const PedestrianConfig& pc, Eigen::Matrix<S, 2, 1>& v) {
@@ -117,6 +134,8 @@ bool pedestrianDue(PedestrianState<S>& ped, const hal::ImuSample& sample, hal::D
   if (n > 0) {
     ped.travel_n_m.col(ped.travel_head) = ped.travel_now_n_m;
     ped.travel_now_n_m.setZero();
+    ped.heading_n.col(ped.travel_head) = ped.heading_now_n;
+    ped.heading_now_n.setZero();
     ped.travel_head = static_cast<std::int8_t>((ped.travel_head + 1) % n);
     if (ped.travel_filled < n) ++ped.travel_filled;
   }
@@ -170,6 +189,50 @@ bool walkingSpeedMeasurement(const NavState<S>& x, const PedestrianState<S>& ped
 }
 
 template <typename S>
+bool walkingDirectionMeasurement(const NavState<S>& x, const PedestrianState<S>& ped, const PedestrianConfig& pc,
+                                 RowMeasurement<S>& out) {
+  if (ped.direction_samples < 3) return false;
+  Eigen::Matrix<S, 2, 1> v = x.v_n_mps.template head<2>();
+  Eigen::Matrix<S, 2, 1> w = (x.q_nb * ped.walk_dir_b).template head<2>();
+  const int n = speedWindowSlots(pc);
+  if (n > 0) {
+    if (!walkingVelocity(ped, pc, v)) return false;
+    w = ped.heading_n.leftCols(n).rowwise().sum() / static_cast<S>(n * hal::durationToSeconds(pc.period_us));
+  }
+  const S w_norm = w.norm();
+  if (!(w_norm > S(0.3))) return false;  // d_b turned near the vertical: no horizontal direction
+  out.h.setZero();
+  out.h(kV) = -w.y() / w_norm;
+  out.h(kV + 1) = w.x() / w_norm;
+  out.h(kTh + 2) = -w.dot(v) / w_norm;
+  out.r = -(w.x() * v.y() - w.y() * v.x()) / w_norm;
+  out.sigma = static_cast<S>(pc.direction_sigma_mps);
+  return true;
+}
+
+template <typename S>
+void learnWalkingDirection(const NavState<S>& x, const Mat15<S>& p, PedestrianState<S>& ped,
+                           const PedestrianConfig& pc) {
+  const S sigma_vh = std::sqrt(std::fmax(p(kV, kV), p(kV + 1, kV + 1)));
+  if (!(sigma_vh < static_cast<S>(pc.speed_learning_max_sigma_mps))) return;
+  Eigen::Matrix<S, 2, 1> v_h = x.v_n_mps.template head<2>();
+  if (speedWindowSlots(pc) > 0 && !walkingVelocity(ped, pc, v_h)) return;
+  const S v = v_h.norm();
+  if (!(v > S(0.3))) return;  // too slow for a direction
+  const Vec3<S> u_n(v_h.x() / v, v_h.y() / v, S(0));
+  const Vec3<S> d_b = x.q_nb.conjugate() * u_n;
+  if (ped.direction_samples == 0) {
+    ped.walk_dir_b = d_b;
+  } else {
+    const Vec3<S> m = ped.walk_dir_b + static_cast<S>(pc.speed_learning_rate) * (d_b - ped.walk_dir_b);
+    const S norm = m.norm();
+    if (!(norm > S(1e-3))) return;  // the new direction opposes the learnt one: no mean to take
+    ped.walk_dir_b = m / norm;
+  }
+  ++ped.direction_samples;
+}
+
+template <typename S>
 void learnWalkingSpeed(const NavState<S>& x, const Mat15<S>& p, PedestrianState<S>& ped, const PedestrianConfig& pc) {
   const S sigma_vh = std::sqrt(std::fmax(p(kV, kV), p(kV + 1, kV + 1)));
   if (!(sigma_vh < static_cast<S>(pc.speed_learning_max_sigma_mps))) return;
@@ -191,6 +254,12 @@ void learnWalkingSpeed(const NavState<S>& x, const Mat15<S>& p, PedestrianState<
   template bool standing(const PedestrianState<S>&, const PedestrianConfig&);                                     \
   template void addTravel(PedestrianState<S>&, const Vec3<S>&, const PedestrianConfig&);                          \
   template void correctTravel(PedestrianState<S>&, const Vec3<S>&, const PedestrianConfig&);                      \
+  template void addHeading(PedestrianState<S>&, const Quat<S>&, S, const PedestrianConfig&);                      \
+  template void correctHeading(PedestrianState<S>&, S);                                                          \
+  template bool walkingDirectionMeasurement(const NavState<S>&, const PedestrianState<S>&, const PedestrianConfig&, \
+                                            RowMeasurement<S>&);                                                 \
+  template void learnWalkingDirection(const NavState<S>&, const Mat15<S>&, PedestrianState<S>&,                    \
+                                      const PedestrianConfig&);                                                  \
   template bool walkingVelocity(const PedestrianState<S>&, const PedestrianConfig&, Eigen::Matrix<S, 2, 1>&);     \
   template BlockMeasurement<S> standstillMeasurement(const NavState<S>&, const PedestrianConfig&);                \
   template RowMeasurement<S> levelWalkingMeasurement(const NavState<S>&, const PedestrianConfig&);                \

@@ -130,6 +130,7 @@ void ErrorStateFilter<S>::accumulate(const NavState<S>& before, hal::Status st, 
     clearTravel(s_.pedestrian);  // nothing was measured: the window starts again after the gap
   } else {
     addTravel<S>(s_.pedestrian, sd.state().p_n_m - before.p_n_m, pc);
+    addHeading<S>(s_.pedestrian, before.q_nb, dt, pc);
   }
   if (pedestrianDue(s_.pedestrian, sample, dt_us, pc)) {
     flushBlock();
@@ -248,6 +249,9 @@ UpdateResult ErrorStateFilter<S>::updatePosition(const Vec3<S>& p_n_m, double si
   const UpdateResult out = fuse(AidId::kPositionFix, m, positionFixGate(config_));
   const bool fused = out.outcome == UpdateOutcome::kApplied || out.outcome == UpdateOutcome::kForced;
   if (fused && config_.pedestrian.walking_speed) learnWalkingSpeed<S>(state(), p_, s_.pedestrian, config_.pedestrian);
+  if (fused && config_.pedestrian.walking_direction) {
+    learnWalkingDirection<S>(state(), p_, s_.pedestrian, config_.pedestrian);
+  }
   return out;
 }
 
@@ -301,6 +305,7 @@ void ErrorStateFilter<S>::inject(const Vec15<S>& dx) {
   c.gyro_drift_b_radps += dx.template segment<3>(kBg);
   sd.setCorrections(c);
   correctTravel<S>(s_.pedestrian, dx.template segment<3>(kV), config_.pedestrian);
+  if (config_.pedestrian.walking_direction) correctHeading<S>(s_.pedestrian, dth.z());
   const Mat3<S> g = Mat3<S>::Identity() - hat<S>(dth) / S(2);
   p_.template middleRows<3>(kTh) = g.lazyProduct(p_.template middleRows<3>(kTh)).eval();
   p_.template middleCols<3>(kTh) = p_.template middleCols<3>(kTh).lazyProduct(g.transpose()).eval();
@@ -354,6 +359,11 @@ void ErrorStateFilter<S>::applyPedestrian() {
   RowMeasurement<S> speed;
   if (!stands && speed_holds && pc.walking_speed && walkingSpeedMeasurement<S>(state(), s_.pedestrian, pc, speed)) {
     fuse(AidId::kWalkingSpeed, speed, none);
+  }
+  RowMeasurement<S> across;
+  if (!stands && speed_holds && pc.walking_direction &&
+      walkingDirectionMeasurement<S>(state(), s_.pedestrian, pc, across)) {
+    fuse(AidId::kWalkingDirection, across, none);
   }
 }
 

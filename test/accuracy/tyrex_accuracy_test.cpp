@@ -183,10 +183,10 @@ TEST(TyrexAccuracy, ThePedestrianFilterOnThe24WalksHoldsItsFigures) {
   std::string root;
   if (!tyrexRoot(root)) return;
   constexpr CvSetting kSettings[] = {
-      {"IRB-like fixes, 2 s late", 2.0, 0.3, 1.0, 0.0, {0.79, 1.02, 1.38}, {0.6, 0.65, 0.75}},
-      {"exact fixes, on time", 0.0, 0.0, 0.0, 0.0, {0.04, 0.10, 0.52}, {0.2, 0.2, 0.45}},
-      {"exact fixes, 2 s late", 2.0, 0.0, 0.0, 0.0, {0.28, 0.39, 0.90}, {0.25, 0.3, 0.55}},
-      {"IRB-like fixes, 2 s late, 5 % outliers", 2.0, 0.3, 1.0, 0.05, {0.89, 1.16, 1.69}, {0.6, 0.75, 0.85}},
+      {"IRB-like fixes, 2 s late", 2.0, 0.3, 1.0, 0.0, {0.77, 0.95, 1.16}, {0.55, 0.6, 0.65}},
+      {"exact fixes, on time", 0.0, 0.0, 0.0, 0.0, {0.04, 0.10, 0.53}, {0.2, 0.2, 0.45}},
+      {"exact fixes, 2 s late", 2.0, 0.0, 0.0, 0.0, {0.27, 0.38, 0.88}, {0.25, 0.3, 0.55}},
+      {"IRB-like fixes, 2 s late, 5 % outliers", 2.0, 0.3, 1.0, 0.05, {0.87, 1.02, 1.43}, {0.6, 0.65, 0.75}},
   };
   constexpr double kIntervals[3] = {1.0, 2.0, 5.0};
   const auto walks = allWalks(root);
@@ -352,7 +352,8 @@ TEST(TyrexAccuracy, TakingEachStreamsLagOffImprovesThePapersMethodOnEveryWalk) {
 // Unplugs: 1 s of IMU cut out every 10 s (from 15 s) of each walk. Across such a gap the strapdown coasts
 // at the last velocity (StrapdownConfig::max_coast_us); holding the position instead (max_coast_us = 0)
 // leaves it a walker's second behind until the next fix. Fixes every 2 s, on time: coasting must beat holding
-// for the paper's method and for eskf-ped on every walk, and eskf-ped stay within 0.8 m.
+// for the paper's method on every walk, and for eskf-ped over the walks, never costing it more than 10 % on one,
+// and eskf-ped stay within 0.8 m.
 namespace {
 
 double replayWithUnplugs(const tools::TyrexImport& w, tools::ReplayMethod method, hal::DurationUs max_coast_us,
@@ -390,6 +391,7 @@ double replayWithUnplugs(const tools::TyrexImport& w, tools::ReplayMethod method
 TEST(TyrexAccuracy, AcrossUnplugsCoastingBeatsHoldingThePosition) {
   std::string root;
   if (!tyrexRoot(root)) return;
+  double ped_hold_sum = 0.0, ped_coast_sum = 0.0;
   for (const Bounds& b : kWalks) {
     tools::TyrexImport w;
     if (!importWalk(root, b.platform, b.walk, w)) continue;
@@ -404,11 +406,16 @@ TEST(TyrexAccuracy, AcrossUnplugsCoastingBeatsHoldingThePosition) {
     CHECK(cut > 500u);
     CHECK(paper_coast < paper_hold);
     // eskf-ped coasts at the walking speed's window velocity (the swinging phone's own is the swing's),
-    // and its window starts again after the gap.
-    CHECK(ped_coast < ped_hold);
+    // and its window starts again after the gap. With the walking direction it recovers a held position at
+    // the next fix nearly as well on the swinging walk (0.339 m held, 0.361 m coasted; without the direction
+    // 0.448 and 0.393 m), so there coasting may cost a little.
+    CHECK(ped_coast < 1.1 * ped_hold);
+    ped_hold_sum += ped_hold;
+    ped_coast_sum += ped_coast;
     // The filter's variances grow by the unmeasured motion across a gap, so the next fix is fused, not
     // gated: 0.25-0.46 m (before that growth, the swinging walk was 5.7 m with fixes gated).
     CHECK(ped_coast < 0.8);
     std::filesystem::remove_all(scratchFor(b.walk));
   }
+  CHECK(ped_coast_sum < ped_hold_sum);
 }

@@ -25,6 +25,7 @@ struct FilterOptions {
   double ped_standstill_std = 0.3;  ///< m/s²; 0: no standstill detection
   double ped_standstill_sigma = 0.2;
   double ped_speed_window = 1.0;  ///< s; 0: the instantaneous speed
+  double ped_direction_sigma = 0.6;  ///< m/s; 0: the walking direction is not constrained
   double huber_k = 2.0;           ///< 0: fixes fused in full within the gate
   double radius_scale = core::FilterConfig{}.radius_scale;  ///< The reported radius over the learnt one
   int radius_learning = core::FilterConfig{}.radius_learning_fixes;  ///< 0: the scale is not learnt
@@ -93,6 +94,11 @@ inline void addFilterOptions(CLI::App* cmd, FilterOptions& o) {
                   "instantaneous velocity; at most 1 s)")
       ->check(CLI::Range(0.0, 1.0))
       ->capture_default_str();
+  cmd->add_option("--ped-direction-sigma", o.ped_direction_sigma,
+                  "eskf-ped: sigma of the velocity across the walking direction learnt in the phone's frame at the "
+                  "fixes, m/s (0: not constrained)")
+      ->check(CLI::Range(0.0, 10.0))
+      ->capture_default_str();
   cmd->add_option("--ped-standstill-sigma", o.ped_standstill_sigma,
                   "eskf-ped: sigma of the zero velocity fused while standing, m/s")
       ->check(CLI::Range(0.001, 10.0))
@@ -124,6 +130,7 @@ inline core::FilterNavigatorConfig filterConfig(const FilterOptions& o) {
   c.filter.pedestrian.standstill_accel_std_mps2 = o.ped_standstill_std;
   c.filter.pedestrian.standstill_sigma_mps = o.ped_standstill_sigma;
   c.filter.pedestrian.speed_window_us = hal::secondsToDuration(o.ped_speed_window);
+  c.filter.pedestrian.direction_sigma_mps = o.ped_direction_sigma;
   c.filter.min_sigma_att_rad = o.attitude_floor_deg * M_PI / 180.0;
   return c;
 }

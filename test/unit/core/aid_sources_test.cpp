@@ -1,6 +1,7 @@
 // The pedestrian aiding sources one by one: the standstill detector tells a steady specific force from
 // steps, the walking speed's window measures the mean velocity of its periods and follows an injected
-// correction, and an attitude fix forced past the gate resets the attitude instead of a linearised update.
+// correction, the walking direction is learnt in the body frame and measures the velocity across it, and an
+// attitude fix forced past the gate resets the attitude instead of a linearised update.
 #include "irbnav/core/aid_sources.hpp"
 
 #include <cmath>
@@ -81,6 +82,53 @@ TEST(AidSources, TheSpeedWindowMeasuresTheMeanVelocityOfItsPeriods) {
   CHECK_TRUE(irbnav::core::walkingSpeedMeasurement(x, ped, pc, m));
   DOUBLES_EQUAL(1.0, m.h(4), 1e-12);
   DOUBLES_EQUAL(1.3 - 5.0, m.r, 1e-12);
+}
+
+TEST(AidSources, TheWalkingDirectionIsLearntInTheBodyFrameAndMeasuresTheVelocityAcrossIt) {
+  PedestrianConfig pc;
+  pc.walking_direction = true;
+  pc.speed_window_us = 0;
+  PedestrianState<double> ped;
+  NavState<double> x;
+  // The phone turned 90° left (its x axis north) while the walker goes east at 1.2 m/s: the walking
+  // direction in the body frame is -y.
+  x.q_nb = Eigen::Quaterniond(Eigen::AngleAxisd(M_PI / 2.0, Eigen::Vector3d::UnitZ()));
+  x.v_n_mps = Eigen::Vector3d(1.2, 0.0, 0.0);
+  const irbnav::core::Mat15<double> p = irbnav::core::Mat15<double>::Identity() * 0.01;  // σ_v 0.1 m/s
+  RowMeasurement<double> m;
+  for (int k = 0; k < 3; ++k) {
+    CHECK_FALSE(irbnav::core::walkingDirectionMeasurement(x, ped, pc, m));  // until 3 fixes taught it
+    irbnav::core::learnWalkingDirection(x, p, ped, pc);
+  }
+  CHECK_EQUAL(3, ped.direction_samples);
+  CHECK((ped.walk_dir_b - Eigen::Vector3d(0.0, -1.0, 0.0)).norm() < 1e-12);
+  // Not taught by a poor velocity (σ above speed_learning_max_sigma_mps) or by a standing walker.
+  irbnav::core::learnWalkingDirection<double>(x, p * 100.0, ped, pc);
+  NavState<double> slow = x;
+  slow.v_n_mps = Eigen::Vector3d(0.0, 0.2, 0.0);
+  irbnav::core::learnWalkingDirection(slow, p, ped, pc);
+  CHECK_EQUAL(3, ped.direction_samples);
+  // A velocity 0.2 m/s north of the walking direction: measured across it, with the heading's part.
+  x.v_n_mps = Eigen::Vector3d(1.0, 0.2, 0.0);
+  CHECK_TRUE(irbnav::core::walkingDirectionMeasurement(x, ped, pc, m));
+  DOUBLES_EQUAL(-0.2, m.r, 1e-12);
+  DOUBLES_EQUAL(0.0, m.h(3), 1e-12);
+  DOUBLES_EQUAL(1.0, m.h(4), 1e-12);
+  DOUBLES_EQUAL(-1.0, m.h(8), 1e-12);  // a heading error δθ_u turns the direction: -(w · v) / |w|
+  DOUBLES_EQUAL(pc.direction_sigma_mps, m.sigma, 0.0);
+  // With the window: the direction summed over its periods, and turned with a heading correction.
+  pc.speed_window_us = 1'000'000;
+  for (int k = 0; k < 100; ++k) {
+    CHECK_FALSE(irbnav::core::walkingDirectionMeasurement(x, ped, pc, m));  // until the window fills
+    irbnav::core::addTravel<double>(ped, Eigen::Vector3d(0.01, 0.0, 0.0), pc);  // 1 m/s east
+    irbnav::core::addHeading<double>(ped, x.q_nb, 0.01, pc);
+    irbnav::core::pedestrianDue(ped, rateSample(9.81), 10'000, pc);
+  }
+  CHECK_TRUE(irbnav::core::walkingDirectionMeasurement(x, ped, pc, m));
+  DOUBLES_EQUAL(0.0, m.r, 1e-12);  // the window's mean velocity, east, along the direction
+  irbnav::core::correctHeading<double>(ped, 0.1);  // the heading corrected 0.1 rad left
+  CHECK_TRUE(irbnav::core::walkingDirectionMeasurement(x, ped, pc, m));
+  DOUBLES_EQUAL(std::sin(std::atan(0.1)), m.r, 1e-12);  // now the velocity is 0.1 rad right of it
 }
 
 TEST(AidSources, AnAttitudeForcedPastTheGateResetsTheAttitude) {

@@ -300,6 +300,7 @@ void checkSnapshotContinuesBitForBit() {
   cfg.pedestrian.speed_learning_max_sigma_mps = 10.0;  // learn from every fix: the speed memory is saved too
   cfg.pedestrian.standstill = true;                    // and the standstill detector's
   cfg.pedestrian.standstill_accel_std_mps2 = 1.0;
+  cfg.pedestrian.walking_direction = true;             // and the walking direction's, with its window
   ErrorStateFilter<S> a(cfg);
   ErrorStateFilter<S> b(cfg);
   irbnav::core::FilterSnapshot<S> snap;
@@ -340,6 +341,8 @@ void checkSnapshotContinuesBitForBit() {
   CHECK(a.corrections().accel_bias_b_mps2 == b.corrections().accel_bias_b_mps2);
   CHECK(a.covariance() == b.covariance());
   CHECK(a.walkingSpeedMps() == b.walkingSpeedMps());
+  CHECK(a.walkingDirectionFixes() > 3);
+  CHECK(a.walkingDirectionB() == b.walkingDirectionB());
   CHECK(a.radiusScale() == b.radiusScale());  // the radius's learnt scale is in the snapshot too
   CHECK(a.radiusScale() != static_cast<S>(cfg.radius_scale));
   CHECK(a.horizontalRadius95M() == b.horizontalRadius95M());

@@ -143,6 +143,7 @@ struct FilterEngine final : ReplayRunner::Engine {
       f.filter.pedestrian.level_walking = true;
       f.filter.pedestrian.walking_speed = true;
       f.filter.pedestrian.standstill = f.filter.pedestrian.standstill_accel_std_mps2 > 0.0;
+      f.filter.pedestrian.walking_direction = f.filter.pedestrian.direction_sigma_mps > 0.0;
     }
     return f;
   }

@@ -15,6 +15,12 @@
 ///                  the window: each injected δv_h is added to the travel of every period in it);
 ///   standstill:    H = [0 I 0 0 0], r = -v̂_n, σ = standstill_sigma_mps, no gate, while the specific force's
 ///                  magnitude is steady (standing: no steps), whatever the phone's rotation.
+///   walking direction: w = the horizontal part of R̂_nb d_b (d_b the walking direction learnt in the body
+///                  frame, learnWalkingDirection), over the window like v̄_h or instantaneous; the velocity
+///                  across it, c = (w × v̄_h)_u / |w|, is 0: r = -c, h δx = (-w_y δv_x + w_x δv_y -
+///                  (w · v̄_h) δθ_u) / |w| (δw = δθ × w, the navigation-frame attitude error, Solà §7.2;
+///                  its tilt part left out), σ = direction_sigma_mps, no gate; once 3 fixes taught d_b,
+///                  while |w| > 0.3 (d_b not turned vertical) and the walker does not stand.
 /// The pedestrian sources share a schedule (every period_us of prediction) and an activity check: while the
 /// gyro's rms rate exceeds max_gyro_rms_radps the phone is swinging in the hand, and the walking sources
 /// pause (counted); standstill is checked first, and a standing walker gets no walking-speed update.
@@ -31,8 +37,15 @@
 namespace irbnav::core {
 
 /// The aiding sources, indexing the filter's AidStatus array.
-enum class AidId : std::uint8_t { kPositionFix, kAttitudeFix, kLevelWalking, kWalkingSpeed, kStandstill };
-inline constexpr std::size_t kAidCount = 5;
+enum class AidId : std::uint8_t {
+  kPositionFix,
+  kAttitudeFix,
+  kLevelWalking,
+  kWalkingSpeed,
+  kStandstill,
+  kWalkingDirection
+};
+inline constexpr std::size_t kAidCount = 6;
 /// A source's name, for reports ("position-fix", ...).
 const char* aidName(AidId id);
 
@@ -54,6 +67,10 @@ struct PedestrianState {
   std::int32_t speed_samples = 0;       ///< Fixes that taught the walking speed.
   S accel_mean_mps2 = S(0);             ///< |f|, exponential mean over standstill_tau_us (standstill on).
   S accel_var_mps4 = S(-1);             ///< Its variance about that mean; < 0 before the first sample.
+  Travel heading_n = Travel::Zero();    ///< Σ dt · (R̂_nb d_b)_h of the last periods, s (ring, as travel).
+  Eigen::Matrix<S, 2, 1> heading_now_n = Eigen::Matrix<S, 2, 1>::Zero();  ///< Of the current period.
+  Vec3<S> walk_dir_b = Vec3<S>::Zero();  ///< The walking direction in the body frame (unit), learnt.
+  std::int32_t direction_samples = 0;    ///< Fixes that taught it.
 };
 
 AidGate positionFixGate(const FilterConfig& c);
@@ -67,17 +84,28 @@ BlockMeasurement<S> attitudeFixMeasurement(const NavState<S>& x, const Quat<S>& 
                                            const FilterConfig& c);
 
 /// Whether the pedestrian sources run at all.
-inline bool pedestrianOn(const PedestrianConfig& pc) { return pc.level_walking || pc.walking_speed || pc.standstill; }
+inline bool pedestrianOn(const PedestrianConfig& pc) {
+  return pc.level_walking || pc.walking_speed || pc.standstill || pc.walking_direction;
+}
 /// The number of periods in the walking speed's window (0: instantaneous speed).
 int speedWindowSlots(const PedestrianConfig& pc);
 /// Adds one propagation step's horizontal travel to the current period (speed window on).
 template <typename S>
 void addTravel(PedestrianState<S>& ped, const Vec3<S>& dp_n_m, const PedestrianConfig& pc);
+/// Adds one propagation step's walking direction, dt · (R_nb d_b)_h at the attitude q_nb at its start
+/// (walking direction on, d_b learnt, speed window on).
+template <typename S>
+void addHeading(PedestrianState<S>& ped, const Quat<S>& q_nb, S dt_s, const PedestrianConfig& pc);
+/// Turns the window's summed walking directions with a heading correction δθ_u, rad.
+template <typename S>
+void correctHeading(PedestrianState<S>& ped, S dtheta_u_rad);
 /// Empties the window (after a gap in the samples: the coasted travel was not measured).
 template <typename S>
 void clearTravel(PedestrianState<S>& ped) {
   ped.travel_n_m.setZero();
   ped.travel_now_n_m.setZero();
+  ped.heading_n.setZero();
+  ped.heading_now_n.setZero();
   ped.travel_head = 0;
   ped.travel_filled = 0;
 }
@@ -107,6 +135,16 @@ RowMeasurement<S> levelWalkingMeasurement(const NavState<S>& x, const Pedestrian
 template <typename S>
 bool walkingSpeedMeasurement(const NavState<S>& x, const PedestrianState<S>& ped, const PedestrianConfig& pc,
                              RowMeasurement<S>& out);
+/// False when the source has nothing to say (direction not learnt yet, window not full, d_b turned vertical).
+template <typename S>
+bool walkingDirectionMeasurement(const NavState<S>& x, const PedestrianState<S>& ped, const PedestrianConfig& pc,
+                                 RowMeasurement<S>& out);
+/// After a fused position fix: learns the walking direction in the body frame from the filter's own
+/// horizontal velocity (the window's mean, or instantaneous), under learnWalkingSpeed's conditions and above
+/// 0.3 m/s.
+template <typename S>
+void learnWalkingDirection(const NavState<S>& x, const Mat15<S>& p, PedestrianState<S>& ped,
+                           const PedestrianConfig& pc);
 /// After a fused position fix: learns the walking speed from the filter's own horizontal speed, when its
 /// horizontal velocity σ (from the covariance p) is below speed_learning_max_sigma_mps.
 template <typename S>

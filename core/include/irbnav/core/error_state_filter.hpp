@@ -124,6 +124,9 @@ class ErrorStateFilter {
   const AidStatus& aidStatus(AidId id) const { return s_.aid[static_cast<std::size_t>(id)]; }
   /// The walking speed learnt at the fixes (PedestrianConfig::walking_speed), m/s; 0 before any.
   S walkingSpeedMps() const { return s_.pedestrian.walking_speed_mps; }
+  /// The walking direction learnt in the body frame (unit), and the fixes that taught it (0: none yet).
+  const Vec3<S>& walkingDirectionB() const { return s_.pedestrian.walk_dir_b; }
+  std::int32_t walkingDirectionFixes() const { return s_.pedestrian.direction_samples; }
   /// Pedestrian updates skipped because the phone rotated faster than max_gyro_rms_radps.
   std::uint32_t pedestrianPaused() const { return s_.pedestrian.paused; }
   /// The gyro's rms rate over the activity window, rad/s (pedestrian constraints on; 0 otherwise).

@@ -33,7 +33,8 @@ ProcessNoise processNoiseFromGrade(const SensorGrade& grade, double inflation = 
 ///     the instantaneous one), s learnt at the position fixes as an exponential mean of the filter's own
 ///     speed just after each (rate speed_learning_rate; only when its velocity σ is below
 ///     speed_learning_max_sigma_mps), used once 3 are in and only while |v̄_h| > 0.2 m/s;
-///   standstill: v = 0 ± standstill_sigma_mps while the specific force's magnitude is steady.
+///   standstill: v = 0 ± standstill_sigma_mps while the specific force's magnitude is steady;
+///   walking direction: the velocity across the direction learnt in the body frame = 0 ± direction_sigma_mps.
 /// The defaults are eskf-ped's, chosen by cross-validation on the 24 Tyrex walks (docs/accuracy.md); each
 /// source is off until its switch is set.
 struct PedestrianConfig {
@@ -71,6 +72,15 @@ struct PedestrianConfig {
   double standstill_accel_std_mps2 = 0.3;
   double standstill_sigma_mps = 0.2;
   hal::DurationUs standstill_tau_us = 500'000;
+  /// Walking direction: the walker moves along a direction fixed to the phone while it is carried alike
+  /// (texting, at the ear; for a swinging phone its mean over the window). That direction, d_b in the body
+  /// frame, is learnt at the position fixes like the walking speed (the filter's own velocity after the fix,
+  /// rotated into the body, exponential mean at speed_learning_rate, only when its velocity σ is below
+  /// speed_learning_max_sigma_mps and its speed above 0.3 m/s); once 3 are in, the velocity's component
+  /// across the horizontal projection of R_nb d_b (both over the speed window, or instantaneous) is 0 ±
+  /// direction_sigma_mps, which also corrects the heading through R_nb.
+  bool walking_direction = false;
+  double direction_sigma_mps = 0.6;
 };
 
 struct FilterConfig {
