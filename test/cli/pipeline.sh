@@ -19,6 +19,14 @@ expect 0 "fixes.csv: 61 fixes" "${irbnav[@]}" sim --out "$dir/w" --duration 60 -
 for f in truth.csv imu.csv imu.bin fixes.csv; do [ -s "$dir/w/$f" ] || fail "sim did not write $f"; done
 expect 0 "31 fixes over 60.000 s" "${irbnav[@]}" fixes --truth "$dir/w/truth.csv" --interval 2 --latency 1.5 \
   --jitter 0.5 --sigma-pos 0.3 --sigma-att-deg 1 --seed 7 --out "$dir/f2.csv"
+# A service that misjudges its noise: the stated sigma is scaled, and it must stay a plausible one.
+expect 0 "31 fixes over 60.000 s" "${irbnav[@]}" fixes --truth "$dir/w/truth.csv" --interval 2 --latency 1.5 \
+  --sigma-pos 0.3 --stated-scale 2 --seed 7 --out "$dir/f2s.csv"
+grep -q "stated sigma 2 x the noise's" "$dir/f2s.csv" || fail "fixes --stated-scale not said in the file"
+awk -F, '!/^#/ && NR > 2 && $10 != 0.6 { bad = 1 } END { exit bad }' "$dir/f2s.csv" || fail "a stated sigma not 0.6 m"
+expect 1 "states a position sigma of 0.0002 m, outside 0.001 to 1000 m" "${irbnav[@]}" fixes \
+  --truth "$dir/w/truth.csv" --interval 2 --latency 0 --sigma-pos 0.002 --stated-scale 0.1 --out "$dir/f2x.csv"
+[ ! -e "$dir/f2x.csv" ] || fail "fixes wrote a file with an implausible stated sigma"
 expect 0 "fixes: 31 in the file, [0-9]+ applied, 0 rejected" "${irbnav[@]}" replay --imu "$dir/w/imu.bin" \
   --fixes "$dir/f2.csv" --out "$dir/t.csv" --quiet
 expect 0 "decoded: 6001 IMU samples, 6001 device attitudes" "${irbnav[@]}" replay --imu "$dir/w/imu.bin" \

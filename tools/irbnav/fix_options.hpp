@@ -1,10 +1,13 @@
 #pragma once
 // The options that shape IRB-like fixes, shared by `fixes`, `sim` and `table` (tools/nav/fix_generator.hpp):
-// --latency, --jitter, --sigma-pos, --sigma-att-deg, --no-attitude, --outliers, --outlier-m, --outlier-deg. The interval and the seed stay with each
+// --latency, --jitter, --sigma-pos, --sigma-att-deg, --stated-scale, --no-attitude, --outliers, --outlier-m,
+// --outlier-deg. The interval and the seed stay with each
 // command (one takes an interval, another a list of them).
 #include <cmath>
+#include <string>
 
 #include <CLI/CLI.hpp>
+#include <fmt/format.h>
 
 #include "irbnav/hal/plausibility.hpp"
 #include "irbnav/tools/fix_generator.hpp"
@@ -48,6 +51,11 @@ inline void addFixNoiseOptions(CLI::App* cmd, FixPlan& plan, FixNoiseOptions& ex
   cmd->add_option("--sigma-att-deg", extra.sigma_att_deg, "Fix attitude noise per axis, 1 sigma, deg")
       ->check(zeroOrRange(limits.min_sigma_att_rad / hal::kRadPerDeg, limits.max_sigma_att_rad / hal::kRadPerDeg))
       ->capture_default_str();
+  cmd->add_option("--stated-scale", plan.stated_scale,
+                  "The sigma each fix states is this times the noise's (1: honest; 0.5: the service claims half its "
+                  "noise)")
+      ->check(CLI::Range(0.1, 10.0))
+      ->capture_default_str();
   cmd->add_flag("--no-attitude", extra.no_attitude, "Position-only fixes");
   cmd->add_option("--outliers", plan.outlier_fraction,
                   "Fraction of the fixes that are outliers (a wrong scene match), displaced by --outlier-m and "
@@ -62,9 +70,26 @@ inline void addFixNoiseOptions(CLI::App* cmd, FixPlan& plan, FixNoiseOptions& ex
       ->capture_default_str();
 }
 
-inline void applyFixNoiseOptions(const FixNoiseOptions& extra, FixPlan& plan) {
+/// False, with the reason in err, when a stated σ (--stated-scale times the noise's) leaves the fixes'
+/// plausibility limits: every fix a generator writes must be one the readers take.
+inline bool applyFixNoiseOptions(const FixNoiseOptions& extra, FixPlan& plan, std::string& err) {
   plan.sigma_att_rad = extra.sigma_att_deg * M_PI / 180.0;
   plan.attitude = !extra.no_attitude;
+  const hal::FixLimits limits;
+  const double pos = plan.sigma_pos_m * plan.stated_scale;
+  if (plan.sigma_pos_m > 0.0 && (pos < limits.min_sigma_pos_m || pos > limits.max_sigma_pos_m)) {
+    err = fmt::format("--stated-scale {} states a position sigma of {} m, outside {} to {} m (the fixes' plausibility "
+                      "limits)", plan.stated_scale, pos, limits.min_sigma_pos_m, limits.max_sigma_pos_m);
+    return false;
+  }
+  const double att = plan.sigma_att_rad * plan.stated_scale;
+  if (plan.attitude && plan.sigma_att_rad > 0.0 && (att < limits.min_sigma_att_rad || att > limits.max_sigma_att_rad)) {
+    err = fmt::format("--stated-scale {} states an attitude sigma of {} deg, outside {} to {} deg (the fixes' "
+                      "plausibility limits)", plan.stated_scale, att / hal::kRadPerDeg,
+                      limits.min_sigma_att_rad / hal::kRadPerDeg, limits.max_sigma_att_rad / hal::kRadPerDeg);
+    return false;
+  }
+  return true;
 }
 
 }  // namespace irbnav::tools

@@ -26,7 +26,11 @@ int run(FixesOptions o) {
     fmt::print(stderr, "irbnav fixes: {}\n", err);
     return 1;
   }
-  applyFixNoiseOptions(o.noise, o.plan);
+  std::string noise_err;
+  if (!applyFixNoiseOptions(o.noise, o.plan, noise_err)) {
+    fmt::print(stderr, "irbnav fixes: {}\n", noise_err);
+    return 1;
+  }
   const std::vector<hal::AbsoluteFix> fixes = generateFixes(ref, o.plan);
   if (fixes.empty()) {
     fmt::print(stderr, "irbnav fixes: {}: the reference ({:.3f} s) is shorter than the first fix's offset\n", o.truth,
@@ -42,6 +46,7 @@ int run(FixesOptions o) {
     comment += fmt::format(", outliers {} ({} m, {} deg)", o.plan.outlier_fraction, o.plan.outlier_pos_m,
                            o.plan.outlier_att_deg);
   }
+  if (o.plan.stated_scale != 1.0) comment += fmt::format(", stated sigma {} x the noise's", o.plan.stated_scale);
   if (!writeFixes(o.out, fixes, comment, err)) {
     fmt::print(stderr, "irbnav fixes: {}\n", err);
     return 1;

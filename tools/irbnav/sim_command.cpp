@@ -20,7 +20,11 @@ struct SimOptions {
 };
 
 int run(SimOptions o) {
-  applyFixNoiseOptions(o.noise, o.spec.fixes);
+  std::string noise_err;
+  if (!applyFixNoiseOptions(o.noise, o.spec.fixes, noise_err)) {
+    fmt::print(stderr, "irbnav sim: {}\n", noise_err);
+    return 1;
+  }
   SimResult r;
   std::string err;
   if (!simulateWalk(o.spec, r, err)) {

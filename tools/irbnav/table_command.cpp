@@ -25,7 +25,11 @@ struct TableOptions {
 };
 
 int run(TableOptions o) {
-  applyFixNoiseOptions(o.noise, o.spec.fixes);
+  std::string noise_err;
+  if (!applyFixNoiseOptions(o.noise, o.spec.fixes, noise_err)) {
+    fmt::print(stderr, "irbnav table: {}\n", noise_err);
+    return 1;
+  }
   o.spec.use_float = o.scalar == "float";
   o.spec.filter = filterConfig(o.filter);
   TableResult r;

@@ -1,4 +1,5 @@
-// IRB-like fixes from a reference: times, latency and jitter, noise of the stated sigma, determinism.
+// IRB-like fixes from a reference: times, latency and jitter, noise of the stated sigma, a misstated sigma,
+// determinism.
 #include "irbnav/tools/fix_generator.hpp"
 
 #include <cmath>
@@ -74,6 +75,24 @@ TEST(FixGenerator, NoiseHasTheStatedSigmaJitterStaysInItsBoundAndTheSeedRepeats)
   DOUBLES_EQUAL(fixes[1234].p_n_m[1], again[1234].p_n_m[1], 0.0);
   plan.seed = 43;
   CHECK(tools::generateFixes(ref, plan)[1234].p_n_m[1] != fixes[1234].p_n_m[1]);
+}
+
+TEST(FixGenerator, AMisstatedSigmaScalesWhatTheFixesStateNotTheirNoise) {
+  tools::FixPlan plan;
+  plan.interval_s = 0.5;
+  plan.sigma_pos_m = 0.3;
+  plan.sigma_att_rad = 0.01745;
+  const auto ref = line(60.0);
+  const auto honest = tools::generateFixes(ref, plan);
+  plan.stated_scale = 2.0;  // a service that claims twice its noise
+  const auto claimed = tools::generateFixes(ref, plan);
+  LONGS_EQUAL(honest.size(), claimed.size());
+  for (std::size_t i = 0; i < honest.size(); ++i) {
+    DOUBLES_EQUAL(0.6, claimed[i].sigma_pos_m, 1e-15);
+    DOUBLES_EQUAL(2.0 * 0.01745, claimed[i].sigma_att_rad, 1e-15);
+    for (std::size_t k = 0; k < 3; ++k) DOUBLES_EQUAL(honest[i].p_n_m[k], claimed[i].p_n_m[k], 0.0);
+    for (std::size_t k = 0; k < 4; ++k) DOUBLES_EQUAL(honest[i].q_nb[k], claimed[i].q_nb[k], 0.0);
+  }
 }
 
 TEST(FixGenerator, PositionOnlyFixesCarryNoAttitude) {

@@ -45,7 +45,7 @@ std::vector<hal::AbsoluteFix> generateFixes(const std::vector<ReferencePose>& re
       const double noise = plan.sigma_pos_m > 0.0 ? plan.sigma_pos_m * rng.gaussian() : 0.0;
       f.p_n_m[static_cast<std::size_t>(i)] = ref.p_n_m(i) + noise;
     }
-    f.sigma_pos_m = plan.sigma_pos_m;
+    f.sigma_pos_m = plan.sigma_pos_m * plan.stated_scale;
     f.has_attitude = plan.attitude;
     if (plan.attitude) {
       Eigen::Quaterniond q = ref.q_nb;
@@ -57,7 +57,7 @@ std::vector<hal::AbsoluteFix> generateFixes(const std::vector<ReferencePose>& re
       }
       if (q.w() < 0.0) q.coeffs() = -q.coeffs();
       f.q_nb = {q.w(), q.x(), q.y(), q.z()};
-      f.sigma_att_rad = plan.sigma_att_rad;
+      f.sigma_att_rad = plan.sigma_att_rad * plan.stated_scale;
     }
     if (plan.outlier_fraction > 0.0 && outliers.uniform() < plan.outlier_fraction) makeOutlier(f, plan, outliers);
     f.sequence = static_cast<std::uint32_t>(out.size());

@@ -4,7 +4,8 @@
 /// Capture times: reference start + first_s, then every interval_s while inside the reference. Position:
 /// the reference (linear interpolation) plus N(0, σ_pos²) per axis; attitude: the reference (slerp) turned
 /// by a body-frame rotation vector drawn N(0, σ_att²) per axis (q_fix = q_ref ⊗ exp(δθ/2)). Arrival:
-/// capture + latency + jitter·U(−1, 1), never before the capture. The fix's sigma fields are the σ used.
+/// capture + latency + jitter·U(−1, 1), never before the capture. The fix's sigma fields are the σ used
+/// times stated_scale (1: the truth; a service that misjudges its own noise: ≠ 1).
 /// Outliers (a wrong scene match): each fix with probability outlier_fraction is displaced horizontally by
 /// outlier_pos_m in a uniformly random direction and turned by outlier_att_deg about a uniformly random
 /// axis, its stated σ unchanged; drawn from a stream of their own, so the other fixes' noise stays the same.
@@ -29,6 +30,7 @@ struct FixPlan {
   double outlier_fraction = 0.0;
   double outlier_pos_m = 0.0;
   double outlier_att_deg = 0.0;
+  double stated_scale = 1.0;   ///< The stated σ over the σ of the noise drawn.
   std::uint64_t seed = 1;
 };
 
