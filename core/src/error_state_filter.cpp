@@ -243,11 +243,20 @@ template <typename S>
 UpdateResult ErrorStateFilter<S>::updatePosition(const Vec3<S>& p_n_m, double sigma_m) {
   if (!s_.initialised || !p_n_m.allFinite() || !std::isfinite(sigma_m)) return UpdateResult{};
   flushBlock();
-  const BlockMeasurement<S> m = positionFixMeasurement<S>(state(), p_n_m, sigma_m, config_);
+  const double sigma_used = static_cast<double>(fixSigmaUsed<S>(s_.fix_noise, sigma_m, config_.min_sigma_pos_m));
+  const BlockMeasurement<S> m = positionFixMeasurement<S>(state(), p_n_m, sigma_used, config_);
   learnRadiusScale<S>(s_.radius, m.r.template head<2>(), p_.template block<2, 2>(kP, kP), m.sigma,
                       config_.radius_learning_fixes);
+  const double k_teach = config_.fix_huber_k > 0.0 ? config_.fix_huber_k : 3.0;
+  const bool teaches = config_.fix_noise_learning_fixes > 0 &&
+                       horizontalDistance2<S>(m.r.template head<2>(), p_.template block<2, 2>(kP, kP), m.sigma) <=
+                           static_cast<S>(2.0 * k_teach * k_teach);
   const UpdateResult out = fuse(AidId::kPositionFix, m, positionFixGate(config_));
   const bool fused = out.outcome == UpdateOutcome::kApplied || out.outcome == UpdateOutcome::kForced;
+  if (fused && teaches) {
+    learnFixNoise<S>(s_.fix_noise, (p_n_m - state().p_n_m).template head<2>(), p_.template block<2, 2>(kP, kP),
+                     static_cast<S>(std::fmax(sigma_m, config_.min_sigma_pos_m)), config_.fix_noise_learning_fixes);
+  }
   if (fused && config_.pedestrian.walking_speed) learnWalkingSpeed<S>(state(), p_, s_.pedestrian, config_.pedestrian);
   if (fused && config_.pedestrian.walking_direction) {
     learnWalkingDirection<S>(state(), p_, s_.pedestrian, config_.pedestrian);

@@ -29,6 +29,7 @@ struct FilterOptions {
   double huber_k = 2.0;           ///< 0: fixes fused in full within the gate
   double radius_scale = core::FilterConfig{}.radius_scale;  ///< The reported radius over the learnt one
   int radius_learning = core::FilterConfig{}.radius_learning_fixes;  ///< 0: the scale is not learnt
+  int fix_noise_learning = core::FilterConfig{}.fix_noise_learning_fixes;  ///< 0: the stated sigma as given
 };
 
 inline void addFilterOptions(CLI::App* cmd, FilterOptions& o) {
@@ -56,6 +57,11 @@ inline void addFilterOptions(CLI::App* cmd, FilterOptions& o) {
   cmd->add_option("--radius-learning", o.radius_learning,
                   "eskf: the radius's scale is learnt from the fixes' innovations, settling over this many fixes "
                   "(0: it stays --radius-scale)")
+      ->check(CLI::Range(0, 1000))
+      ->capture_default_str();
+  cmd->add_option("--fix-noise-learning", o.fix_noise_learning,
+                  "eskf: the position fixes' noise is learnt from their post-fit residuals, settling over this many "
+                  "fixes, and their stated sigma scaled by it (0: the stated sigma as given)")
       ->check(CLI::Range(0, 1000))
       ->capture_default_str();
   cmd->add_option("--attitude-floor-deg", o.attitude_floor_deg,
@@ -123,6 +129,7 @@ inline core::FilterNavigatorConfig filterConfig(const FilterOptions& o) {
   c.filter.fix_huber_k = o.huber_k;
   c.filter.radius_scale = o.radius_scale;
   c.filter.radius_learning_fixes = o.radius_learning;
+  c.filter.fix_noise_learning_fixes = o.fix_noise_learning;
   c.filter.pedestrian.vertical_sigma_mps = o.ped_vertical_sigma;
   c.filter.pedestrian.speed_sigma_mps = o.ped_speed_sigma;
   c.filter.pedestrian.max_gyro_rms_radps = o.ped_max_gyro_rms;

@@ -301,6 +301,7 @@ void checkSnapshotContinuesBitForBit() {
   cfg.pedestrian.standstill = true;                    // and the standstill detector's
   cfg.pedestrian.standstill_accel_std_mps2 = 1.0;
   cfg.pedestrian.walking_direction = true;             // and the walking direction's, with its window
+  cfg.fix_noise_learning_fixes = 5;                    // and the fixes' learnt noise
   ErrorStateFilter<S> a(cfg);
   ErrorStateFilter<S> b(cfg);
   irbnav::core::FilterSnapshot<S> snap;
@@ -343,6 +344,8 @@ void checkSnapshotContinuesBitForBit() {
   CHECK(a.walkingSpeedMps() == b.walkingSpeedMps());
   CHECK(a.walkingDirectionFixes() > 3);
   CHECK(a.walkingDirectionB() == b.walkingDirectionB());
+  CHECK(a.fixNoiseScale2() == b.fixNoiseScale2());
+  CHECK(a.fixNoiseScale2() != S(1));
   CHECK(a.radiusScale() == b.radiusScale());  // the radius's learnt scale is in the snapshot too
   CHECK(a.radiusScale() != static_cast<S>(cfg.radius_scale));
   CHECK(a.horizontalRadius95M() == b.horizontalRadius95M());

@@ -33,6 +33,7 @@
 
 #include "irbnav/core/aid_sources.hpp"
 #include "irbnav/core/filter_config.hpp"
+#include "irbnav/core/fix_noise.hpp"
 #include "irbnav/core/horizontal_radius.hpp"
 #include "irbnav/core/integrity.hpp"
 #include "irbnav/core/measurement_update.hpp"
@@ -71,6 +72,7 @@ struct FilterState {
   PedestrianState<S> pedestrian{};
   std::array<AidStatus, kAidCount> aid{};
   RadiusCalibration<S> radius{};
+  FixNoiseCalibration<S> fix_noise{};
   bool initialised = false;
 };
 
@@ -126,6 +128,8 @@ class ErrorStateFilter {
   S walkingSpeedMps() const { return s_.pedestrian.walking_speed_mps; }
   /// The walking direction learnt in the body frame (unit), and the fixes that taught it (0: none yet).
   const Vec3<S>& walkingDirectionB() const { return s_.pedestrian.walk_dir_b; }
+  /// The fixes' learnt variance over their stated one (fix_noise.hpp; 1 until learnt or when off).
+  S fixNoiseScale2() const { return s_.fix_noise.scale2; }
   std::int32_t walkingDirectionFixes() const { return s_.pedestrian.direction_samples; }
   /// Pedestrian updates skipped because the phone rotated faster than max_gyro_rms_radps.
   std::uint32_t pedestrianPaused() const { return s_.pedestrian.paused; }

@@ -128,6 +128,9 @@ struct FilterConfig {
   /// walks they were not chosen on.
   double radius_scale = 1.45;
   int radius_learning_fixes = 5;
+  /// The position fixes' noise learnt online (fix_noise.hpp): each is fused with its stated σ times √ŝ, ŝ
+  /// learnt from the post-fit residuals, settling over this many fixes; 0: the stated σ as given.
+  int fix_noise_learning_fixes = 0;
   PedestrianConfig pedestrian{};
 };
 
