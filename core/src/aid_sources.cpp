@@ -188,6 +188,17 @@ bool walkingSpeedMeasurement(const NavState<S>& x, const PedestrianState<S>& ped
   return true;
 }
 
+/// The horizontal velocity a fused fix teaches the walking speed and direction with (the window's mean, or
+/// the instantaneous one); false while the filter's horizontal velocity σ is above the learning guard.
+template <typename S>
+bool teachingVelocity(const NavState<S>& x, const Mat15<S>& p, const PedestrianState<S>& ped,
+                      const PedestrianConfig& pc, Eigen::Matrix<S, 2, 1>& v_h) {
+  const S sigma_vh = std::sqrt(std::fmax(p(kV, kV), p(kV + 1, kV + 1)));
+  if (!(sigma_vh < static_cast<S>(pc.speed_learning_max_sigma_mps))) return false;
+  v_h = x.v_n_mps.template head<2>();
+  return speedWindowSlots(pc) == 0 || walkingVelocity(ped, pc, v_h);
+}
+
 template <typename S>
 bool walkingDirectionMeasurement(const NavState<S>& x, const PedestrianState<S>& ped, const PedestrianConfig& pc,
                                  RowMeasurement<S>& out) {
@@ -213,10 +224,8 @@ bool walkingDirectionMeasurement(const NavState<S>& x, const PedestrianState<S>&
 template <typename S>
 void learnWalkingDirection(const NavState<S>& x, const Mat15<S>& p, PedestrianState<S>& ped,
                            const PedestrianConfig& pc) {
-  const S sigma_vh = std::sqrt(std::fmax(p(kV, kV), p(kV + 1, kV + 1)));
-  if (!(sigma_vh < static_cast<S>(pc.speed_learning_max_sigma_mps))) return;
-  Eigen::Matrix<S, 2, 1> v_h = x.v_n_mps.template head<2>();
-  if (speedWindowSlots(pc) > 0 && !walkingVelocity(ped, pc, v_h)) return;
+  Eigen::Matrix<S, 2, 1> v_h;
+  if (!teachingVelocity(x, p, ped, pc, v_h)) return;
   const S v = v_h.norm();
   if (!(v > S(0.3))) return;  // too slow for a direction
   const Vec3<S> u_n(v_h.x() / v, v_h.y() / v, S(0));
@@ -234,10 +243,8 @@ void learnWalkingDirection(const NavState<S>& x, const Mat15<S>& p, PedestrianSt
 
 template <typename S>
 void learnWalkingSpeed(const NavState<S>& x, const Mat15<S>& p, PedestrianState<S>& ped, const PedestrianConfig& pc) {
-  const S sigma_vh = std::sqrt(std::fmax(p(kV, kV), p(kV + 1, kV + 1)));
-  if (!(sigma_vh < static_cast<S>(pc.speed_learning_max_sigma_mps))) return;
-  Eigen::Matrix<S, 2, 1> v_h = x.v_n_mps.template head<2>();
-  if (speedWindowSlots(pc) > 0 && !walkingVelocity(ped, pc, v_h)) return;
+  Eigen::Matrix<S, 2, 1> v_h;
+  if (!teachingVelocity(x, p, ped, pc, v_h)) return;
   const S v = v_h.norm();
   const S rate = static_cast<S>(pc.speed_learning_rate);
   ped.walking_speed_mps = ped.speed_samples == 0 ? v : ped.walking_speed_mps + rate * (v - ped.walking_speed_mps);

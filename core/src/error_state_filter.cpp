@@ -245,12 +245,10 @@ UpdateResult ErrorStateFilter<S>::updatePosition(const Vec3<S>& p_n_m, double si
   flushBlock();
   const double sigma_used = static_cast<double>(fixSigmaUsed<S>(s_.fix_noise, sigma_m, config_.min_sigma_pos_m));
   const BlockMeasurement<S> m = positionFixMeasurement<S>(state(), p_n_m, sigma_used, config_);
-  learnRadiusScale<S>(s_.radius, m.r.template head<2>(), p_.template block<2, 2>(kP, kP), m.sigma,
-                      config_.radius_learning_fixes);
+  const S q = horizontalDistance2<S>(m.r.template head<2>(), p_.template block<2, 2>(kP, kP), m.sigma);
+  learnRadiusScale<S>(s_.radius, q, config_.radius_learning_fixes);
   const double k_teach = config_.fix_huber_k > 0.0 ? config_.fix_huber_k : 3.0;
-  const bool teaches = config_.fix_noise_learning_fixes > 0 &&
-                       horizontalDistance2<S>(m.r.template head<2>(), p_.template block<2, 2>(kP, kP), m.sigma) <=
-                           static_cast<S>(2.0 * k_teach * k_teach);
+  const bool teaches = config_.fix_noise_learning_fixes > 0 && q <= static_cast<S>(2.0 * k_teach * k_teach);
   const UpdateResult out = fuse(AidId::kPositionFix, m, positionFixGate(config_));
   const bool fused = out.outcome == UpdateOutcome::kApplied || out.outcome == UpdateOutcome::kForced;
   if (fused && teaches) {

@@ -9,6 +9,7 @@
 #include <cstdlib>
 
 #include "irbnav/core/error_state_filter.hpp"
+#include "irbnav/core/horizontal_radius.hpp"
 
 #include "nav_scenario.hpp"
 

@@ -128,9 +128,9 @@ class ErrorStateFilter {
   S walkingSpeedMps() const { return s_.pedestrian.walking_speed_mps; }
   /// The walking direction learnt in the body frame (unit), and the fixes that taught it (0: none yet).
   const Vec3<S>& walkingDirectionB() const { return s_.pedestrian.walk_dir_b; }
+  std::int32_t walkingDirectionFixes() const { return s_.pedestrian.direction_samples; }
   /// The fixes' learnt variance over their stated one (fix_noise.hpp; 1 until learnt or when off).
   S fixNoiseScale2() const { return s_.fix_noise.scale2; }
-  std::int32_t walkingDirectionFixes() const { return s_.pedestrian.direction_samples; }
   /// Pedestrian updates skipped because the phone rotated faster than max_gyro_rms_radps.
   std::uint32_t pedestrianPaused() const { return s_.pedestrian.paused; }
   /// The gyro's rms rate over the activity window, rad/s (pedestrian constraints on; 0 otherwise).

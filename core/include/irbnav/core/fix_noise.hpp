@@ -6,7 +6,10 @@
 /// residual e = p_fix − p̂⁺ (horizontal) and the updated covariance give one estimate of the variance,
 /// e eᵀ + P⁺_hh (for an optimal filter E[e eᵀ] = R − P⁺: Mehra's covariance matching, the filtered form of
 /// EM's R step), so ρ = (|e|² + tr P⁺_hh) / (2 σ_b²), clamped to [0.05, 5] (a wrong scene match must not
-/// move it far), and ŝ is their running mean, settling over n fixes (weight 1 / min(k + 2, n), from ŝ = 1).
+/// move it far), and ŝ is their running mean, settling over n fixes (the i-th fix, i = 1, 2, ..., weighs
+/// 1 / min(i + 1, n), from ŝ = 1). Only a fix whose horizontal distance before the update
+/// (horizontalDistance2, horizontal_radius.hpp) is within the Huber weight's reach teaches ŝ: a wrong scene
+/// match would teach it that every fix is noisy.
 /// Plain values, part of the filter's state and checkpoints; never allocates.
 
 #include <cmath>
@@ -27,20 +30,6 @@ template <typename S>
 S fixSigmaUsed(const FixNoiseCalibration<S>& cal, double sigma_stated_m, double floor_m) {
   const S base = static_cast<S>(std::fmax(sigma_stated_m, floor_m));
   return std::fmax(base * std::sqrt(cal.scale2), static_cast<S>(floor_m));
-}
-
-/// rᵀ (P_h + σ² I)⁻¹ r, the horizontal innovation's squared distance before the fix (χ²(2) for a consistent
-/// filter); +∞ when it cannot be formed. Only fixes within the Huber weight's reach teach ŝ (a wrong scene
-/// match would teach it that every fix is noisy).
-template <typename S>
-S horizontalDistance2(const Eigen::Matrix<S, 2, 1>& r, const Eigen::Matrix<S, 2, 2>& p_h, S sigma_m) {
-  if (!std::isfinite(r(0)) || !std::isfinite(r(1)) || !p_h.allFinite() || !std::isfinite(sigma_m)) {
-    return S(INFINITY);
-  }
-  const S a = p_h(0, 0) + sigma_m * sigma_m, b = p_h(0, 1), c = p_h(1, 0), d = p_h(1, 1) + sigma_m * sigma_m;
-  const S det = a * d - b * c;
-  if (!(det > S(0))) return S(INFINITY);
-  return (d * r(0) * r(0) - (b + c) * r(0) * r(1) + a * r(1) * r(1)) / det;
 }
 
 /// Learns from one fused position fix: e the horizontal post-fit residual, m; p_h the updated horizontal

@@ -64,20 +64,26 @@ struct RadiusCalibration {
   std::uint32_t fixes = 0;  ///< k, the fixes learnt from
 };
 
-/// One position fix's horizontal innovation r, the covariance block p_h (m²) and the fix's σ (m), with n_max
-/// ≥ 1 the number of fixes the mean settles to (an exponential mean after them).
+/// q = rᵀ (P_h + σ² I)⁻¹ r: a position fix's horizontal innovation r (m) against the covariance block P_h (m²)
+/// and the fix's σ (m), χ²(2) for a consistent filter; +∞ when it cannot be formed (a non-finite input,
+/// S not positive). Inputs are checked before any arithmetic on them.
 template <typename S>
-void learnRadiusScale(RadiusCalibration<S>& cal, const Eigen::Matrix<S, 2, 1>& r, const Eigen::Matrix<S, 2, 2>& p_h,
-                      S sigma_m, int n_max) {
+S horizontalDistance2(const Eigen::Matrix<S, 2, 1>& r, const Eigen::Matrix<S, 2, 2>& p_h, S sigma_m) {
   for (int i = 0; i < 4; ++i) {
-    if (!std::isfinite(p_h(i))) return;
+    if (!std::isfinite(p_h(i))) return S(INFINITY);
   }
-  Eigen::Matrix<S, 2, 2> s = p_h;
-  s(0, 0) += sigma_m * sigma_m;
-  s(1, 1) += sigma_m * sigma_m;
-  const S det = s(0, 0) * s(1, 1) - s(0, 1) * s(1, 0);
-  if (n_max < 1 || !std::isfinite(r(0)) || !std::isfinite(r(1)) || !std::isfinite(det) || !(det > S(0))) return;
-  const S q = (s(1, 1) * r(0) * r(0) - (s(0, 1) + s(1, 0)) * r(0) * r(1) + s(0, 0) * r(1) * r(1)) / det;
+  if (!std::isfinite(r(0)) || !std::isfinite(r(1)) || !std::isfinite(sigma_m)) return S(INFINITY);
+  const S a = p_h(0, 0) + sigma_m * sigma_m, b = p_h(0, 1), c = p_h(1, 0), d = p_h(1, 1) + sigma_m * sigma_m;
+  const S det = a * d - b * c;
+  if (!std::isfinite(det) || !(det > S(0))) return S(INFINITY);
+  return (d * r(0) * r(0) - (b + c) * r(0) * r(1) + a * r(1) * r(1)) / det;
+}
+
+/// One position fix's distance q (horizontalDistance2; not finite: nothing is learnt), with n_max ≥ 1 the
+/// number of fixes the mean settles to (an exponential mean after them).
+template <typename S>
+void learnRadiusScale(RadiusCalibration<S>& cal, S q, int n_max) {
+  if (n_max < 1 || !std::isfinite(q)) return;
   const S ln_q = std::fmin(std::fmax(std::log(std::fmax(q, S(1e-30))), S(-6.2146)), S(2.6247));  // ln 0.002, ln 13.8
   const S mean_ln_chi2_of_2 = S(0.1159315);                                                         // ln 2 − γ
   const std::uint32_t k = cal.fixes < 0xFFFFFFFEu ? cal.fixes + 1 : cal.fixes;
@@ -85,6 +91,13 @@ void learnRadiusScale(RadiusCalibration<S>& cal, const Eigen::Matrix<S, 2, 1>& r
   const S weight = S(1) / static_cast<S>(k + 2 < settled ? k + 2 : settled);
   cal.log_scale2 += (ln_q - mean_ln_chi2_of_2 - cal.log_scale2) * weight;
   cal.fixes = k;
+}
+
+/// The same from the innovation r, the covariance block p_h (m²) and the fix's σ (m).
+template <typename S>
+void learnRadiusScale(RadiusCalibration<S>& cal, const Eigen::Matrix<S, 2, 1>& r, const Eigen::Matrix<S, 2, 2>& p_h,
+                      S sigma_m, int n_max) {
+  learnRadiusScale<S>(cal, horizontalDistance2<S>(r, p_h, sigma_m), n_max);
 }
 
 /// λ = √e^m, the radius's factor.
