@@ -12,8 +12,13 @@ the mean, over settings and intervals, of log(median over the walks of its error
 last fix): every setting weighs alike, whatever its scale. Then, for the configurations chosen, it runs
 the grid of the 95 % radius's two parameters (they do not move the estimate), chooses per fold the pair
 whose pooled share of rows within the radius is nearest 94 % in its worst (setting, interval) cell on the
-training walks, and reports that share on the held-out walks. Results are cached in OUT_DIR/runs (a run is
-named by its command line), so a second call only runs what changed. Writes OUT_DIR/cv.json and prints
+training walks, and reports that share on the held-out walks. Then, unless --no-by-mode, the constraints by carrying mode: for each fold, starting from the configuration
+it chose, each mode's option (--ped-steady for the Texting and AR walks, --ped-at-ear for Phoning,
+--ped-swinging for Swinging: MODE_GRID's values, "keep" first) is chosen by the same score on the training
+phones' walks of that mode, each mode alone (the others kept: a mode's option moves the other walks only
+where their mode is misdetected); the three choices together are the fold's configuration, scored on
+the held-out phone. Results are cached in OUT_DIR/runs (a run is named by its command line), so a second
+call only runs what changed. Writes OUT_DIR/cv.json and prints
 the Markdown of docs/accuracy.md's cross-validation section.
 """
 import argparse
@@ -59,6 +64,57 @@ GRIDS = {
         "--huber": ["0", "2"],
     },
 }
+
+
+# The carrying modes' options and the walks' labels each covers; the candidates of each mode's option.
+MODES = [("--ped-steady", ("Texting", "AR")), ("--ped-at-ear", ("Phoning",)), ("--ped-swinging", ("Swinging",))]
+MODE_GRID = {"speed-sigma": [None, "0", "0.2", "0.8"], "direction-sigma": [None, "0", "0.3", "1"]}
+
+
+def mode_candidates():
+    """Each candidate as the option's value ("" keeps the configuration's constraints), "keep" first."""
+    out = []
+    for values in itertools.product(*MODE_GRID.values()):
+        out.append(",".join(f"{k}={v}" for k, v in zip(MODE_GRID.keys(), values) if v is not None))
+    return out
+
+
+def label_of(walk):
+    return walk.split("_")[3]
+
+
+def with_mode(config, option, value):
+    return config + ((option, value),) if value else config
+
+
+def run_all(a, jobs, table, what):
+    """Runs the (key, walk, args) jobs not in the table yet; stores their errors (and the coverage in cover)."""
+    todo = [(k, w, args) for k, w, args in jobs if k not in table]
+    with concurrent.futures.ThreadPoolExecutor(a.jobs) as pool:
+        futures = {pool.submit(run_table, a.irbnav, f"{a.walks_dir}/{w}", a.out_dir, args): k for k, w, args in todo}
+        for n, f in enumerate(concurrent.futures.as_completed(futures), 1):
+            table[futures[f]] = f.result()[0]
+            if n % 200 == 0 or n == len(todo):
+                print(f"accuracy_cv.py: {what} {n}/{len(todo)} runs", file=sys.stderr)
+
+
+def by_mode(a, table, config, train, walks):
+    """The configuration with each carrying mode's option chosen on the training walks of that mode."""
+    jobs = []
+    for option, labels in MODES:
+        mode_walks = [w for w in train if label_of(w) in labels]
+        for value in mode_candidates():
+            c = with_mode(config, option, value)
+            jobs += [((c, s, w), w, config_args(c) + sargs) for s, _, sargs in SETTINGS for w in mode_walks]
+    run_all(a, jobs, table, "by mode")
+    final = config
+    for option, labels in MODES:
+        mode_walks = [w for w in train if label_of(w) in labels]
+        value = min(mode_candidates(), key=lambda v: score(table, with_mode(config, option, v), mode_walks))
+        final = with_mode(final, option, value)
+    run_all(a, [((final, s, w), w, config_args(final) + sargs) for s, _, sargs in SETTINGS for w in walks], table,
+            "by mode, chosen")
+    return final
 
 
 def phone_of(walk):
@@ -137,6 +193,7 @@ def main():
     ap.add_argument("out_dir")
     ap.add_argument("--jobs", type=int, default=os.cpu_count() or 1)
     ap.add_argument("--grid", choices=sorted(GRIDS), default="full")
+    ap.add_argument("--no-by-mode", action="store_true", help="leaves out the constraints by carrying mode")
     ap.add_argument("--param", action="append", default=[], metavar="OPTION=V1,V2,...",
                     help="replaces or adds one parameter of the grid (an irbnav table option and its values)")
     a = ap.parse_args()
@@ -159,27 +216,34 @@ def main():
             table[futures[f]] = f.result()[0]
             if n % 200 == 0 or n == len(jobs):
                 print(f"accuracy_cv.py: {n}/{len(jobs)} runs", file=sys.stderr)
-    folds = []
+    folds, chosen = [], {}
     for held in PHONES:
         train = [w for w in walks if phone_of(w) != held]
         test = [w for w in walks if phone_of(w) == held]
         best = min(configs, key=lambda c: score(table, c, train))
-        folds.append({"held_out": held, "chosen": config_name(best), "train_score": score(table, best, train),
-                      "held_out_medians": medians(table, best, test), "hold_medians": medians(table, "hold", test),
-                      "in_sample_medians": medians(table, best, train), "test_walks": test})
+        fold = {"held_out": held, "grid_chosen": config_name(best),
+                "grid_held_out_medians": medians(table, best, test)}
+        if not a.no_by_mode:
+            best = by_mode(a, table, best, train, walks)
+        chosen[held] = best
+        fold.update({"chosen": config_name(best), "train_score": score(table, best, train),
+                     "held_out_medians": medians(table, best, test), "hold_medians": medians(table, "hold", test),
+                     "in_sample_medians": medians(table, best, train), "test_walks": test})
+        folds.append(fold)
     # The held-out figures of all 24 walks together: each walk scored with the configuration its fold chose.
-    pooled = {}
+    pooled, grid_pooled = {}, {}
     for s, _, _ in SETTINGS:
-        pooled[s] = []
-        for i, t in enumerate(INTERVALS):
-            errs = [table[(next(c for c in configs if config_name(c) == f["chosen"]), s, w)][t]
-                    for f in folds for w in f["test_walks"]]
-            pooled[s].append(statistics.median(errs))
+        pooled[s] = [statistics.median(table[(chosen[phone_of(w)], s, w)][t] for w in walks) for t in INTERVALS]
+        grid_pooled[s] = [statistics.median(table[(next(c for c in configs if config_name(c) == f["grid_chosen"]), s, w)][t]
+                                            for f in folds for w in f["test_walks"]) for t in INTERVALS]
     hold_all = medians(table, "hold", walks)
     best_all = min(configs, key=lambda c: score(table, c, walks))
-    radius = radius_cv(a, configs, folds, best_all, walks)
+    if not a.no_by_mode:
+        best_all = by_mode(a, table, best_all, walks, walks)
+    radius = radius_cv(a, chosen, folds, best_all, walks)
     per_walk = {w: {"best": table[(best_all, "irb-2", w)], "hold": table[("hold", "irb-2", w)]} for w in walks}
     result = {"grid": {k: v for k, v in grid.items()}, "folds": folds, "held_out_pooled": pooled,
+              "by_mode": not a.no_by_mode, "grid_held_out_pooled": grid_pooled,
               "per_walk_irb_2": per_walk,
               "hold_all": hold_all, "in_sample_best": config_name(best_all), "radius": radius,
               "in_sample_best_medians": medians(table, best_all, walks),
@@ -190,11 +254,11 @@ def main():
     print(markdown(result))
 
 
-def radius_cv(a, configs, folds, best_all, walks):
+def radius_cv(a, chosen_by_fold, folds, best_all, walks):
     """The radius's parameters per fold, for the configuration the fold chose; coverage held out and in sample."""
     radii = [tuple(zip(RADIUS_GRID.keys(), v)) for v in itertools.product(*RADIUS_GRID.values())]
-    by_name = {config_name(c): c for c in configs}
-    chosen = {by_name[f["chosen"]] for f in folds} | {best_all}
+    by_name = {config_name(c): c for c in chosen_by_fold.values()}
+    chosen = set(chosen_by_fold.values()) | {best_all}
     jobs = [(c, r, s, w, config_args(c) + config_args(r) + sargs)
             for c in chosen for r in radii for s, _, sargs in SETTINGS for w in walks]
     cover = {}
@@ -251,6 +315,16 @@ def markdown(r):
         ho, h, ins = r["held_out_pooled"][s], r["hold_all"][s], r["in_sample_best_medians"][s]
         out.append(f'| {label} | {fmt3(ho)} | {fmt3(h)} | {" / ".join(f"{a / b:.2f}" for a, b in zip(ho, h))} | '
                    f'{fmt3(ins)} |')
+    if r["by_mode"]:
+        modes = "; ".join(f"`{o}` on the {'/'.join(l)} walks" for o, l in MODES)
+        cands = ", ".join(f"`{c}`" if c else "keep" for c in mode_candidates())
+        out += ["", f"Then the constraints by carrying mode, each mode's option chosen on the training phones' walks "
+                    f"of that mode ({modes}) among: {cands}. Held out, all 24 walks:", "",
+                "| setting | the grid's choice alone | with the constraints by carrying mode | hold the last fix |",
+                "|---|---|---|---|"]
+        for s, label, _ in SETTINGS:
+            out.append(f'| {label} | {fmt3(r["grid_held_out_pooled"][s])} | {fmt3(r["held_out_pooled"][s])} | '
+                       f'{fmt3(r["hold_all"][s])} |')
     out += ["", f'In sample, the best configuration on all 24 walks is `{r["in_sample_best"]}`. Its figures walk by '
                 "walk, IRB-like fixes 2 s late (2D 67 %, m, at 1 / 2 / 5 s):", "",
             "| walk | eskf-ped | hold the last fix |", "|---|---|---|"]

@@ -27,6 +27,19 @@ double squaredReading(const hal::ImuSample& sample, const std::array<double, 3>&
   return sum;
 }
 
+/// Feeds the carrying mode's window with the sample's raw specific force and rate.
+template <typename S>
+void updateMode(PedestrianState<S>& ped, const hal::ImuSample& sample, hal::DurationUs dt_us) {
+  Vec3<S> f = toVec3<S>(sample.f_b_mps2);
+  Vec3<S> w = toVec3<S>(sample.omega_b_radps);
+  if (sample.kind == hal::ImuKind::kIncrement) {
+    const S inv_dt = S(1) / static_cast<S>(hal::durationToSeconds(sample.dt_us > 0 ? sample.dt_us : dt_us));
+    f = toVec3<S>(sample.dv_b_mps) * inv_dt;
+    w = toVec3<S>(sample.dtheta_b_rad) * inv_dt;
+  }
+  updateCarryingMode(ped.carrying, f, w, dt_us, CarryingModeConfig{});
+}
+
 }  // namespace
 
 const char* aidName(AidId id) {
@@ -59,6 +72,32 @@ BlockMeasurement<S> attitudeFixMeasurement(const NavState<S>& x, const Quat<S>& 
                                            const FilterConfig& c) {
   return BlockMeasurement<S>{kTh, logQuat<S>(q_nb.normalized() * x.q_nb.conjugate()),
                              static_cast<S>(std::fmax(sigma_rad, c.min_sigma_att_rad))};
+}
+
+bool modesOn(const PedestrianConfig& pc) {
+  for (const ModeConstraints& m : pc.by_mode) {
+    if (m.any()) return true;
+  }
+  return false;
+}
+
+int modeIndex(CarryingMode m) {
+  switch (m) {
+    case CarryingMode::kSteady: return 0;
+    case CarryingMode::kAtEar: return 1;
+    case CarryingMode::kSwinging: return 2;
+    case CarryingMode::kUnknown: break;
+  }
+  return -1;
+}
+
+template <typename S>
+double modeValue(const PedestrianState<S>& ped, const PedestrianConfig& pc, float ModeConstraints::*field,
+                 double base) {
+  const int i = modeIndex(ped.carrying.mode);
+  if (i < 0) return base;
+  const float v = pc.by_mode[static_cast<std::size_t>(i)].*field;
+  return v >= 0.0f ? static_cast<double>(v) : base;
 }
 
 int speedWindowSlots(const PedestrianConfig& pc) {
@@ -127,6 +166,7 @@ bool pedestrianDue(PedestrianState<S>& ped, const hal::ImuSample& sample, hal::D
       ped.accel_var_mps4 += a * (d * d - ped.accel_var_mps4);
     }
   }
+  if (dt_us > 0 && modesOn(pc)) updateMode(ped, sample, dt_us);
   ped.since_update_us += dt_us;
   if (ped.since_update_us < pc.period_us) return false;
   ped.since_update_us = 0;
@@ -144,8 +184,8 @@ bool pedestrianDue(PedestrianState<S>& ped, const hal::ImuSample& sample, hal::D
 
 template <typename S>
 bool standing(const PedestrianState<S>& ped, const PedestrianConfig& pc) {
-  return pc.standstill && ped.accel_var_mps4 >= S(0) &&
-         ped.accel_var_mps4 < static_cast<S>(pc.standstill_accel_std_mps2 * pc.standstill_accel_std_mps2);
+  const double std = modeValue(ped, pc, &ModeConstraints::standstill_accel_std_mps2, pc.standstill_accel_std_mps2);
+  return pc.standstill && ped.accel_var_mps4 >= S(0) && ped.accel_var_mps4 < static_cast<S>(std * std);
 }
 
 template <typename S>
@@ -184,7 +224,7 @@ bool walkingSpeedMeasurement(const NavState<S>& x, const PedestrianState<S>& ped
   out.h(kV) = v.x() / speed;
   out.h(kV + 1) = v.y() / speed;
   out.r = ped.walking_speed_mps - speed;
-  out.sigma = static_cast<S>(pc.speed_sigma_mps);
+  out.sigma = static_cast<S>(modeValue(ped, pc, &ModeConstraints::speed_sigma_mps, pc.speed_sigma_mps));
   return true;
 }
 
@@ -217,7 +257,7 @@ bool walkingDirectionMeasurement(const NavState<S>& x, const PedestrianState<S>&
   out.h(kV + 1) = w.x() / w_norm;
   out.h(kTh + 2) = -w.dot(v) / w_norm;
   out.r = -(w.x() * v.y() - w.y() * v.x()) / w_norm;
-  out.sigma = static_cast<S>(pc.direction_sigma_mps);
+  out.sigma = static_cast<S>(modeValue(ped, pc, &ModeConstraints::direction_sigma_mps, pc.direction_sigma_mps));
   return true;
 }
 
@@ -252,6 +292,7 @@ void learnWalkingSpeed(const NavState<S>& x, const Mat15<S>& p, PedestrianState<
 }
 
 #define IRBNAV_AID_SOURCES(S)                                                                                       \
+  template double modeValue(const PedestrianState<S>&, const PedestrianConfig&, float ModeConstraints::*, double);  \
   template BlockMeasurement<S> positionFixMeasurement(const NavState<S>&, const Vec3<S>&, double,                \
                                                       const FilterConfig&);                                      \
   template BlockMeasurement<S> attitudeFixMeasurement(const NavState<S>&, const Quat<S>&, double,                \

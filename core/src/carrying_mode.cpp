@@ -1,5 +1,6 @@
 #include "irbnav/core/carrying_mode.hpp"
 
+#include <algorithm>
 #include <cmath>
 
 namespace irbnav::core {
@@ -14,13 +15,73 @@ const char* carryingModeName(CarryingMode m) {
   return "unknown";
 }
 
+namespace {
+
+/// Entry by entry: Eigen's allFinite subtracts, which raises FE_INVALID on an infinity.
+template <typename S>
+bool finite3(const Vec3<S>& v) {
+  return std::isfinite(v.x()) && std::isfinite(v.y()) && std::isfinite(v.z());
+}
+
+template <typename S>
+CarryingMode classify(const CarryingModeWindow<S>& win, const CarryingModeConfig& config) {
+  if (windowGyroRmsRadps(win) > static_cast<S>(config.swinging_gyro_rms_radps) ||
+      windowAccelStdMps2(win) > static_cast<S>(config.swinging_accel_std_mps2)) {
+    return CarryingMode::kSwinging;
+  }
+  const Vec3<S> u = windowForceDirectionB(win).cwiseAbs();
+  const S axis = static_cast<S>(config.ear_min_axis);
+  if (u.x() > axis && u.y() > axis && u.z() < static_cast<S>(config.ear_max_z)) return CarryingMode::kAtEar;
+  return CarryingMode::kSteady;
+}
+
+}  // namespace
+
+template <typename S>
+CarryingMode updateCarryingMode(CarryingModeWindow<S>& win, const Vec3<S>& f, const Vec3<S>& w,
+                                hal::DurationUs dt_us, const CarryingModeConfig& config) {
+  if (!finite3(f) || !finite3(w) || dt_us < 0) return win.mode;
+  const S fn = f.norm();
+  if (win.filled_us == 0 || dt_us == 0 || dt_us > config.max_gap_us) {  // a window's first sample: the means start at it
+    win.mean_f_b_mps2 = f;
+    win.mean_f_mps2 = fn;
+    win.mean_f2_mps4 = fn * fn;
+    win.mean_w2_radps2 = w.squaredNorm();
+    win.filled_us = 1;
+    win.mode = CarryingMode::kUnknown;
+    return win.mode;
+  }
+  const S a = static_cast<S>(std::fmin(1.0, static_cast<double>(dt_us) / static_cast<double>(config.tau_us)));
+  win.mean_f_b_mps2 += a * (f - win.mean_f_b_mps2);
+  win.mean_f_mps2 += a * (fn - win.mean_f_mps2);
+  win.mean_f2_mps4 += a * (fn * fn - win.mean_f2_mps4);
+  win.mean_w2_radps2 += a * (w.squaredNorm() - win.mean_w2_radps2);
+  const hal::DurationUs full_us = 2 * config.tau_us;
+  if (win.filled_us < full_us) win.filled_us = static_cast<std::int32_t>(std::min<hal::DurationUs>(win.filled_us + dt_us, full_us));
+  win.mode = win.filled_us >= full_us ? classify(win, config) : CarryingMode::kUnknown;
+  return win.mode;
+}
+
+template <typename S>
+S windowGyroRmsRadps(const CarryingModeWindow<S>& win) {
+  return std::sqrt(win.mean_w2_radps2);
+}
+
+template <typename S>
+S windowAccelStdMps2(const CarryingModeWindow<S>& win) {
+  return std::sqrt(std::fmax(win.mean_f2_mps4 - win.mean_f_mps2 * win.mean_f_mps2, S(0)));
+}
+
+template <typename S>
+Vec3<S> windowForceDirectionB(const CarryingModeWindow<S>& win) {
+  const S n = win.mean_f_b_mps2.norm();
+  return n > S(0) ? Vec3<S>(win.mean_f_b_mps2 / n) : Vec3<S>::Zero();
+}
+
 template <typename S>
 void CarryingModeDetector<S>::clear() {
-  mean_f_b_mps2_.setZero();
-  mean_f_mps2_ = mean_f2_mps4_ = mean_w2_radps2_ = S(0);
+  window_ = CarryingModeWindow<S>{};
   t_last_us_ = hal::kTimeUnknownUs;
-  filled_us_ = 0;
-  mode_ = CarryingMode::kUnknown;
 }
 
 template <typename S>
@@ -28,62 +89,27 @@ CarryingMode CarryingModeDetector<S>::update(const hal::ImuSample& s) {
   Vec3<S> f = toVec3<S>(s.f_b_mps2);
   Vec3<S> w = toVec3<S>(s.omega_b_radps);
   if (s.kind == hal::ImuKind::kIncrement) {
-    if (s.dt_us <= 0) return mode_;
+    if (s.dt_us <= 0) return window_.mode;
     const S inv_dt = S(1) / static_cast<S>(hal::durationToSeconds(s.dt_us));
     f = toVec3<S>(s.dv_b_mps) * inv_dt;
     w = toVec3<S>(s.dtheta_b_rad) * inv_dt;
   }
-  if (!f.allFinite() || !w.allFinite()) return mode_;
-  if (t_last_us_ != hal::kTimeUnknownUs && s.t_meas_us <= t_last_us_) return mode_;
+  if (!finite3(f) || !finite3(w)) return window_.mode;
+  if (t_last_us_ != hal::kTimeUnknownUs && s.t_meas_us <= t_last_us_) return window_.mode;
   const hal::DurationUs dt_us = t_last_us_ == hal::kTimeUnknownUs ? 0 : s.t_meas_us - t_last_us_;
   t_last_us_ = s.t_meas_us;
-  const S fn = f.norm();
-  if (filled_us_ == 0 || dt_us > config_.max_gap_us) {  // the first sample of a window: the means start at it
-    mean_f_b_mps2_ = f;
-    mean_f_mps2_ = fn;
-    mean_f2_mps4_ = fn * fn;
-    mean_w2_radps2_ = w.squaredNorm();
-    filled_us_ = 1;
-    mode_ = CarryingMode::kUnknown;
-    return mode_;
-  }
-  const S a = static_cast<S>(std::fmin(1.0, static_cast<double>(dt_us) / static_cast<double>(config_.tau_us)));
-  mean_f_b_mps2_ += a * (f - mean_f_b_mps2_);
-  mean_f_mps2_ += a * (fn - mean_f_mps2_);
-  mean_f2_mps4_ += a * (fn * fn - mean_f2_mps4_);
-  mean_w2_radps2_ += a * (w.squaredNorm() - mean_w2_radps2_);
-  if (filled_us_ < 2 * config_.tau_us) filled_us_ += dt_us;
-  mode_ = filled_us_ >= 2 * config_.tau_us ? classify() : CarryingMode::kUnknown;
-  return mode_;
+  return updateCarryingMode(window_, f, w, dt_us, config_);
 }
 
-template <typename S>
-S CarryingModeDetector<S>::gyroRmsRadps() const {
-  return std::sqrt(mean_w2_radps2_);
-}
-
-template <typename S>
-S CarryingModeDetector<S>::accelStdMps2() const {
-  return std::sqrt(std::fmax(mean_f2_mps4_ - mean_f_mps2_ * mean_f_mps2_, S(0)));
-}
-
-template <typename S>
-Vec3<S> CarryingModeDetector<S>::forceDirectionB() const {
-  const S n = mean_f_b_mps2_.norm();
-  return n > S(0) ? Vec3<S>(mean_f_b_mps2_ / n) : Vec3<S>::Zero();
-}
-
-template <typename S>
-CarryingMode CarryingModeDetector<S>::classify() const {
-  if (gyroRmsRadps() > static_cast<S>(config_.swinging_gyro_rms_radps) ||
-      accelStdMps2() > static_cast<S>(config_.swinging_accel_std_mps2)) {
-    return CarryingMode::kSwinging;
-  }
-  const Vec3<S> u = forceDirectionB().cwiseAbs();
-  const S axis = static_cast<S>(config_.ear_min_axis);
-  if (u.x() > axis && u.y() > axis && u.z() < static_cast<S>(config_.ear_max_z)) return CarryingMode::kAtEar;
-  return CarryingMode::kSteady;
-}
+#define IRBNAV_CARRYING_MODE(S)                                                                                   \
+  template CarryingMode updateCarryingMode(CarryingModeWindow<S>&, const Vec3<S>&, const Vec3<S>&, hal::DurationUs, \
+                                           const CarryingModeConfig&);                                            \
+  template S windowGyroRmsRadps(const CarryingModeWindow<S>&);                                                   \
+  template S windowAccelStdMps2(const CarryingModeWindow<S>&);                                                   \
+  template Vec3<S> windowForceDirectionB(const CarryingModeWindow<S>&);
+IRBNAV_CARRYING_MODE(float)
+IRBNAV_CARRYING_MODE(double)
+#undef IRBNAV_CARRYING_MODE
 
 template class CarryingModeDetector<float>;
 template class CarryingModeDetector<double>;

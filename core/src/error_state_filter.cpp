@@ -363,13 +363,15 @@ void ErrorStateFilter<S>::applyPedestrian() {
   if (steady && pc.level_walking) fuse(AidId::kLevelWalking, levelWalkingMeasurement<S>(state(), pc), none);
   // The window's mean velocity holds for a swinging phone too; the instantaneous one does not.
   const bool speed_holds = steady || speedWindowSlots(pc) > 0;
+  // A carrying mode may turn a source off (σ 0: modeValue).
   RowMeasurement<S> speed;
-  if (!stands && speed_holds && pc.walking_speed && walkingSpeedMeasurement<S>(state(), s_.pedestrian, pc, speed)) {
+  if (!stands && speed_holds && pc.walking_speed &&
+      walkingSpeedMeasurement<S>(state(), s_.pedestrian, pc, speed) && speed.sigma > S(0)) {
     fuse(AidId::kWalkingSpeed, speed, none);
   }
   RowMeasurement<S> across;
   if (!stands && speed_holds && pc.walking_direction &&
-      walkingDirectionMeasurement<S>(state(), s_.pedestrian, pc, across)) {
+      walkingDirectionMeasurement<S>(state(), s_.pedestrian, pc, across) && across.sigma > S(0)) {
     fuse(AidId::kWalkingDirection, across, none);
   }
 }

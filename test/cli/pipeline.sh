@@ -41,6 +41,14 @@ expect 0 "fixes: 31 in the file" "${irbnav[@]}" replay --imu "$dir/w/imu.bin" --
 awk -F, '$14 == "tracking" && !($13 > 0) { bad = 1 } END { exit bad }' "$dir/te.csv" || fail "an eskf row without r95_m"
 expect 0 "2D error within the 95 % radius \(r95_m\): [0-9.]+ % of [0-9]+ rows" "${irbnav[@]}" eval \
   --truth "$dir/w/truth.csv" --traj "$dir/te.csv" --after 5
+# eskf-ped detects the carrying mode and says what it saw; a mode's constraints are checked as they are read.
+expect 0 "carrying mode detected \(the constraints by mode\): steady [0-9.]+ %, at the ear [0-9.]+ %, swinging [0-9.]+ %" \
+  "${irbnav[@]}" replay --imu "$dir/w/imu.bin" --fixes "$dir/f2.csv" --method eskf-ped --out "$dir/tp.csv" \
+  --ped-steady direction-sigma=0.5
+expect 2 "'speed=1': expected standstill-std=V, speed-sigma=V or direction-sigma=V" "${irbnav[@]}" replay \
+  --imu "$dir/w/imu.bin" --fixes "$dir/f2.csv" --method eskf-ped --ped-swinging speed=1
+expect 2 "'direction-sigma=1e300': the value must be a number from 0 to 10" "${irbnav[@]}" replay \
+  --imu "$dir/w/imu.bin" --fixes "$dir/f2.csv" --method eskf-ped --ped-at-ear direction-sigma=1e300
 grep -v '^#' "$dir/t.csv" | awk -F, 'NR > 1 && $13 != "" { bad = 1 } END { exit bad }' || fail "a dabove row with r95_m"
 expect 0 "method hold" "${irbnav[@]}" replay --imu "$dir/w/imu.csv" --fixes "$dir/w/fixes.csv" --method hold \
   --out "$dir/th.csv"

@@ -1,7 +1,10 @@
 #pragma once
 // The error-state filter's options, shared by `replay` and `table` (core/error_state_filter.hpp,
 // docs/eskf.md): the sensor model behind the process noise, its inflation, and the innovation gate.
+#include <array>
 #include <cmath>
+#include <cstdio>
+#include <cstdlib>
 #include <string>
 
 #include <CLI/CLI.hpp>
@@ -30,7 +33,66 @@ struct FilterOptions {
   double radius_scale = core::FilterConfig{}.radius_scale;  ///< The reported radius over the learnt one
   int radius_learning = core::FilterConfig{}.radius_learning_fixes;  ///< 0: the scale is not learnt
   int fix_noise_learning = core::FilterConfig{}.fix_noise_learning_fixes;  ///< 0: the stated sigma as given
+  /// The constraints by carrying mode (steady, at the ear, swinging): "" or "KEY=VALUE,..." (parseModeConstraints).
+  std::array<std::string, 3> ped_by_mode = defaultModeTexts();
+
+  static std::array<std::string, 3> defaultModeTexts();
 };
+
+/// The carrying modes' option names, in by_mode's order (core/aid_sources.hpp, modeIndex).
+inline constexpr std::array<const char*, 3> kModeOptionNames = {"--ped-steady", "--ped-at-ear", "--ped-swinging"};
+
+/// Parses "standstill-std=V,speed-sigma=V,direction-sigma=V" (any subset, each V in 0..10; 0 turns the
+/// source off in the mode) into m; "" sets nothing. False with a message naming the item at fault.
+inline bool parseModeConstraints(const std::string& text, core::ModeConstraints& m, std::string& err) {
+  m = core::ModeConstraints{};
+  std::size_t at = 0;
+  while (at < text.size()) {
+    std::size_t end = text.find(',', at);
+    if (end == std::string::npos) end = text.size();
+    const std::string item = text.substr(at, end - at);
+    at = end + 1;
+    const std::size_t eq = item.find('=');
+    const std::string key = item.substr(0, eq);
+    float* field = key == "standstill-std"    ? &m.standstill_accel_std_mps2
+                   : key == "speed-sigma"     ? &m.speed_sigma_mps
+                   : key == "direction-sigma" ? &m.direction_sigma_mps
+                                              : nullptr;
+    if (field == nullptr || eq == std::string::npos) {
+      err = "'" + item + "': expected standstill-std=V, speed-sigma=V or direction-sigma=V";
+      return false;
+    }
+    const std::string value = item.substr(eq + 1);
+    char* stop = nullptr;
+    const double v = std::strtod(value.c_str(), &stop);
+    if (value.empty() || *stop != '\0' || !(v >= 0.0 && v <= 10.0)) {
+      err = "'" + item + "': the value must be a number from 0 to 10";
+      return false;
+    }
+    *field = static_cast<float>(v);
+  }
+  return true;
+}
+
+/// The text parseModeConstraints reads back into m ("" when m sets nothing).
+inline std::string modeConstraintsText(const core::ModeConstraints& m) {
+  std::string out;
+  const auto add = [&out](const char* key, float v) {
+    if (v < 0.0f) return;
+    char buf[48];
+    std::snprintf(buf, sizeof buf, "%s%s=%g", out.empty() ? "" : ",", key, static_cast<double>(v));
+    out += buf;
+  };
+  add("standstill-std", m.standstill_accel_std_mps2);
+  add("speed-sigma", m.speed_sigma_mps);
+  add("direction-sigma", m.direction_sigma_mps);
+  return out;
+}
+
+inline std::array<std::string, 3> FilterOptions::defaultModeTexts() {
+  const core::PedestrianConfig pc;
+  return {modeConstraintsText(pc.by_mode[0]), modeConstraintsText(pc.by_mode[1]), modeConstraintsText(pc.by_mode[2])};
+}
 
 inline void addFilterOptions(CLI::App* cmd, FilterOptions& o) {
   cmd->add_option("--noise", o.noise,
@@ -105,6 +167,21 @@ inline void addFilterOptions(CLI::App* cmd, FilterOptions& o) {
                   "fixes, m/s (0: not constrained)")
       ->check(CLI::Range(0.0, 10.0))
       ->capture_default_str();
+  const char* mode_help[3] = {"held steady in front (texting, augmented reality)", "at the ear (phoning)",
+                              "swinging in the hand"};
+  for (std::size_t i = 0; i < 3; ++i) {
+    cmd->add_option(kModeOptionNames[i], o.ped_by_mode[i],
+                    std::string("eskf-ped: the constraints while the phone is detected ") + mode_help[i] +
+                        " (docs/eskf.md, \"Carrying mode\"): standstill-std=V,speed-sigma=V,direction-sigma=V, any "
+                        "of them, each instead of the --ped- option of that name (0: that source off in the mode; "
+                        "\"\": the --ped- options' values)")
+        ->capture_default_str()
+        ->check([](const std::string& text) {
+          core::ModeConstraints m;
+          std::string err;
+          return parseModeConstraints(text, m, err) ? std::string() : err;
+        });
+  }
   cmd->add_option("--ped-standstill-sigma", o.ped_standstill_sigma,
                   "eskf-ped: sigma of the zero velocity fused while standing, m/s")
       ->check(CLI::Range(0.001, 10.0))
@@ -138,6 +215,10 @@ inline core::FilterNavigatorConfig filterConfig(const FilterOptions& o) {
   c.filter.pedestrian.standstill_sigma_mps = o.ped_standstill_sigma;
   c.filter.pedestrian.speed_window_us = hal::secondsToDuration(o.ped_speed_window);
   c.filter.pedestrian.direction_sigma_mps = o.ped_direction_sigma;
+  for (std::size_t i = 0; i < 3; ++i) {
+    std::string err;  // checked by the option's validator
+    parseModeConstraints(o.ped_by_mode[i], c.filter.pedestrian.by_mode[i], err);
+  }
   c.filter.min_sigma_att_rad = o.attitude_floor_deg * M_PI / 180.0;
   return c;
 }

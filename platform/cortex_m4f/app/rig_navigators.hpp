@@ -30,7 +30,7 @@ struct RigSizing {
   static constexpr double kMaxLatencyS = 5.0;
   static constexpr double kHorizonS = 2.0 * kFixIntervalS + kMaxLatencyS;  ///< 7 s
   static constexpr std::size_t kSamples = 720;  ///< The horizon plus 0.2 s of margin.
-  static constexpr std::size_t kCheckpoints = 8;
+  static constexpr std::size_t kCheckpoints = 7;
   static constexpr std::size_t kFixes = 10;
   static constexpr std::size_t kQueue = 8;
   static_assert(kSamples >= core::historyCapacityFor(kRateHz, kFixIntervalS, kMaxLatencyS, 0.2));

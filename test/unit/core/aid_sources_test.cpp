@@ -1,7 +1,8 @@
 // The pedestrian aiding sources one by one: the standstill detector tells a steady specific force from
 // steps, the walking speed's window measures the mean velocity of its periods and follows an injected
 // correction, the walking direction is learnt in the body frame and measures the velocity across it, and an
-// attitude fix forced past the gate resets the attitude instead of a linearised update.
+// attitude fix forced past the gate resets the attitude instead of a linearised update; the constraints
+// follow the carrying mode detected from the samples.
 #include "irbnav/core/aid_sources.hpp"
 
 #include <cmath>
@@ -129,6 +130,48 @@ TEST(AidSources, TheWalkingDirectionIsLearntInTheBodyFrameAndMeasuresTheVelocity
   irbnav::core::correctHeading<double>(ped, 0.1);  // the heading corrected 0.1 rad left
   CHECK_TRUE(irbnav::core::walkingDirectionMeasurement(x, ped, pc, m));
   DOUBLES_EQUAL(std::sin(std::atan(0.1)), m.r, 1e-12);  // now the velocity is 0.1 rad right of it
+}
+
+TEST(AidSources, TheConstraintsFollowTheCarryingModeDetectedFromTheSamples) {
+  using irbnav::core::CarryingMode;
+  PedestrianConfig pc;
+  pc.standstill = true;
+  pc.walking_speed = true;
+  pc.by_mode = {};
+  PedestrianState<double> ped;
+  // Nothing set by mode: the mode is not even detected, and the base values hold.
+  for (int k = 0; k < 500; ++k) irbnav::core::pedestrianDue(ped, rateSample(9.81), 10'000, pc);
+  CHECK(ped.carrying.mode == CarryingMode::kUnknown);
+  CHECK_FALSE(irbnav::core::modesOn(pc));
+  // At the ear (gravity between x and y): once the window is full (4 s), the mode's values replace the base.
+  pc.by_mode[1].speed_sigma_mps = 0.0f;  // the walking speed off at the ear
+  pc.by_mode[1].standstill_accel_std_mps2 = 0.0f;
+  pc.by_mode[0].direction_sigma_mps = 0.25f;  // steady: a value the ear's samples must not pick up
+  pc.by_mode[2].direction_sigma_mps = 0.35f;  // swinging: likewise
+  CHECK_TRUE(irbnav::core::modesOn(pc));
+  ImuSample ear;
+  ear.f_b_mps2 = {6.9, 6.4, -2.9};
+  PedestrianState<double> at_ear;
+  for (int k = 0; k < 400; ++k) irbnav::core::pedestrianDue(at_ear, ear, 10'000, pc);
+  CHECK(at_ear.carrying.mode == CarryingMode::kUnknown);  // 3.99 s after the window's first sample
+  CHECK_TRUE(irbnav::core::standing(at_ear, pc));          // the base threshold still
+  irbnav::core::pedestrianDue(at_ear, ear, 10'000, pc);
+  CHECK(at_ear.carrying.mode == CarryingMode::kAtEar);
+  CHECK_FALSE(irbnav::core::standing(at_ear, pc));  // the ear's: standstill off
+  DOUBLES_EQUAL(0.0, irbnav::core::modeValue(at_ear, pc, &irbnav::core::ModeConstraints::speed_sigma_mps, 0.4), 0.0);
+  DOUBLES_EQUAL(0.6, irbnav::core::modeValue(at_ear, pc, &irbnav::core::ModeConstraints::direction_sigma_mps, 0.6),
+                0.0);  // the ear leaves the direction to the base
+  // The same samples seen by the standalone detector give the same mode at the same sample.
+  irbnav::core::CarryingModeDetector<double> d;
+  for (int k = 0; k <= 400; ++k) {
+    ImuSample s = ear;
+    s.t_meas_us = 10'000 * k;
+    CHECK((k < 400 ? CarryingMode::kUnknown : CarryingMode::kAtEar) == d.update(s));
+  }
+  // A gap beyond 0.2 s starts the window again.
+  irbnav::core::pedestrianDue(at_ear, ear, 300'000, pc);
+  CHECK(at_ear.carrying.mode == CarryingMode::kUnknown);
+  CHECK_TRUE(irbnav::core::standing(at_ear, pc));
 }
 
 TEST(AidSources, AnAttitudeForcedPastTheGateResetsTheAttitude) {

@@ -302,6 +302,7 @@ void checkSnapshotContinuesBitForBit() {
   cfg.pedestrian.standstill_accel_std_mps2 = 1.0;
   cfg.pedestrian.walking_direction = true;             // and the walking direction's, with its window
   cfg.fix_noise_learning_fixes = 5;                    // and the fixes' learnt noise
+  for (auto& m : cfg.pedestrian.by_mode) m.direction_sigma_mps = 0.45f;  // and the carrying mode's window
   ErrorStateFilter<S> a(cfg);
   ErrorStateFilter<S> b(cfg);
   irbnav::core::FilterSnapshot<S> snap;
@@ -343,6 +344,8 @@ void checkSnapshotContinuesBitForBit() {
   CHECK(a.covariance() == b.covariance());
   CHECK(a.walkingSpeedMps() == b.walkingSpeedMps());
   CHECK(a.walkingDirectionFixes() > 3);
+  CHECK(a.carryingMode() != irbnav::core::CarryingMode::kUnknown);
+  CHECK(a.carryingMode() == b.carryingMode());
   CHECK(a.walkingDirectionB() == b.walkingDirectionB());
   CHECK(a.fixNoiseScale2() == b.fixNoiseScale2());
   CHECK(a.fixNoiseScale2() != S(1));

@@ -152,6 +152,7 @@ TEST(FilterNavigator, PedestrianConstraintsReplayBitForBitToo) {
   cfg.filter.pedestrian.walking_speed = true;
   cfg.filter.pedestrian.standstill = true;  // with the speed window (a default), its detector's memory too
   cfg.filter.pedestrian.standstill_accel_std_mps2 = 1.0;
+  for (auto& m : cfg.filter.pedestrian.by_mode) m.speed_sigma_mps = 0.3f;  // the carrying mode's window too
   checkLateEqualsOnTime<double>(
       sc, [](std::size_t i) { return i % 2 == 0 ? DurationUs{2'500'000} : DurationUs{700'000}; },
       irbnav::core::NavLoopConfig{}, cfg);

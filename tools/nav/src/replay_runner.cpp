@@ -133,16 +133,22 @@ struct FilterEngine final : ReplayRunner::Engine {
   core::NavLoop<S, core::FilterNavigator<S>> loop;
 
   JobCounter jobs;
+  bool modes_on = false;
+  std::array<std::uint64_t, 4> carrying{};
 
   FilterEngine(const ReplayConfig& c, core::FixQueueBase& q)
-      : nav(withPedestrian(c), samples, fixes, checkpoints), loop(nav, q, c.loop) {}
+      : nav(withPedestrian(c), samples, fixes, checkpoints),
+        loop(nav, q, c.loop),
+        modes_on(c.method == ReplayMethod::kEskfPed && core::modesOn(c.filter.filter.pedestrian)) {}
 
   static core::FilterNavigatorConfig withPedestrian(const ReplayConfig& c) {
     core::FilterNavigatorConfig f = c.filter;
     if (c.method == ReplayMethod::kEskfPed) {
       f.filter.pedestrian.level_walking = true;
       f.filter.pedestrian.walking_speed = true;
-      f.filter.pedestrian.standstill = f.filter.pedestrian.standstill_accel_std_mps2 > 0.0;
+      bool mode_standstill = false;  // a carrying mode may detect standstill where the base does not
+      for (const core::ModeConstraints& m : f.filter.pedestrian.by_mode) mode_standstill |= m.standstill_accel_std_mps2 > 0.0f;
+      f.filter.pedestrian.standstill = f.filter.pedestrian.standstill_accel_std_mps2 > 0.0 || mode_standstill;
       f.filter.pedestrian.walking_direction = f.filter.pedestrian.direction_sigma_mps > 0.0;
     }
     return f;
@@ -153,10 +159,12 @@ struct FilterEngine final : ReplayRunner::Engine {
     const std::uint32_t applied_before = nav.diagnostics().fixes_applied;
     loop.step(s.t_meas_us);
     jobs.afterStep(nav, applied_before);
+    if (modes_on) ++carrying[static_cast<std::size_t>(nav.filter().carryingMode())];
     fillRow(nav.output(), s.t_meas_us, row);
   }
   void fill(ReplaySummary& sum) const override {
     const core::FilterNavigatorDiagnostics& d = nav.diagnostics();
+    sum.carrying_samples = carrying;
     fillCommon(d, sum);
     sum.loop_overruns = loop.diagnostics().overruns;
     sum.position_gated = d.position_gated;
@@ -371,6 +379,17 @@ std::vector<std::string> summaryLines(const ReplaySummary& s, double wall_s) {
     out.push_back(fmt::format("pedestrian constraints: {} updates paused while the phone rotated faster than "
                               "--ped-max-gyro-rms (a phone swinging in the hand)",
                               s.pedestrian_paused));
+  }
+  const std::uint64_t mode_rows = s.carrying_samples[0] + s.carrying_samples[1] + s.carrying_samples[2] +
+                                  s.carrying_samples[3];
+  if (mode_rows != 0) {
+    const auto share = [&](core::CarryingMode m) {
+      return 100.0 * static_cast<double>(s.carrying_samples[static_cast<std::size_t>(m)]) / static_cast<double>(mode_rows);
+    };
+    out.push_back(fmt::format("carrying mode detected (the constraints by mode): steady {:.1f} %, at the ear {:.1f} "
+                              "%, swinging {:.1f} %, unknown {:.1f} % of {} samples",
+                              share(core::CarryingMode::kSteady), share(core::CarryingMode::kAtEar),
+                              share(core::CarryingMode::kSwinging), share(core::CarryingMode::kUnknown), mode_rows));
   }
   if (s.rows_not_finite != 0) {
     out.push_back(fmt::format("warning: {} rows held a non-finite estimate the integrity checks missed: written as "

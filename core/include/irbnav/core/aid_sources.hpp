@@ -24,11 +24,15 @@
 /// The pedestrian sources share a schedule (every period_us of prediction) and an activity check: while the
 /// gyro's rms rate exceeds max_gyro_rms_radps the phone is swinging in the hand, and the walking sources
 /// pause (counted); standstill is checked first, and a standing walker gets no walking-speed update.
+/// When PedestrianConfig::by_mode sets anything, the carrying mode is detected from every sample
+/// (carrying_mode.hpp) and the standstill's threshold and the walking speed's and direction's σ are the
+/// detected mode's (0: the source is off in that mode).
 /// All state is plain (PedestrianState: part of the filter's state and checkpoints). Never allocates.
 
 #include <array>
 #include <cstdint>
 
+#include "irbnav/core/carrying_mode.hpp"
 #include "irbnav/core/filter_config.hpp"
 #include "irbnav/core/measurement_update.hpp"
 #include "irbnav/core/nav_state.hpp"
@@ -71,7 +75,18 @@ struct PedestrianState {
   Eigen::Matrix<S, 2, 1> heading_now_n = Eigen::Matrix<S, 2, 1>::Zero();  ///< Of the current period.
   Vec3<S> walk_dir_b = Vec3<S>::Zero();  ///< The walking direction in the body frame (unit), learnt.
   std::int32_t direction_samples = 0;    ///< Fixes that taught it.
+  CarryingModeWindow<S> carrying{};      ///< The carrying mode's window (PedestrianConfig::by_mode set).
 };
+
+/// Whether any carrying mode has constraints of its own (then the mode is detected).
+bool modesOn(const PedestrianConfig& pc);
+/// by_mode's index of a mode; -1 for kUnknown.
+int modeIndex(CarryingMode m);
+/// The value the detected mode gives the field (by_mode), or `base` while the mode is unknown or leaves
+/// the field (< 0).
+template <typename S>
+double modeValue(const PedestrianState<S>& ped, const PedestrianConfig& pc, float ModeConstraints::*field,
+                 double base);
 
 AidGate positionFixGate(const FilterConfig& c);
 AidGate attitudeFixGate(const FilterConfig& c);

@@ -133,6 +133,8 @@ class ErrorStateFilter {
   S fixNoiseScale2() const { return s_.fix_noise.scale2; }
   /// Pedestrian updates skipped because the phone rotated faster than max_gyro_rms_radps.
   std::uint32_t pedestrianPaused() const { return s_.pedestrian.paused; }
+  /// The carrying mode detected (kUnknown unless PedestrianConfig::by_mode sets anything).
+  CarryingMode carryingMode() const { return s_.pedestrian.carrying.mode; }
   /// The gyro's rms rate over the activity window, rad/s (pedestrian constraints on; 0 otherwise).
   S gyroRmsRadps() const { return std::sqrt(s_.pedestrian.gyro_power_radps2); }
 

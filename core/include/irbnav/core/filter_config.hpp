@@ -4,6 +4,8 @@
 /// the IMU's process noise, the fixes' floors and gate, the pedestrian aiding sources. Plain values, read
 /// by the filter and its aiding sources (aid_sources.hpp); never allocates.
 
+#include <array>
+
 #include "irbnav/core/sensor_error_model.hpp"
 #include "irbnav/core/strapdown.hpp"
 #include "irbnav/hal/time.hpp"
@@ -25,6 +27,16 @@ struct ProcessNoise {
 /// squares), and a bias walk 2σ_b²/τ per second from its Gauss-Markov instability (sensor_error_model.hpp).
 /// `inflation` multiplies every density (unmodelled errors: vibration, scale factor, time lags).
 ProcessNoise processNoiseFromGrade(const SensorGrade& grade, double inflation = 1.0);
+
+/// What the pedestrian sources use in one carrying mode (carrying_mode.hpp), instead of PedestrianConfig's
+/// standstill_accel_std_mps2, speed_sigma_mps and direction_sigma_mps: a value < 0 keeps that one, 0 turns
+/// the source off in the mode. Floats: the rig holds the configuration in RAM (docs/firmware.md).
+struct ModeConstraints {
+  float standstill_accel_std_mps2 = -1.0f;
+  float speed_sigma_mps = -1.0f;
+  float direction_sigma_mps = -1.0f;
+  bool any() const { return standstill_accel_std_mps2 >= 0.0f || speed_sigma_mps >= 0.0f || direction_sigma_mps >= 0.0f; }
+};
 
 /// The pedestrian aiding sources (aid_sources.hpp has their measurements; docs/eskf.md what each does on the
 /// real walks), fused every period_us of prediction without a gate:
@@ -81,6 +93,10 @@ struct PedestrianConfig {
   /// direction_sigma_mps, which also corrects the heading through R_nb.
   bool walking_direction = false;
   double direction_sigma_mps = 0.6;
+  /// The constraints by carrying mode, indexed by modeIndex() (steady, at the ear, swinging), the mode
+  /// detected from the IMU in the filter (CarryingModeConfig's defaults); while it is unknown, and when
+  /// no mode sets anything, the values above hold and the mode is not detected.
+  std::array<ModeConstraints, 3> by_mode{};
 };
 
 struct FilterConfig {

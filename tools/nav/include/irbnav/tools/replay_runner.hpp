@@ -67,6 +67,8 @@ struct ReplaySummary {
   std::uint64_t checkpoints = 0;                                             ///< kEskf
   std::uint32_t filter_restarts = 0;  ///< kEskf: no checkpoint before a late fix; the filter started over
   std::uint32_t pedestrian_paused = 0;  ///< kEskfPed: constraint updates skipped, the phone rotating fast
+  /// kEskfPed with constraints by carrying mode: samples by the mode detected after them (core::CarryingMode).
+  std::array<std::uint64_t, 4> carrying_samples{};
   core::IntegrityCounters integrity{};  ///< The estimator's losses by fault (core/integrity.hpp)
   std::uint64_t rows_not_finite = 0;    ///< Valid rows with a non-finite value, published as lost (never expected)
   hal::TimeUs t_first_us = hal::kTimeUnknownUs, t_last_us = hal::kTimeUnknownUs;
