@@ -183,10 +183,10 @@ TEST(TyrexAccuracy, ThePedestrianFilterOnThe24WalksHoldsItsFigures) {
   std::string root;
   if (!tyrexRoot(root)) return;
   constexpr CvSetting kSettings[] = {
-      {"IRB-like fixes, 2 s late", 2.0, 0.3, 1.0, 0.0, {0.77, 0.95, 1.16}, {0.55, 0.6, 0.65}},
-      {"exact fixes, on time", 0.0, 0.0, 0.0, 0.0, {0.04, 0.10, 0.53}, {0.2, 0.2, 0.45}},
-      {"exact fixes, 2 s late", 2.0, 0.0, 0.0, 0.0, {0.27, 0.38, 0.88}, {0.25, 0.3, 0.55}},
-      {"IRB-like fixes, 2 s late, 5 % outliers", 2.0, 0.3, 1.0, 0.05, {0.87, 1.02, 1.43}, {0.6, 0.65, 0.75}},
+      {"IRB-like fixes, 2 s late", 2.0, 0.3, 1.0, 0.0, {0.79, 0.92, 1.16}, {0.55, 0.6, 0.65}},
+      {"exact fixes, on time", 0.0, 0.0, 0.0, 0.0, {0.04, 0.10, 0.52}, {0.2, 0.2, 0.45}},
+      {"exact fixes, 2 s late", 2.0, 0.0, 0.0, 0.0, {0.27, 0.36, 0.90}, {0.25, 0.3, 0.55}},
+      {"IRB-like fixes, 2 s late, 5 % outliers", 2.0, 0.3, 1.0, 0.05, {0.88, 1.04, 1.40}, {0.6, 0.65, 0.75}},
   };
   constexpr double kIntervals[3] = {1.0, 2.0, 5.0};
   const auto walks = allWalks(root);

@@ -95,8 +95,11 @@ struct PedestrianConfig {
   double direction_sigma_mps = 0.6;
   /// The constraints by carrying mode, indexed by modeIndex() (steady, at the ear, swinging), the mode
   /// detected from the IMU in the filter (CarryingModeConfig's defaults); while it is unknown, and when
-  /// no mode sets anything, the values above hold and the mode is not detected.
-  std::array<ModeConstraints, 3> by_mode{};
+  /// no mode sets anything, the values above hold and the mode is not detected. The defaults, chosen by
+  /// the cross-validation like the values above: at the ear the walking direction at 0.3 m/s, swinging
+  /// the walking speed at 0.8 m/s (docs/accuracy.md).
+  std::array<ModeConstraints, 3> by_mode{ModeConstraints{}, ModeConstraints{-1.0f, -1.0f, 0.3f},
+                                         ModeConstraints{-1.0f, 0.8f, -1.0f}};
 };
 
 struct FilterConfig {
