@@ -88,7 +88,7 @@ def with_mode(config, option, value):
 
 
 def run_all(a, jobs, table, what):
-    """Runs the (key, walk, args) jobs not in the table yet; stores their errors (and the coverage in cover)."""
+    """Runs the (key, walk, args) jobs not in the table yet and stores their errors in the table."""
     todo = [(k, w, args) for k, w, args in jobs if k not in table]
     with concurrent.futures.ThreadPoolExecutor(a.jobs) as pool:
         futures = {pool.submit(run_table, a.irbnav, f"{a.walks_dir}/{w}", a.out_dir, args): k for k, w, args in todo}

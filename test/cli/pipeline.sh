@@ -47,8 +47,10 @@ expect 0 "carrying mode detected \(the constraints by mode\): steady [0-9.]+ %, 
   --ped-steady direction-sigma=0.5
 expect 2 "'speed=1': expected standstill-std=V, speed-sigma=V or direction-sigma=V" "${irbnav[@]}" replay \
   --imu "$dir/w/imu.bin" --fixes "$dir/f2.csv" --method eskf-ped --ped-swinging speed=1
-expect 2 "'direction-sigma=1e300': the value must be a number from 0 to 10" "${irbnav[@]}" replay \
-  --imu "$dir/w/imu.bin" --fixes "$dir/f2.csv" --method eskf-ped --ped-at-ear direction-sigma=1e300
+for bad in 1e300 nan -0.5 1e-30; do
+  expect 2 "'direction-sigma=$bad': the value must be 0 \(off\) or a number from 0.001 to 10" "${irbnav[@]}" replay \
+    --imu "$dir/w/imu.bin" --fixes "$dir/f2.csv" --method eskf-ped --ped-at-ear "direction-sigma=$bad"
+done
 grep -v '^#' "$dir/t.csv" | awk -F, 'NR > 1 && $13 != "" { bad = 1 } END { exit bad }' || fail "a dabove row with r95_m"
 expect 0 "method hold" "${irbnav[@]}" replay --imu "$dir/w/imu.csv" --fixes "$dir/w/fixes.csv" --method hold \
   --out "$dir/th.csv"

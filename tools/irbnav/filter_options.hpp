@@ -42,8 +42,8 @@ struct FilterOptions {
 /// The carrying modes' option names, in by_mode's order (core/aid_sources.hpp, modeIndex).
 inline constexpr std::array<const char*, 3> kModeOptionNames = {"--ped-steady", "--ped-at-ear", "--ped-swinging"};
 
-/// Parses "standstill-std=V,speed-sigma=V,direction-sigma=V" (any subset, each V in 0..10; 0 turns the
-/// source off in the mode) into m; "" sets nothing. False with a message naming the item at fault.
+/// Parses "standstill-std=V,speed-sigma=V,direction-sigma=V" (any subset, each V 0 or in 0.001..10; 0 turns
+/// the source off in the mode) into m; "" sets nothing. False with a message naming the item at fault.
 inline bool parseModeConstraints(const std::string& text, core::ModeConstraints& m, std::string& err) {
   m = core::ModeConstraints{};
   std::size_t at = 0;
@@ -65,8 +65,9 @@ inline bool parseModeConstraints(const std::string& text, core::ModeConstraints&
     const std::string value = item.substr(eq + 1);
     char* stop = nullptr;
     const double v = std::strtod(value.c_str(), &stop);
-    if (value.empty() || *stop != '\0' || !(v >= 0.0 && v <= 10.0)) {
-      err = "'" + item + "': the value must be a number from 0 to 10";
+    // The base options' range (a sigma below 1 mm/s would pin the velocity), or 0: the source off.
+    if (value.empty() || *stop != '\0' || !(v == 0.0 || (v >= 0.001 && v <= 10.0))) {
+      err = "'" + item + "': the value must be 0 (off) or a number from 0.001 to 10";
       return false;
     }
     *field = static_cast<float>(v);
