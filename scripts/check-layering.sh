@@ -15,10 +15,12 @@ hal_types='irbnav/hal/(time|status|imu_sample|absolute_fix|attitude_sample|plaus
 violations=0
 fail() { echo "$1: $2"; violations=$((violations + 1)); }
 
-# includes FILE -> lines "LINE<TAB>HEADER"
+# includes FILES... -> lines "FILE<TAB>LINE<TAB>HEADER", one grep over all the files (one per file made
+# the planted-violation test, which runs this script 16 times, take 90 s).
 includes() {
-  grep -nE '^[[:space:]]*#[[:space:]]*include[[:space:]]*[<"][^>"]+[>"]' "$1" 2>/dev/null |
-    sed -E 's/^([0-9]+):[[:space:]]*#[[:space:]]*include[[:space:]]*[<"]([^>"]+)[>"].*/\1\t\2/'
+  [ "$#" -gt 0 ] || return 0
+  grep -nHE '^[[:space:]]*#[[:space:]]*include[[:space:]]*[<"][^>"]+[>"]' "$@" 2>/dev/null |
+    sed -E 's/^([^:]+):([0-9]+):[[:space:]]*#[[:space:]]*include[[:space:]]*[<"]([^>"]+)[>"].*/\1\t\2\t\3/'
 }
 
 sources() { find "$@" -type f \( -name '*.hpp' -o -name '*.cpp' -o -name '*.h' -o -name '*.c' \) 2>/dev/null | sort; }
@@ -26,25 +28,21 @@ sources() { find "$@" -type f \( -name '*.hpp' -o -name '*.cpp' -o -name '*.h' -
 check_allow() {  # layer, allowed-regex, files...
   local layer=$1 allowed=$2; shift 2
   local f line hdr
-  for f in $(sources "$@"); do
-    while IFS=$'\t' read -r line hdr; do
-      [ -n "$hdr" ] || continue
-      if ! [[ "$hdr" =~ ^($allowed)$ ]]; then
-        fail "$f:$line" "#include <$hdr> is not allowed in $layer (see docs/architecture.md)"
-      fi
-    done < <(includes "$f")
-  done
+  while IFS=$'\t' read -r f line hdr; do
+    [ -n "$hdr" ] || continue
+    if ! [[ "$hdr" =~ ^($allowed)$ ]]; then
+      fail "$f:$line" "#include <$hdr> is not allowed in $layer (see docs/architecture.md)"
+    fi
+  done < <(sources "$@" | { mapfile -t list; includes "${list[@]}"; })
 }
 
 check_deny() {  # layer, denied-regex, reason, files...
   local layer=$1 denied=$2 reason=$3; shift 3
   local f line hdr
-  for f in $(sources "$@"); do
-    while IFS=$'\t' read -r line hdr; do
-      [ -n "$hdr" ] || continue
-      if [[ "$hdr" =~ ^($denied)$ ]]; then fail "$f:$line" "#include <$hdr> in $layer: $reason"; fi
-    done < <(includes "$f")
-  done
+  while IFS=$'\t' read -r f line hdr; do
+    [ -n "$hdr" ] || continue
+    if [[ "$hdr" =~ ^($denied)$ ]]; then fail "$f:$line" "#include <$hdr> in $layer: $reason"; fi
+  done < <(sources "$@" | { mapfile -t list; includes "${list[@]}"; })
 }
 
 # hal: contracts only. No Eigen, no OS, nothing above it.

@@ -28,7 +28,7 @@ for p in "${presets[@]}"; do
     failed_presets+=("$p (build)"); total_fail=$((total_fail + 1)); continue
   fi
   log=$(mktemp)
-  ctest --preset "$p" 2>&1 | tee "$log"
+  ctest --preset "$p" -j "$(nproc)" 2>&1 | tee "$log"
   rc=${PIPESTATUS[0]}
   line=$(grep -E "tests passed, [0-9]+ tests failed out of [0-9]+" "$log" | tail -n 1)
   if [[ "$line" =~ ([0-9]+)\ tests\ failed\ out\ of\ ([0-9]+) ]]; then

@@ -151,7 +151,8 @@ if(IRBNAV_BUILD_TOOLS)
   # The live run with a recording as its IMU source, its record replayed bit for bit, SIGTERM (docs/live.md).
   add_test(NAME irbnav_cli_run_recording COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/run_recording.sh
                                               ${CMAKE_CROSSCOMPILING_EMULATOR} $<TARGET_FILE:irbnav>)
-  set_tests_properties(irbnav_cli_run_recording PROPERTIES TIMEOUT 180 LABELS cli)
+  # It paces real time (a live run), so it runs alone.
+  set_tests_properties(irbnav_cli_run_recording PROPERTIES TIMEOUT 180 LABELS cli RUN_SERIAL TRUE)
   # The replay path end to end (sim, fixes, replay, eval, table) and its errors.
   add_test(NAME irbnav_cli_pipeline COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/pipeline.sh
                                           ${CMAKE_CROSSCOMPILING_EMULATOR} $<TARGET_FILE:irbnav>)

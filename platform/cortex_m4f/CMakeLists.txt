@@ -58,7 +58,7 @@ if(IRBNAV_QEMU_SYSTEM_ARM)
   add_test(NAME firmware_selftest_qemu_mps2_an386
            COMMAND ${IRBNAV_QEMU_SYSTEM_ARM} -M mps2-an386 -cpu cortex-m4 -nographic -monitor none -serial none
                    -semihosting-config enable=on,target=native -kernel $<TARGET_FILE:irbnav_selftest>)
-  set_tests_properties(firmware_selftest_qemu_mps2_an386 PROPERTIES TIMEOUT 300
+  set_tests_properties(firmware_selftest_qemu_mps2_an386 PROPERTIES TIMEOUT 300 RUN_SERIAL TRUE
                        PASS_REGULAR_EXPRESSION "9 passed, 0 failed")
 else()
   message(WARNING "qemu-system-arm not found: the firmware self-test will not run (scripts/install-deps.sh)")

@@ -1,6 +1,6 @@
 # Bench tests. hil-emulated: the real driver and serial backend against the emulated GX3-35 on a pseudo-
-# terminal, part of every host test run. They share one lock (RESOURCE_LOCK pty_bench): each paces real time, and
-# two at once on a 2-core machine could miss deadlines that none misses alone.
+# terminal, part of every host test run. Each paces real time, so each runs alone (RUN_SERIAL: test-all.sh
+# runs the other tests two at a time, and a loaded core could miss deadlines that an idle one meets).
 # hil-device: the same against a real device, only when IRBNAV_GX3_PORT
 # names its port (reported as skipped otherwise). Decision: docs/decisions/0005-bench-tests-on-pseudo-terminals.md.
 # The libserialport pty workaround, for the bench only: never linked into irbnav.
@@ -16,7 +16,7 @@ if(CMAKE_CROSSCOMPILING)
     add_test(NAME irbnav_hil_rig_emulated
              COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/rig_emulated.sh $<TARGET_FILE:irbnav>
                      $<TARGET_FILE:irbnav_pty_modem_shim> ${CMAKE_CROSSCOMPILING_EMULATOR})
-    set_tests_properties(irbnav_hil_rig_emulated PROPERTIES TIMEOUT 240 LABELS hil-emulated)
+    set_tests_properties(irbnav_hil_rig_emulated PROPERTIES TIMEOUT 240 LABELS hil-emulated RUN_SERIAL TRUE)
   endif()
   return()
 endif()
@@ -27,19 +27,19 @@ irbnav_warnings(irbnav_hil_emulated_tests)
 add_dependencies(irbnav_hil_emulated_tests irbnav_pty_modem_shim)
 add_test(NAME irbnav_hil_emulated_tests COMMAND irbnav_hil_emulated_tests -v)
 # ASan must come first among the loaded libraries unless told otherwise; the shim only wraps ioctl().
-set_tests_properties(irbnav_hil_emulated_tests PROPERTIES TIMEOUT 300 LABELS hil-emulated RESOURCE_LOCK pty_bench
+set_tests_properties(irbnav_hil_emulated_tests PROPERTIES TIMEOUT 300 LABELS hil-emulated RUN_SERIAL TRUE
   ENVIRONMENT "LD_PRELOAD=$<TARGET_FILE:irbnav_pty_modem_shim>;ASAN_OPTIONS=verify_asan_link_order=0")
 
 if(IRBNAV_BUILD_TOOLS)
   add_test(NAME irbnav_hil_cli_emulated
            COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli_emulated.sh $<TARGET_FILE:irbnav> $<TARGET_FILE:irbnav_pty_modem_shim>
                    ${PROJECT_SOURCE_DIR}/../shared/data/microstrain/mip_data.bin)
-  set_tests_properties(irbnav_hil_cli_emulated PROPERTIES TIMEOUT 120 LABELS hil-emulated RESOURCE_LOCK pty_bench
+  set_tests_properties(irbnav_hil_cli_emulated PROPERTIES TIMEOUT 120 LABELS hil-emulated RUN_SERIAL TRUE
                        ENVIRONMENT "ASAN_OPTIONS=verify_asan_link_order=0")
   # The whole rig (issue 9 §4): emulator, send-fix with attacks, run, listen against the truth, record replayed.
   add_test(NAME irbnav_hil_rig_emulated
            COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/rig_emulated.sh $<TARGET_FILE:irbnav> $<TARGET_FILE:irbnav_pty_modem_shim>)
-  set_tests_properties(irbnav_hil_rig_emulated PROPERTIES TIMEOUT 180 LABELS hil-emulated RESOURCE_LOCK pty_bench
+  set_tests_properties(irbnav_hil_rig_emulated PROPERTIES TIMEOUT 180 LABELS hil-emulated RUN_SERIAL TRUE
                        ENVIRONMENT "ASAN_OPTIONS=verify_asan_link_order=0")
   add_test(NAME irbnav_hil_device COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/hil_device.sh $<TARGET_FILE:irbnav>)
   set_tests_properties(irbnav_hil_device PROPERTIES TIMEOUT 300 LABELS hil-device SKIP_RETURN_CODE 77)

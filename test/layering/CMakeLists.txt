@@ -1,7 +1,6 @@
 # Source-tree checks (host-debug): the dependency rules, a proof that their checker can fail, and naming.
 add_test(NAME layering COMMAND ${PROJECT_SOURCE_DIR}/scripts/check-layering.sh ${PROJECT_SOURCE_DIR})
 add_test(NAME layering_detects_planted_violations COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/planted_violations_test.sh)
-# Each run of the checker spawns a grep per file (about 3-6 s on 2 loaded cores); the planted test runs it 16 times.
 set_tests_properties(layering layering_detects_planted_violations PROPERTIES TIMEOUT 600 LABELS checks)
 
 find_program(IRBNAV_CLANG_TIDY clang-tidy)
