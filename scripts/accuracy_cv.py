@@ -17,7 +17,8 @@ it chose, each mode's option (--ped-steady for the Texting and AR walks, --ped-a
 --ped-swinging for Swinging: MODE_GRID's values, "keep" first) is chosen by the same score on the training
 phones' walks of that mode, each mode alone (the others kept: a mode's option moves the other walks only
 where their mode is misdetected); the three choices together are the fold's configuration, scored on
-the held-out phone. Results are cached in OUT_DIR/runs (a run is named by its command line), so a second
+the held-out phone. Every run of a walk (unless --no-lever-arm) takes the fixes' lever arm calibrated on
+its phone's other walks (calibrate_lever_arms). Results are cached in OUT_DIR/runs (a run is named by its command line), so a second
 call only runs what changed. Writes OUT_DIR/cv.json and prints
 the Markdown of docs/accuracy.md's cross-validation section.
 """
@@ -121,9 +122,33 @@ def phone_of(walk):
     return walk.split("_")[1]
 
 
+# Each walk's lever arm (`--lever-arm-m`), calibrated on the other walks of its phone (calibrate_lever_arms).
+LEVER_ARMS = {}
+
+
+def calibrate_lever_arms(irbnav, walks_dir, walks):
+    """`irbnav lever-arm` on every walk; each walk then gets the per-axis median of its phone's other walks'
+    estimates (those the tool accepted): a rig's calibration from other recordings, never the scored walk's
+    own truth. Returns {walk: (estimate or None, value used)}."""
+    own = {}
+    for w in walks:
+        r = subprocess.run([irbnav, "lever-arm", "--imu", f"{walks_dir}/{w}/imu.csv", "--truth",
+                            f"{walks_dir}/{w}/truth.csv"], capture_output=True, text=True)
+        line = next((x for x in r.stdout.splitlines() if "--lever-arm-m" in x), None)
+        own[w] = [float(v) for v in line.split("--lever-arm-m ")[1].split()[0].split(",")] if r.returncode == 0 and line else None
+    out = {}
+    for w in walks:
+        others = [own[v] for v in walks if v != w and phone_of(v) == phone_of(w) and own[v] is not None]
+        used = [statistics.median(o[i] for o in others) for i in range(3)] if others else [0.0, 0.0, 0.0]
+        out[w] = (own[w], used)
+        LEVER_ARMS[w] = ",".join(f"{x:.4f}" for x in used)
+    return out
+
+
 def run_table(irbnav, walk_dir, out_dir, args):
+    lever = LEVER_ARMS.get(os.path.basename(walk_dir))
     cmd = [irbnav, "table", "--imu", f"{walk_dir}/imu.csv", "--truth", f"{walk_dir}/truth.csv", "--seed", "1",
-           "--after-fixes", "3"] + args
+           "--after-fixes", "3"] + args + (["--lever-arm-m", lever] if lever else [])
     key = hashlib.sha1(" ".join(cmd).encode()).hexdigest()[:16]
     path = f"{out_dir}/runs/{key}.csv"
     if not os.path.exists(path):
@@ -194,6 +219,8 @@ def main():
     ap.add_argument("--jobs", type=int, default=os.cpu_count() or 1)
     ap.add_argument("--grid", choices=sorted(GRIDS), default="full")
     ap.add_argument("--no-by-mode", action="store_true", help="leaves out the constraints by carrying mode")
+    ap.add_argument("--no-lever-arm", action="store_true",
+                    help="the fixes at the IMU's point (no lever arm calibrated from the phone's other walks)")
     ap.add_argument("--param", action="append", default=[], metavar="OPTION=V1,V2,...",
                     help="replaces or adds one parameter of the grid (an irbnav table option and its values)")
     a = ap.parse_args()
@@ -201,6 +228,7 @@ def main():
     if sorted({phone_of(w) for w in walks}) != sorted(PHONES):
         sys.exit(f"accuracy_cv.py: {a.walks_dir} must hold walks of {', '.join(PHONES)}")
     os.makedirs(f"{a.out_dir}/runs", exist_ok=True)
+    levers = {} if a.no_lever_arm else calibrate_lever_arms(a.irbnav, a.walks_dir, walks)
     grid = dict(GRIDS[a.grid])
     for p in a.param:
         name, _, values = p.partition("=")
@@ -244,6 +272,7 @@ def main():
     per_walk = {w: {"best": table[(best_all, "irb-2", w)], "hold": table[("hold", "irb-2", w)]} for w in walks}
     result = {"grid": {k: v for k, v in grid.items()}, "folds": folds, "held_out_pooled": pooled,
               "by_mode": not a.no_by_mode, "grid_held_out_pooled": grid_pooled,
+              "lever_arms": {w: {"own": v[0], "used": v[1]} for w, v in levers.items()},
               "per_walk_irb_2": per_walk,
               "hold_all": hold_all, "in_sample_best": config_name(best_all), "radius": radius,
               "in_sample_best_medians": medians(table, best_all, walks),
@@ -299,9 +328,27 @@ def fmt3(v):
     return " / ".join(f"{x:.2f}" for x in v)
 
 
+def lever_markdown(levers):
+    """Per phone: the range of the walks' own estimates and of the values used (cm)."""
+    if not levers:
+        return ["Lever arm: none (`--no-lever-arm`): the fixes and the scoring at the IMU's point.", ""]
+    out = ["The fixes' reference point from the IMU (`--lever-arm-m`, cm in the IMU's frame): each walk gets the "
+           "per-axis median of `irbnav lever-arm` on its phone's other walks (a rig calibration; a walk's own truth "
+           "never calibrates it).", "", "| phone | the walks' own estimates, x / y / z (min to max) | used |",
+           "|---|---|---|"]
+    for p in PHONES:
+        ws = [w for w in levers if phone_of(w) == p]
+        own = [levers[w]["own"] for w in ws if levers[w]["own"] is not None]
+        used = [levers[w]["used"] for w in ws]
+        rng = lambda vals, i: f"{100 * min(v[i] for v in vals):.1f} to {100 * max(v[i] for v in vals):.1f}"
+        out.append(f"| {p} | {' / '.join(rng(own, i) for i in range(3)) if own else 'none accepted'} "
+                   f"({len(own)} of {len(ws)} accepted) | {' / '.join(rng(used, i) for i in range(3))} |")
+    return out + [""]
+
+
 def markdown(r):
     grid = "; ".join(f"`{k}` {', '.join(v)}" for k, v in r["grid"].items())
-    out = [f"Grid ({len(r['per_config'])} configurations): {grid}.", "",
+    out = lever_markdown(r.get("lever_arms")) + [f"Grid ({len(r['per_config'])} configurations): {grid}.", "",
            "| fold: held-out phone | chosen on the other two phones | setting | held out (1 / 2 / 5 s) | "
            "hold the last fix | ratio | in sample |", "|---|---|---|---|---|---|---|"]
     for f in r["folds"]:

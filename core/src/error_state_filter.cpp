@@ -59,10 +59,11 @@ hal::Status ErrorStateFilter<S>::initialise(const hal::AbsoluteFix& fix) {
   if (!fix.has_attitude) return hal::Status::kInvalidSample;
   NavState<S> x;
   x.t_us = fix.t_meas_us;
-  x.p_n_m = toVec3<S>(fix.p_n_m);
   x.q_nb = Quat<S>(static_cast<S>(fix.q_nb[0]), static_cast<S>(fix.q_nb[1]), static_cast<S>(fix.q_nb[2]),
                    static_cast<S>(fix.q_nb[3]))
                .normalized();
+  x.p_n_m = toVec3<S>(fix.p_n_m);
+  x.p_n_m -= referencePositionN(x) - x.p_n_m;  // the IMU's point: the fix's less R_nb l_b
   Strapdown<S>& sd = s_.strapdown;
   sd.reset(x);
   sd.setCorrections(ImuCorrections<S>{});
@@ -240,11 +241,20 @@ IntegrityFault ErrorStateFilter<S>::integrity(const IntegrityLimits& limits) con
 }
 
 template <typename S>
+Vec3<S> ErrorStateFilter<S>::referencePositionN(const NavState<S>& x) const {
+  const std::array<float, 3>& l = config_.fix_lever_arm_b_m;
+  if (l[0] == 0.0f && l[1] == 0.0f && l[2] == 0.0f) return x.p_n_m;
+  return x.p_n_m + x.q_nb * Vec3<S>(static_cast<S>(l[0]), static_cast<S>(l[1]), static_cast<S>(l[2]));
+}
+
+template <typename S>
 UpdateResult ErrorStateFilter<S>::updatePosition(const Vec3<S>& p_n_m, double sigma_m) {
   if (!s_.initialised || !p_n_m.allFinite() || !std::isfinite(sigma_m)) return UpdateResult{};
   flushBlock();
   const double sigma_used = static_cast<double>(fixSigmaUsed<S>(s_.fix_noise, sigma_m, config_.min_sigma_pos_m));
-  const BlockMeasurement<S> m = positionFixMeasurement<S>(state(), p_n_m, sigma_used, config_);
+  // The fix moved to the IMU's point by the estimated attitude: r = p_fix − (p̂_n + R̂_nb l_b).
+  const Vec3<S> p_imu_n_m = p_n_m - (referencePositionN() - state().p_n_m);
+  const BlockMeasurement<S> m = positionFixMeasurement<S>(state(), p_imu_n_m, sigma_used, config_);
   const S q = horizontalDistance2<S>(m.r.template head<2>(), p_.template block<2, 2>(kP, kP), m.sigma);
   learnRadiusScale<S>(s_.radius, q, config_.radius_learning_fixes);
   const double k_teach = config_.fix_huber_k > 0.0 ? config_.fix_huber_k : 3.0;
@@ -252,7 +262,7 @@ UpdateResult ErrorStateFilter<S>::updatePosition(const Vec3<S>& p_n_m, double si
   const UpdateResult out = fuse(AidId::kPositionFix, m, positionFixGate(config_));
   const bool fused = out.outcome == UpdateOutcome::kApplied || out.outcome == UpdateOutcome::kForced;
   if (fused && teaches) {
-    learnFixNoise<S>(s_.fix_noise, (p_n_m - state().p_n_m).template head<2>(), p_.template block<2, 2>(kP, kP),
+    learnFixNoise<S>(s_.fix_noise, (p_n_m - referencePositionN()).template head<2>(), p_.template block<2, 2>(kP, kP),
                      static_cast<S>(std::fmax(sigma_m, config_.min_sigma_pos_m)), config_.fix_noise_learning_fixes);
   }
   if (fused && config_.pedestrian.walking_speed) learnWalkingSpeed<S>(state(), p_, s_.pedestrian, config_.pedestrian);

@@ -161,8 +161,9 @@ void FilterNavigator<S>::fuse(Track& track, std::size_t i) {
   } else {
     bool fused = false;
     const Vec3<S> p_fix = toVec3<S>(f.p_n_m);
-    if (job_fault_ == IntegrityFault::kNone && p_fix.allFinite() && track.filter.state().p_n_m.allFinite() &&
-        static_cast<double>((p_fix - track.filter.state().p_n_m).norm()) > config_.integrity.max_innovation_m) {
+    const Vec3<S> p_ref = track.filter.referencePositionN();
+    if (job_fault_ == IntegrityFault::kNone && p_fix.allFinite() && p_ref.allFinite() &&
+        static_cast<double>((p_fix - p_ref).norm()) > config_.integrity.max_innovation_m) {
       job_fault_ = IntegrityFault::kInnovationBeyondLimit;
     }
     const UpdateResult pos = track.filter.updatePosition(p_fix, f.sigma_pos_m);
@@ -300,6 +301,7 @@ void FilterNavigator<S>::updateOutput() {
     return;
   }
   output_.state = live_.filter.state();
+  output_.state.p_n_m = live_.filter.referencePositionN();  // the fixes' point (FilterConfig's lever arm)
   output_.corrections = live_.filter.corrections();
   output_.fix_age_us = output_.state.t_us - live_.last_fix_us;
   if (live_.fixes_fused < 2) {

@@ -51,6 +51,20 @@ for bad in 1e300 nan -0.5 1e-30; do
   expect 2 "'direction-sigma=$bad': the value must be 0 \(off\) or a number from 0.001 to 10" "${irbnav[@]}" replay \
     --imu "$dir/w/imu.bin" --fixes "$dir/f2.csv" --method eskf-ped --ped-at-ear "direction-sigma=$bad"
 done
+# The fixes' lever arm: the trajectory is that point's, its header says so; each value checked as it is read.
+expect 0 "fixes: 31 in the file" "${irbnav[@]}" replay --imu "$dir/w/imu.bin" --fixes "$dir/f2.csv" --method eskf \
+  --out "$dir/tl.csv" --quiet --lever-arm-m 0.05,-0.08,0.01
+grep -q "^# position: the fixes' reference point, 0.0500,-0.0800,0.0100 m from the IMU" "$dir/tl.csv" ||
+  fail "the lever arm's trajectory does not say which point it is"
+cmp -s <(grep -v '^#' "$dir/te.csv") <(grep -v '^#' "$dir/tl.csv") && fail "the lever arm moved nothing"
+for bad in nan 1e300 2.5; do
+  expect 2 "'$bad': expected a number of metres within -2 to 2" "${irbnav[@]}" replay --imu "$dir/w/imu.bin" \
+    --fixes "$dir/f2.csv" --method eskf --lever-arm-m "0,$bad,0"
+done
+expect 2 "At Most 3 required but received 4" "${irbnav[@]}" replay --imu "$dir/w/imu.bin" --fixes "$dir/f2.csv" \
+  --method eskf --lever-arm-m 0,0,0,0
+expect 2 "--lever-arm-m applies to --method eskf or eskf-ped" "${irbnav[@]}" replay --imu "$dir/w/imu.bin" \
+  --fixes "$dir/f2.csv" --lever-arm-m 0,0,0.1
 grep -v '^#' "$dir/t.csv" | awk -F, 'NR > 1 && $13 != "" { bad = 1 } END { exit bad }' || fail "a dabove row with r95_m"
 expect 0 "method hold" "${irbnav[@]}" replay --imu "$dir/w/imu.csv" --fixes "$dir/w/fixes.csv" --method hold \
   --out "$dir/th.csv"

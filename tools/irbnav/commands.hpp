@@ -72,4 +72,7 @@ CommandAction addNoiseCommand(CLI::App& app);
 /// `irbnav stream-lags --imu F --truth REF`: a phone's per-stream time lags against a reference.
 CommandAction addStreamLagsCommand(CLI::App& app);
 
+/// `irbnav lever-arm --imu F --truth REF`: the IMU-to-reference lever arm from a walk with both.
+CommandAction addLeverArmCommand(CLI::App& app);
+
 }  // namespace irbnav::tools

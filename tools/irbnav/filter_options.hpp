@@ -6,6 +6,7 @@
 #include <cstdio>
 #include <cstdlib>
 #include <string>
+#include <vector>
 
 #include <CLI/CLI.hpp>
 
@@ -35,6 +36,8 @@ struct FilterOptions {
   int fix_noise_learning = core::FilterConfig{}.fix_noise_learning_fixes;  ///< 0: the stated sigma as given
   /// The constraints by carrying mode (steady, at the ear, swinging): "" or "KEY=VALUE,..." (parseModeConstraints).
   std::array<std::string, 3> ped_by_mode = defaultModeTexts();
+  /// The fixes' reference point from the IMU in the body frame, m (empty: zero; FilterConfig::fix_lever_arm_b_m).
+  std::vector<double> lever_arm_m;
 
   static std::array<std::string, 3> defaultModeTexts();
 };
@@ -187,6 +190,20 @@ inline void addFilterOptions(CLI::App* cmd, FilterOptions& o) {
                   "eskf-ped: sigma of the zero velocity fused while standing, m/s")
       ->check(CLI::Range(0.001, 10.0))
       ->capture_default_str();
+  cmd->add_option("--lever-arm-m", o.lever_arm_m,
+                  "eskf: the fixes' reference point (camera, motion-capture body) from the IMU in the IMU's frame, "
+                  "X,Y,Z in m, each within ±2 (irbnav lever-arm estimates it from a walk with a reference); the "
+                  "trajectory is that point's (default 0,0,0: the IMU's)")
+      ->delimiter(',')
+      ->expected(3)
+      ->check(CLI::Validator(
+          [](std::string& text) {
+            char* end = nullptr;
+            const double v = std::strtod(text.c_str(), &end);
+            const bool ok = end != text.c_str() && *end == '\0' && std::isfinite(v) && std::fabs(v) <= 2.0;
+            return ok ? std::string() : "'" + text + "': expected a number of metres within -2 to 2";
+          },
+          "within ±2 m"));
 }
 
 inline core::FilterNavigatorConfig filterConfig(const FilterOptions& o) {
@@ -221,6 +238,9 @@ inline core::FilterNavigatorConfig filterConfig(const FilterOptions& o) {
     parseModeConstraints(o.ped_by_mode[i], c.filter.pedestrian.by_mode[i], err);
   }
   c.filter.min_sigma_att_rad = o.attitude_floor_deg * M_PI / 180.0;
+  for (std::size_t i = 0; i < 3 && i < o.lever_arm_m.size(); ++i) {
+    c.filter.fix_lever_arm_b_m[i] = static_cast<float>(o.lever_arm_m[i]);
+  }
   return c;
 }
 

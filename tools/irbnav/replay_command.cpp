@@ -41,6 +41,11 @@ struct ReplayOptions {
 
 int run(const ReplayOptions& o) {
   std::string err;
+  const bool filter_method = o.method == "eskf" || o.method == "eskf-ped";
+  if (!o.filter.lever_arm_m.empty() && !filter_method) {
+    fmt::print(stderr, "irbnav replay: --lever-arm-m applies to --method eskf or eskf-ped (the filter's fixes)\n");
+    return 2;
+  }
   core::dsp::DenoiseConfig denoise;
   const bool denoising = parseDenoiseSpec(o.denoise, denoise, err);
   if (!err.empty()) {
@@ -76,10 +81,15 @@ int run(const ReplayOptions& o) {
       return 1;
     }
     writeHeader(out,
-                fmt::format("irbnav {} replay: imu {} ({}), fixes {}, method {}, bias {}, drift {}, denoise {}, scalar {}\n"
+                fmt::format("irbnav {} replay: imu {} ({}), fixes {}, method {}, bias {}, drift {}, denoise {}, scalar {}{}\n"
                             "times: seconds on the IMU's time base{}",
                             IRBNAV_VERSION, fmt::join(o.imu, " "), input->formatName(), o.fixes, o.method, o.bias,
                             o.drift, o.denoise, o.scalar,
+                            o.filter.lever_arm_m.size() == 3
+                                ? fmt::format("\nposition: the fixes' reference point, {:.4f},{:.4f},{:.4f} m from "
+                                              "the IMU in its frame (--lever-arm-m)",
+                                              o.filter.lever_arm_m[0], o.filter.lever_arm_m[1], o.filter.lever_arm_m[2])
+                                : std::string(),
                             input->formatName() == "mip"
                                 ? " (the GX3-35's internal timestamp, unwrapped, 0 at the capture's first AHRS packet)"
                                 : in_opts.accel_lag_us != 0 || in_opts.gyro_lag_us != 0

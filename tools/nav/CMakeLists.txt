@@ -14,6 +14,7 @@ add_library(irbnav_tool_nav STATIC
   src/simulated_imu_source.cpp
   src/solution_stream.cpp
   src/stream_lags.cpp
+  src/lever_arm.cpp
   src/tyrex_import.cpp
   src/svg_plot.cpp
   src/walk_simulator.cpp

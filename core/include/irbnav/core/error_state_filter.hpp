@@ -108,6 +108,10 @@ class ErrorStateFilter {
   UpdateResult updateAttitude(const Quat<S>& q_nb, double sigma_rad);
 
   const NavState<S>& state() const { return s_.strapdown.state(); }
+  /// The fixes' reference point, p_n + R_nb l_b (FilterConfig::fix_lever_arm_b_m), m: what the fixes measure
+  /// and the navigator reports; the IMU's position p_n when the lever arm is zero.
+  Vec3<S> referencePositionN() const { return referencePositionN(state()); }
+  Vec3<S> referencePositionN(const NavState<S>& x) const;
   const ImuCorrections<S>& corrections() const { return s_.strapdown.corrections(); }
   /// The covariance with the pending block propagated (a copy: the filter's own is advanced lazily).
   Mat15<S> covariance() const;

@@ -150,6 +150,12 @@ struct FilterConfig {
   /// The position fixes' noise learnt online (fix_noise.hpp): each is fused with its stated σ times √ŝ, ŝ
   /// learnt from the post-fit residuals, settling over this many fixes; 0: the stated σ as given.
   int fix_noise_learning_fixes = 0;
+  /// The fixes' reference point (the camera's centre on the rig, the motion capture's body origin on the
+  /// Tyrex walks) from the IMU, in the body frame, m: a fix measures p_n + R_nb l_b, and the filter reports
+  /// that point's position (ErrorStateFilter::referencePositionN). Zero (the default): the IMU's own point.
+  /// The lever arm's attitude coupling, −[R_nb l_b]× δθ, is left out of the fix's H: |l_b| σ_θ is under 2 mm
+  /// for a 10 cm arm at 1° (docs/eskf.md, "Lever arm"). Floats: the rig holds the configuration in RAM.
+  std::array<float, 3> fix_lever_arm_b_m{0.0f, 0.0f, 0.0f};
   PedestrianConfig pedestrian{};
 };
 
