@@ -4,6 +4,7 @@
 // regression of the method, the importer or the replay fails here; issue 8's targets are held exactly, on
 // the median walk. Prints every figure it checks.
 #include <algorithm>
+#include <array>
 #include <cstdio>
 #include <filesystem>
 #include <memory>
@@ -14,6 +15,7 @@
 #include "irbnav/core/carrying_mode.hpp"
 #include "irbnav/tools/error_stats.hpp"
 #include "irbnav/tools/fix_generator.hpp"
+#include "irbnav/tools/lever_arm.hpp"
 #include "irbnav/tools/replay_runner.hpp"
 #include "irbnav/tools/tyrex_import.hpp"
 
@@ -39,7 +41,8 @@ constexpr Bounds kWalks[] = {
 
 double replayWalk(const tools::TyrexImport& w, tools::ReplayMethod method, double interval_s, double latency_s,
                   tools::EvalResult& ev, double sigma_pos_m = 0.0, double sigma_att_rad = 0.0,
-                  double after_s = 0.0, double outlier_fraction = 0.0) {
+                  double after_s = 0.0, double outlier_fraction = 0.0,
+                  const std::array<float, 3>& lever_b_m = {0.0f, 0.0f, 0.0f}) {
   std::vector<tools::ReferencePose> truth;
   std::string err;
   CHECK_TRUE_TEXT(tools::readReference(w.truth_csv, truth, err), err.c_str());
@@ -53,6 +56,7 @@ double replayWalk(const tools::TyrexImport& w, tools::ReplayMethod method, doubl
   plan.outlier_att_deg = 20.0;
   tools::ReplayConfig cfg;
   cfg.method = method;
+  cfg.filter.filter.fix_lever_arm_b_m = lever_b_m;
   tools::ReplayRunner runner(cfg, tools::generateFixes(truth, plan));
   auto in = tools::openImuInput(tools::InputOptions{{w.imu_csv}, "csv", false}, err);
   CHECK_TEXT(in != nullptr, err.c_str());
@@ -144,7 +148,8 @@ TEST(TyrexAccuracy, TheErrorStateFilterOnTheRealWalksMeetsItsDocumentedFigures) 
 // (docs/accuracy.md): the real-time 2D error at 67 %, median over the walks, once the third fix has
 // arrived, at fix intervals of 1 / 2 / 5 s, for IRB-like fixes (0.3 m, 1°) 2 s late, exact fixes on time,
 // exact fixes 2 s late, and IRB-like fixes 2 s late of which 5 % are 5 m and 20° off (a wrong scene match),
-// against docs/accuracy.md's figures (× 1.15) and against holding the last fix.
+// against docs/accuracy.md's figures (× 1.15) and against holding the last fix. Each walk's fixes carry the
+// lever arm calibrated on its phone's other walks, as in the cross-validation.
 // The held-out figures of the cross-validation are the script's to report (docs/accuracy.md); this test
 // keeps the defaults from moving unnoticed.
 namespace {
@@ -177,16 +182,53 @@ double medianOf(std::vector<double> v) {
   return n % 2 == 1 ? v[n / 2] : 0.5 * (v[n / 2 - 1] + v[n / 2]);
 }
 
+std::string phoneOf(const std::string& walk) { return walk.substr(0, walk.find('_', walk.find('_') + 1)); }
+
+// Each walk's lever arm as scripts/accuracy_cv.py gives it: irbnav lever-arm on every walk, then for each walk
+// the per-axis median of its phone's other walks' estimates (docs/eskf.md, "Lever arm").
+std::vector<std::array<float, 3>> calibratedLeverArms(const std::string& root,
+                                                      const std::vector<std::pair<std::string, std::string>>& walks) {
+  std::vector<std::array<double, 3>> own(walks.size());
+  std::vector<bool> ok(walks.size(), false);
+  for (std::size_t k = 0; k < walks.size(); ++k) {
+    tools::TyrexImport w;
+    if (!importWalk(root, walks[k].first.c_str(), walks[k].second.c_str(), w)) continue;
+    std::string err;
+    std::vector<tools::ReferencePose> truth;
+    CHECK_TRUE_TEXT(tools::readReference(w.truth_csv, truth, err), err.c_str());
+    auto in = tools::openImuInput(tools::InputOptions{{w.imu_csv}, "csv", false}, err);
+    CHECK_TEXT(in != nullptr, err.c_str());
+    std::vector<hal::ImuSample> imu;
+    CHECK_TRUE_TEXT(tools::readRateSamples(*in, imu, err), err.c_str());
+    const tools::LeverArmEstimate l = tools::estimateLeverArm(imu, truth);
+    CHECK_TEXT(l.ok, l.why.c_str());  // every walk of the set rotates enough
+    ok[k] = l.ok;
+    for (int a = 0; a < 3; ++a) own[k][static_cast<std::size_t>(a)] = l.reference_from_imu_b_m(a);
+    std::filesystem::remove_all(scratchFor(walks[k].second.c_str()));
+  }
+  std::vector<std::array<float, 3>> used(walks.size());
+  for (std::size_t k = 0; k < walks.size(); ++k) {
+    for (std::size_t a = 0; a < 3; ++a) {
+      std::vector<double> others;
+      for (std::size_t j = 0; j < walks.size(); ++j) {
+        if (j != k && ok[j] && phoneOf(walks[j].second) == phoneOf(walks[k].second)) others.push_back(own[j][a]);
+      }
+      used[k][a] = others.empty() ? 0.0f : static_cast<float>(medianOf(others));
+    }
+  }
+  return used;
+}
+
 }  // namespace
 
 TEST(TyrexAccuracy, ThePedestrianFilterOnThe24WalksHoldsItsFigures) {
   std::string root;
   if (!tyrexRoot(root)) return;
   constexpr CvSetting kSettings[] = {
-      {"IRB-like fixes, 2 s late", 2.0, 0.3, 1.0, 0.0, {0.79, 0.92, 1.16}, {0.55, 0.6, 0.65}},
-      {"exact fixes, on time", 0.0, 0.0, 0.0, 0.0, {0.04, 0.10, 0.52}, {0.2, 0.2, 0.45}},
-      {"exact fixes, 2 s late", 2.0, 0.0, 0.0, 0.0, {0.27, 0.36, 0.90}, {0.25, 0.3, 0.55}},
-      {"IRB-like fixes, 2 s late, 5 % outliers", 2.0, 0.3, 1.0, 0.05, {0.88, 1.04, 1.40}, {0.6, 0.65, 0.75}},
+      {"IRB-like fixes, 2 s late", 2.0, 0.3, 1.0, 0.0, {0.78, 0.89, 1.12}, {0.55, 0.6, 0.65}},
+      {"exact fixes, on time", 0.0, 0.0, 0.0, 0.0, {0.033, 0.082, 0.49}, {0.2, 0.2, 0.45}},
+      {"exact fixes, 2 s late", 2.0, 0.0, 0.0, 0.0, {0.25, 0.345, 0.84}, {0.25, 0.3, 0.55}},
+      {"IRB-like fixes, 2 s late, 5 % outliers", 2.0, 0.3, 1.0, 0.05, {0.87, 1.04, 1.39}, {0.6, 0.65, 0.75}},
   };
   constexpr double kIntervals[3] = {1.0, 2.0, 5.0};
   const auto walks = allWalks(root);
@@ -194,7 +236,9 @@ TEST(TyrexAccuracy, ThePedestrianFilterOnThe24WalksHoldsItsFigures) {
   constexpr int kNumSettings = 4;
   std::vector<double> ped[kNumSettings][3], hold[kNumSettings][3];  // [setting][interval], one value per walk
   std::size_t within[kNumSettings][3] = {}, with_radius[kNumSettings][3] = {};  // rows, pooled over the walks
-  for (const auto& [platform, walk] : walks) {
+  const std::vector<std::array<float, 3>> levers = calibratedLeverArms(root, walks);
+  for (std::size_t k = 0; k < walks.size(); ++k) {
+    const auto& [platform, walk] = walks[k];
     tools::TyrexImport w;
     if (!importWalk(root, platform.c_str(), walk.c_str(), w)) continue;
     for (int s = 0; s < kNumSettings; ++s) {
@@ -204,7 +248,7 @@ TEST(TyrexAccuracy, ThePedestrianFilterOnThe24WalksHoldsItsFigures) {
         const double att = st.sigma_att_deg * 3.14159265358979323846 / 180.0;
         tools::EvalResult ev, h;
         replayWalk(w, tools::ReplayMethod::kEskfPed, kIntervals[i], st.latency_s, ev, st.sigma_pos_m, att, after_s,
-                   st.outliers);
+                   st.outliers, levers[k]);
         replayWalk(w, tools::ReplayMethod::kHold, kIntervals[i], st.latency_s, h, st.sigma_pos_m, att, after_s,
                    st.outliers);
         ped[s][i].push_back(ev.horizontal.p67_m);
@@ -221,7 +265,7 @@ TEST(TyrexAccuracy, ThePedestrianFilterOnThe24WalksHoldsItsFigures) {
     for (int i = 0; i < 3; ++i) {
       const double m = medianOf(ped[s][i]);
       const double h = medianOf(hold[s][i]);
-      std::printf(" %.3f m (%g s; documented %.2f; hold %.3f, ratio %.2f)", m, kIntervals[i],
+      std::printf(" %.3f m (%g s; documented %.3g; hold %.3f, ratio %.2f)", m, kIntervals[i],
                   kSettings[s].figure_m[i], h, m / h);
       CHECK(m <= 1.15 * kSettings[s].figure_m[i]);
       CHECK(m <= kSettings[s].max_ratio[i] * h);

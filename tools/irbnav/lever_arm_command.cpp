@@ -7,40 +7,24 @@
 #include <fmt/format.h>
 
 #include "commands.hpp"
-#include "stream_lag_options.hpp"
-#include "irbnav/tools/imu_input.hpp"
+#include "reference_input.hpp"
 #include "irbnav/tools/lever_arm.hpp"
-#include "irbnav/tools/nav_files.hpp"
 
 namespace irbnav::tools {
 
 namespace {
 
 struct LeverArmCliOptions {
-  InputOptions input;
-  std::string truth;
+  ReferenceInputOptions in;
   double max_std_error_cm = 2.0;
   int stencil_frames = 3;
 };
 
 int run(const LeverArmCliOptions& o) {
-  std::string err;
-  std::unique_ptr<ImuInput> in = openImuInput(o.input, err);
-  if (!in) {
-    fmt::print(stderr, "irbnav lever-arm: {}\n", err);
-    return 1;
-  }
+  std::string err, format;
   std::vector<hal::ImuSample> imu;
-  InputEvent e;
-  while (in->next(e)) {
-    if (e.kind == InputEvent::Kind::kImu && e.imu.kind == hal::ImuKind::kRate) imu.push_back(e.imu);
-  }
-  if (!in->error().empty()) {
-    fmt::print(stderr, "irbnav lever-arm: {}\n", in->error());
-    return 1;
-  }
   std::vector<ReferencePose> ref;
-  if (!readReference(o.truth, ref, err)) {
+  if (!readReferenceInput(o.in, imu, ref, format, err)) {
     fmt::print(stderr, "irbnav lever-arm: {}\n", err);
     return 1;
   }
@@ -49,7 +33,7 @@ int run(const LeverArmCliOptions& o) {
   lo.stencil_frames = o.stencil_frames;
   const LeverArmEstimate l = estimateLeverArm(imu, ref, lo);
   fmt::print("irbnav lever-arm: {} ({}), {} IMU samples, against {} ({} frames, {} used)\n",
-             fmt::join(o.input.files, " "), in->formatName(), imu.size(), o.truth, ref.size(), l.frames);
+             fmt::join(o.in.input.files, " "), format, imu.size(), o.in.truth, ref.size(), l.frames);
   if (l.frames > 0) {
     const Eigen::Vector3d& r = l.reference_from_imu_b_m;
     fmt::print("  the reference point from the IMU, IMU frame: {:.1f}, {:.1f}, {:.1f} cm (standard error {:.1f}, "
@@ -76,13 +60,7 @@ CommandAction addLeverArmCommand(CLI::App& app) {
   auto o = std::make_shared<LeverArmCliOptions>();
   CLI::App* cmd = app.add_subcommand(
       "lever-arm", "The lever arm from the IMU to the point a reference trajectory follows, from a walk with both");
-  cmd->add_option("--imu", o->input.files, "The recording (Sensor Logger: its two files)")->required()->expected(1, 2);
-  cmd->add_option("--format", o->input.format, "The recording's format")
-      ->check(CLI::IsMember(inputFormatNames()))
-      ->capture_default_str();
-  cmd->add_option("--truth", o->truth, "Reference trajectory CSV on the recording's clock (e.g. import-tyrex's)")
-      ->required();
-  addStreamLagOptions(cmd, o->input);
+  addReferenceInputOptions(cmd, o->in);
   cmd->add_option("--max-std-error-cm", o->max_std_error_cm,
                   "Refuse an estimate whose standard error exceeds this on any axis, cm")
       ->check(CLI::Range(0.01, 100.0))

@@ -81,8 +81,8 @@ int run(const ReplayOptions& o) {
       return 1;
     }
     writeHeader(out,
-                fmt::format("irbnav {} replay: imu {} ({}), fixes {}, method {}, bias {}, drift {}, denoise {}, scalar {}{}\n"
-                            "times: seconds on the IMU's time base{}",
+                fmt::format("irbnav {} replay: imu {} ({}), fixes {}, method {}, bias {}, drift {}, denoise {}, "
+                            "scalar {}{}\ntimes: seconds on the IMU's time base{}",
                             IRBNAV_VERSION, fmt::join(o.imu, " "), input->formatName(), o.fixes, o.method, o.bias,
                             o.drift, o.denoise, o.scalar,
                             o.filter.lever_arm_m.size() == 3

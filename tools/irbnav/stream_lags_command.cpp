@@ -7,9 +7,7 @@
 #include <fmt/format.h>
 
 #include "commands.hpp"
-#include "stream_lag_options.hpp"
-#include "irbnav/tools/imu_input.hpp"
-#include "irbnav/tools/nav_files.hpp"
+#include "reference_input.hpp"
 #include "irbnav/tools/stream_lags.hpp"
 
 namespace irbnav::tools {
@@ -17,30 +15,16 @@ namespace irbnav::tools {
 namespace {
 
 struct StreamLagsCliOptions {
-  InputOptions input;
-  std::string truth;
+  ReferenceInputOptions in;
   double max_lag_ms = 200.0, min_r = 0.5;
   int stencil_frames = 3;
 };
 
 int run(const StreamLagsCliOptions& o) {
-  std::string err;
-  std::unique_ptr<ImuInput> in = openImuInput(o.input, err);
-  if (!in) {
-    fmt::print(stderr, "irbnav stream-lags: {}\n", err);
-    return 1;
-  }
+  std::string err, format;
   std::vector<hal::ImuSample> imu;
-  InputEvent e;
-  while (in->next(e)) {
-    if (e.kind == InputEvent::Kind::kImu && e.imu.kind == hal::ImuKind::kRate) imu.push_back(e.imu);
-  }
-  if (!in->error().empty()) {
-    fmt::print(stderr, "irbnav stream-lags: {}\n", in->error());
-    return 1;
-  }
   std::vector<ReferencePose> ref;
-  if (!readReference(o.truth, ref, err)) {
+  if (!readReferenceInput(o.in, imu, ref, format, err)) {
     fmt::print(stderr, "irbnav stream-lags: {}\n", err);
     return 1;
   }
@@ -49,11 +33,12 @@ int run(const StreamLagsCliOptions& o) {
   lo.min_r = o.min_r;
   lo.stencil_frames = o.stencil_frames;
   const StreamLags lags = estimateStreamLags(imu, ref, lo);
-  fmt::print("irbnav stream-lags: {} ({}), {} IMU samples, against {} ({} frames)\n", fmt::join(o.input.files, " "),
-             in->formatName(), imu.size(), o.truth, ref.size());
-  if (o.input.accel_lag_us != 0 || o.input.gyro_lag_us != 0) {
+  fmt::print("irbnav stream-lags: {} ({}), {} IMU samples, against {} ({} frames)\n", fmt::join(o.in.input.files, " "),
+             format, imu.size(), o.in.truth, ref.size());
+  if (o.in.input.accel_lag_us != 0 || o.in.input.gyro_lag_us != 0) {
     fmt::print("  already taken off: accelerometer {:.1f} ms, gyroscope {:.1f} ms (the lags below are what is left)\n",
-               static_cast<double>(o.input.accel_lag_us) / 1000.0, static_cast<double>(o.input.gyro_lag_us) / 1000.0);
+               static_cast<double>(o.in.input.accel_lag_us) / 1000.0,
+               static_cast<double>(o.in.input.gyro_lag_us) / 1000.0);
   }
   fmt::print("  accelerometer: {}\n  gyroscope:     {}\n", describeLag(lags.accel), describeLag(lags.gyro));
   if (!lags.accel.ok || !lags.gyro.ok) {
@@ -61,8 +46,8 @@ int run(const StreamLagsCliOptions& o) {
     return 1;
   }
   fmt::print("  to take them off: --accel-lag-ms {:.1f} --gyro-lag-ms {:.1f} (replay, table)\n",
-             static_cast<double>(o.input.accel_lag_us + lags.accel.lag_us) / 1000.0,
-             static_cast<double>(o.input.gyro_lag_us + lags.gyro.lag_us) / 1000.0);
+             static_cast<double>(o.in.input.accel_lag_us + lags.accel.lag_us) / 1000.0,
+             static_cast<double>(o.in.input.gyro_lag_us + lags.gyro.lag_us) / 1000.0);
   return 0;
 }
 
@@ -72,15 +57,7 @@ CommandAction addStreamLagsCommand(CLI::App& app) {
   auto o = std::make_shared<StreamLagsCliOptions>();
   CLI::App* cmd = app.add_subcommand(
       "stream-lags", "How late a phone's accelerometer and gyroscope are behind the motion, against a reference");
-  cmd->add_option("--imu", o->input.files, "The phone's recording (Sensor Logger: its two files)")
-      ->required()
-      ->expected(1, 2);
-  cmd->add_option("--format", o->input.format, "The recording's format")
-      ->check(CLI::IsMember(inputFormatNames()))
-      ->capture_default_str();
-  cmd->add_option("--truth", o->truth, "Reference trajectory CSV on the recording's clock (e.g. import-tyrex's)")
-      ->required();
-  addStreamLagOptions(cmd, o->input);
+  addReferenceInputOptions(cmd, o->in);
   cmd->add_option("--max-lag-ms", o->max_lag_ms, "Search the lags within ± this, ms")
       ->check(CLI::Range(5.0, 2000.0))
       ->capture_default_str();

@@ -179,6 +179,19 @@ bool readAllEvents(ImuInput& in, std::vector<InputEvent>& out, std::string& erro
   return true;
 }
 
+bool readRateSamples(ImuInput& in, std::vector<hal::ImuSample>& out, std::string& error) {
+  out.clear();
+  InputEvent e;
+  while (in.next(e)) {
+    if (e.kind == InputEvent::Kind::kImu && e.imu.kind == hal::ImuKind::kRate) out.push_back(e.imu);
+  }
+  if (!in.error().empty()) {
+    error = in.error();
+    return false;
+  }
+  return true;
+}
+
 const std::vector<std::string>& inputFormatNames() {
   static const std::vector<std::string> names{"auto",      "mip",          "csv",    "androsensor",
                                               "sensorlog", "sensorlogger", "phyphox"};

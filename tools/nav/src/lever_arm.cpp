@@ -93,7 +93,8 @@ LeverArmEstimate estimateLeverArm(const std::vector<hal::ImuSample>& imu, const 
     const Eigen::Vector3d a_n = (ref[k + m].p_n_m - 2.0 * ref[k].p_n_m + ref[k - m].p_n_m) / (span_s * span_s);
     const Eigen::Vector3d f_ref_n = a_n + Eigen::Vector3d(0.0, 0.0, o.gravity_mps2);  // ENU: g_n = (0, 0, −g)
     const Eigen::Vector3d w = bodyRate(ref[k - m], ref[k + m]);
-    const Eigen::Vector3d w_dot = (bodyRate(ref[k], ref[k + 2 * m]) - bodyRate(ref[k - 2 * m], ref[k])) / (2.0 * span_s);
+    const Eigen::Vector3d w_dot =
+        (bodyRate(ref[k], ref[k + 2 * m]) - bodyRate(ref[k - 2 * m], ref[k])) / (2.0 * span_s);
     Row r;
     r.a.leftCols<3>() = skew(w_dot) + skew(w) * skew(w);
     r.a.rightCols<3>() = Eigen::Matrix3d::Identity();

@@ -91,5 +91,8 @@ class MemoryImuInput final : public ImuInput {
 
 /// Reads every event of `in` into `out`. False with `error` when the input broke.
 bool readAllEvents(ImuInput& in, std::vector<InputEvent>& out, std::string& error);
+/// Reads the rate samples (hal::ImuKind::kRate) of every IMU event of `in` into `out` (the estimators against a
+/// reference: stream lags, lever arm). False with `error` when the input broke.
+bool readRateSamples(ImuInput& in, std::vector<hal::ImuSample>& out, std::string& error);
 
 }  // namespace irbnav::tools
