@@ -65,6 +65,8 @@ expect 2 "At Most 3 required but received 4" "${irbnav[@]}" replay --imu "$dir/w
   --method eskf --lever-arm-m 0,0,0,0
 expect 2 "--lever-arm-m applies to --method eskf or eskf-ped" "${irbnav[@]}" replay --imu "$dir/w/imu.bin" \
   --fixes "$dir/f2.csv" --lever-arm-m 0,0,0.1
+expect 2 "irbnav run: --lever-arm-m applies to --method eskf or eskf-ped" "${irbnav[@]}" run --imu "$dir/w/imu.csv" \
+  --key /no/such.key --method dabove --lever-arm-m 0,0,0.1
 grep -v '^#' "$dir/t.csv" | awk -F, 'NR > 1 && $13 != "" { bad = 1 } END { exit bad }' || fail "a dabove row with r95_m"
 expect 0 "method hold" "${irbnav[@]}" replay --imu "$dir/w/imu.csv" --fixes "$dir/w/fixes.csv" --method hold \
   --out "$dir/th.csv"

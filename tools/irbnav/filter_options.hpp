@@ -9,6 +9,7 @@
 #include <vector>
 
 #include <CLI/CLI.hpp>
+#include <fmt/format.h>
 
 #include "irbnav/core/filter_navigator.hpp"
 #include "irbnav/core/sensor_error_model.hpp"
@@ -204,6 +205,18 @@ inline void addFilterOptions(CLI::App* cmd, FilterOptions& o) {
             return ok ? std::string() : "'" + text + "': expected a number of metres within -2 to 2";
           },
           "within ±2 m"));
+}
+
+/// The lever arm is the filter's (eskf, eskf-ped); "" when the options fit `method`, else the message.
+inline std::string leverArmMethodError(const FilterOptions& o, const std::string& method) {
+  if (o.lever_arm_m.empty() || method == "eskf" || method == "eskf-ped") return {};
+  return "--lever-arm-m applies to --method eskf or eskf-ped (the filter's fixes)";
+}
+
+/// "--lever-arm-m X,Y,Z" when it is set (a live run's replay command), "" otherwise.
+inline std::string leverArmArguments(const FilterOptions& o) {
+  if (o.lever_arm_m.size() != 3) return {};
+  return fmt::format(" --lever-arm-m {},{},{}", o.lever_arm_m[0], o.lever_arm_m[1], o.lever_arm_m[2]);
 }
 
 inline core::FilterNavigatorConfig filterConfig(const FilterOptions& o) {

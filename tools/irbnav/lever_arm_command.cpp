@@ -1,5 +1,6 @@
 // `irbnav lever-arm --imu F --truth REF`: the lever arm from the IMU to the point a reference trajectory
 // follows, estimated from a walk recorded with both (tools/nav/lever_arm.hpp; docs/eskf.md, "Lever arm").
+#include <cmath>
 #include <memory>
 #include <string>
 #include <vector>
@@ -34,7 +35,10 @@ int run(const LeverArmCliOptions& o) {
   const LeverArmEstimate l = estimateLeverArm(imu, ref, lo);
   fmt::print("irbnav lever-arm: {} ({}), {} IMU samples, against {} ({} frames, {} used)\n",
              fmt::join(o.in.input.files, " "), format, imu.size(), o.in.truth, ref.size(), l.frames);
-  if (l.frames > 0) {
+  const bool finite = l.reference_from_imu_b_m.allFinite() && l.std_error_m.allFinite() &&
+                      l.accel_bias_b_mps2.allFinite() && std::isfinite(l.rms_with_mps2) &&
+                      std::isfinite(l.rms_without_mps2);
+  if (l.frames > 0 && finite) {  // a singular fit's numbers are not printed, only its reason
     const Eigen::Vector3d& r = l.reference_from_imu_b_m;
     fmt::print("  the reference point from the IMU, IMU frame: {:.1f}, {:.1f}, {:.1f} cm (standard error {:.1f}, "
                "{:.1f}, {:.1f} cm)\n",
@@ -65,10 +69,7 @@ CommandAction addLeverArmCommand(CLI::App& app) {
                   "Refuse an estimate whose standard error exceeds this on any axis, cm")
       ->check(CLI::Range(0.01, 100.0))
       ->capture_default_str();
-  cmd->add_option("--stencil-frames", o->stencil_frames,
-                  "The reference's accelerations and rates are differences over ± this many frames")
-      ->check(CLI::Range(1, 50))
-      ->capture_default_str();
+  addStencilFramesOption(cmd, o->stencil_frames);
   cmd->footer(
       "Least squares of f_b = R_nb^T (a_ref - g) + ([w_dot]x + [w]x^2) l_b + b_a over the reference's frames\n"
       "(docs/eskf.md, \"Lever arm\"): observable only while the walk rotates. The standard error is the scatter\n"

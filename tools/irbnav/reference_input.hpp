@@ -28,6 +28,14 @@ inline void addReferenceInputOptions(CLI::App* cmd, ReferenceInputOptions& o) {
   addStreamLagOptions(cmd, o.input);
 }
 
+/// --stencil-frames: the reference's accelerations and rates are differences over ± this many frames.
+inline void addStencilFramesOption(CLI::App* cmd, int& stencil_frames) {
+  cmd->add_option("--stencil-frames", stencil_frames,
+                  "The reference's accelerations and rates are differences over ± this many frames")
+      ->check(CLI::Range(1, 50))
+      ->capture_default_str();
+}
+
 /// The recording's rate samples and the reference; false with `error` (a missing file, a broken input).
 /// `format` is the recording's detected format.
 inline bool readReferenceInput(const ReferenceInputOptions& o, std::vector<hal::ImuSample>& imu,

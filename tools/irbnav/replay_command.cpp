@@ -41,9 +41,8 @@ struct ReplayOptions {
 
 int run(const ReplayOptions& o) {
   std::string err;
-  const bool filter_method = o.method == "eskf" || o.method == "eskf-ped";
-  if (!o.filter.lever_arm_m.empty() && !filter_method) {
-    fmt::print(stderr, "irbnav replay: --lever-arm-m applies to --method eskf or eskf-ped (the filter's fixes)\n");
+  if (const std::string why = leverArmMethodError(o.filter, o.method); !why.empty()) {
+    fmt::print(stderr, "irbnav replay: {}\n", why);
     return 2;
   }
   core::dsp::DenoiseConfig denoise;

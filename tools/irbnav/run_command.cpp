@@ -126,14 +126,18 @@ class RunOutputs final : public LiveSink {
 };
 
 std::string replayCommand(const RunOptions& o, const LiveSource& source) {
-  return fmt::format("irbnav replay {} --fixes fixes.csv --method {} --scalar {} --horizon-s {} --budget-steps {}{} "
+  return fmt::format("irbnav replay {} --fixes fixes.csv --method {} --scalar {} --horizon-s {} --budget-steps {}{}{} "
                      "--out replayed.csv",
                      source.replayInputArguments(), o.method, o.scalar, o.horizon_s, o.budget_steps,
-                     plausibilityArguments(o.limits));
+                     plausibilityArguments(o.limits), leverArmArguments(o.filter));
 }
 
 int runLive(const RunOptions& o) {
   // Usage first (exit 2), before any file or socket is touched.
+  if (const std::string why = leverArmMethodError(o.filter, o.method); !why.empty()) {
+    fmt::print(stderr, "irbnav run: {}\n", why);
+    return 2;
+  }
   if (int(!o.src.port.empty()) + int(!o.src.imu.empty()) + int(!o.src.phone_listen.empty()) != 1) {
     fmt::print(stderr, "irbnav run: give one of --port (a GX3-35), --phone-listen (a phone's stream) or --imu (a "
                        "recording released in real time)\n");

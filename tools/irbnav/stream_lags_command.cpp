@@ -64,10 +64,7 @@ CommandAction addStreamLagsCommand(CLI::App& app) {
   cmd->add_option("--min-r", o->min_r, "Refuse a lag whose correlation is below this")
       ->check(CLI::Range(0.0, 1.0))
       ->capture_default_str();
-  cmd->add_option("--stencil-frames", o->stencil_frames,
-                  "The reference's rates and accelerations are differences over ± this many frames")
-      ->check(CLI::Range(1, 50))
-      ->capture_default_str();
+  addStencilFramesOption(cmd, o->stencil_frames);
   cmd->footer(
       "Signals that do not depend on the frames: |gyro| against the reference's rotation rate, |accel| against\n"
       "|a - g| from the reference's positions. A lag L means a reading stamped t was true at t - L.\n"
