@@ -3,6 +3,7 @@ add_library(irbnav_core STATIC
   src/drift_estimator.cpp
   src/aid_sources.cpp
   src/carrying_mode.cpp
+  src/step_detector.cpp
   src/error_state_filter.cpp
   src/filter_navigator.cpp
   src/dsp/allan_deviation.cpp

@@ -40,7 +40,7 @@ irbnav_add_test_binary(irbnav_support_tests
   LIBS irbnav_core irbnav_drv_gx3)
 irbnav_add_test_binary(irbnav_core_tests
   SOURCES unit/hal/plausibility_test.cpp unit/core/so3_test.cpp unit/core/gravity_test.cpp unit/core/synthetic_motion_test.cpp
-          unit/core/strapdown_test.cpp unit/core/strapdown_outputs_test.cpp unit/core/error_state_filter_test.cpp unit/core/fix_lever_arm_test.cpp unit/core/measurement_update_test.cpp unit/core/aid_sources_test.cpp unit/core/horizontal_radius_test.cpp unit/core/fix_noise_test.cpp unit/core/carrying_mode_test.cpp unit/core/filter_navigator_test.cpp unit/core/shared_sample_feed_test.cpp
+          unit/core/strapdown_test.cpp unit/core/strapdown_outputs_test.cpp unit/core/error_state_filter_test.cpp unit/core/fix_lever_arm_test.cpp unit/core/measurement_update_test.cpp unit/core/aid_sources_test.cpp unit/core/horizontal_radius_test.cpp unit/core/fix_noise_test.cpp unit/core/carrying_mode_test.cpp unit/core/step_detector_test.cpp unit/core/filter_navigator_test.cpp unit/core/shared_sample_feed_test.cpp
           unit/core/strapdown_status_test.cpp unit/core/strapdown_heap_test.cpp
           unit/core/navigator_test.cpp unit/core/navigator_heap_test.cpp unit/core/drift_estimator_test.cpp
           unit/core/fix_queue_test.cpp unit/core/integrity_test.cpp unit/core/sample_history_test.cpp unit/core/nav_loop_test.cpp
@@ -78,7 +78,7 @@ if(IRBNAV_BUILD_TOOLS)
     SOURCES unit/tools/nav_files_test.cpp unit/tools/error_stats_test.cpp unit/tools/fix_generator_test.cpp
             unit/tools/replay_runner_test.cpp unit/tools/imu_denoise_test.cpp unit/tools/noise_analysis_test.cpp
             unit/tools/live_navigator_test.cpp unit/tools/solution_stream_test.cpp unit/tools/stream_lags_test.cpp
-            unit/tools/lever_arm_test.cpp
+            unit/tools/lever_arm_test.cpp unit/tools/step_count_test.cpp
     LIBS irbnav_tool_nav irbnav_plat_posix nlohmann_json::nlohmann_json)
   target_compile_definitions(irbnav_tools_tests PRIVATE IRBNAV_SHARED_DATA_DIR="${PROJECT_SOURCE_DIR}/../shared/data")
 endif()
@@ -175,8 +175,16 @@ if(IRBNAV_BUILD_TOOLS)
                     "to use it: --lever-arm-m -?0[.]0[0-9]+,0[.]06[0-9]+,0[.]01[0-9]+"
                     lever-arm --imu ${CMAKE_CURRENT_BINARY_DIR}/tyrex-texting/imu.csv
                     --truth ${CMAKE_CURRENT_BINARY_DIR}/tyrex-texting/truth.csv)
+  # The steps of the same walk against its motion capture's bounces (153 and 158: docs/accuracy.md, "Steps").
+  irbnav_cli_expect(irbnav_cli_steps REQUIRE ${tyrex} 0
+                    ": 1[5-6][0-9] steps detected, 1[5-6][0-9] in the reference"
+                    steps --imu ${CMAKE_CURRENT_BINARY_DIR}/tyrex-texting/imu.csv
+                    --truth ${CMAKE_CURRENT_BINARY_DIR}/tyrex-texting/truth.csv
+                    --out ${CMAKE_CURRENT_BINARY_DIR}/tyrex-texting/steps.csv)
   set_tests_properties(irbnav_cli_import_tyrex PROPERTIES FIXTURES_SETUP tyrex_texting)
-  set_tests_properties(irbnav_cli_lever_arm PROPERTIES FIXTURES_REQUIRED tyrex_texting)
+  set_tests_properties(irbnav_cli_lever_arm irbnav_cli_steps PROPERTIES FIXTURES_REQUIRED tyrex_texting)
+  irbnav_cli_expect(irbnav_cli_steps_full_disk REQUIRE /dev/full 1 "/dev/full: writing failed"
+                    steps --imu ${sensorlog} --out /dev/full)
   irbnav_cli_expect(irbnav_cli_lever_arm_no_truth REQUIRE ${sensorlog} 1 "/no/such/truth.csv: cannot open"
                     lever-arm --imu ${sensorlog} --truth /no/such/truth.csv)
   irbnav_cli_expect(irbnav_cli_stream_lags_no_truth REQUIRE ${sensorlog} 1 "/no/such/truth.csv: cannot open"

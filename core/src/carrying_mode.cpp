@@ -3,6 +3,8 @@
 #include <algorithm>
 #include <cmath>
 
+#include "irbnav/core/sample_rates.hpp"
+
 namespace irbnav::core {
 
 const char* carryingModeName(CarryingMode m) {
@@ -86,15 +88,8 @@ void CarryingModeDetector<S>::clear() {
 
 template <typename S>
 CarryingMode CarryingModeDetector<S>::update(const hal::ImuSample& s) {
-  Vec3<S> f = toVec3<S>(s.f_b_mps2);
-  Vec3<S> w = toVec3<S>(s.omega_b_radps);
-  if (s.kind == hal::ImuKind::kIncrement) {
-    if (s.dt_us <= 0) return window_.mode;
-    const S inv_dt = S(1) / static_cast<S>(hal::durationToSeconds(s.dt_us));
-    f = toVec3<S>(s.dv_b_mps) * inv_dt;
-    w = toVec3<S>(s.dtheta_b_rad) * inv_dt;
-  }
-  if (!finite3(f) || !finite3(w)) return window_.mode;
+  Vec3<S> f, w;
+  if (!sampleRates(s, f, w) || !finite3(f) || !finite3(w)) return window_.mode;
   if (t_last_us_ != hal::kTimeUnknownUs && s.t_meas_us <= t_last_us_) return window_.mode;
   const hal::DurationUs dt_us = t_last_us_ == hal::kTimeUnknownUs ? 0 : s.t_meas_us - t_last_us_;
   t_last_us_ = s.t_meas_us;

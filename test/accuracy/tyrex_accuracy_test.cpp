@@ -17,6 +17,7 @@
 #include "irbnav/tools/fix_generator.hpp"
 #include "irbnav/tools/lever_arm.hpp"
 #include "irbnav/tools/replay_runner.hpp"
+#include "irbnav/tools/step_count.hpp"
 #include "irbnav/tools/tyrex_import.hpp"
 
 #include "CppUTest/TestHarness.h"
@@ -186,6 +187,15 @@ std::string phoneOf(const std::string& walk) { return walk.substr(0, walk.find('
 
 // Each walk's lever arm as scripts/accuracy_cv.py gives it: irbnav lever-arm on every walk, then for each walk
 // the per-axis median of its phone's other walks' estimates (docs/eskf.md, "Lever arm").
+// An imported walk's reference and its IMU samples as rates.
+void readWalk(const tools::TyrexImport& w, std::vector<tools::ReferencePose>& truth, std::vector<hal::ImuSample>& imu) {
+  std::string err;
+  CHECK_TRUE_TEXT(tools::readReference(w.truth_csv, truth, err), err.c_str());
+  auto in = tools::openImuInput(tools::InputOptions{{w.imu_csv}, "csv", false}, err);
+  CHECK_TEXT(in != nullptr, err.c_str());
+  CHECK_TRUE_TEXT(tools::readRateSamples(*in, imu, err), err.c_str());
+}
+
 std::vector<std::array<float, 3>> calibratedLeverArms(const std::string& root,
                                                       const std::vector<std::pair<std::string, std::string>>& walks) {
   std::vector<std::array<double, 3>> own(walks.size());
@@ -193,13 +203,9 @@ std::vector<std::array<float, 3>> calibratedLeverArms(const std::string& root,
   for (std::size_t k = 0; k < walks.size(); ++k) {
     tools::TyrexImport w;
     if (!importWalk(root, walks[k].first.c_str(), walks[k].second.c_str(), w)) continue;
-    std::string err;
     std::vector<tools::ReferencePose> truth;
-    CHECK_TRUE_TEXT(tools::readReference(w.truth_csv, truth, err), err.c_str());
-    auto in = tools::openImuInput(tools::InputOptions{{w.imu_csv}, "csv", false}, err);
-    CHECK_TEXT(in != nullptr, err.c_str());
     std::vector<hal::ImuSample> imu;
-    CHECK_TRUE_TEXT(tools::readRateSamples(*in, imu, err), err.c_str());
+    readWalk(w, truth, imu);
     const tools::LeverArmEstimate l = tools::estimateLeverArm(imu, truth);
     CHECK_TEXT(l.ok, l.why.c_str());  // every walk of the set rotates enough
     ok[k] = l.ok;
@@ -323,6 +329,55 @@ TEST(TyrexAccuracy, TheCarryingModeDetectedOnThe24WalksIsTheirLabel) {
     std::printf("\n%s walks: %.1f %% of their samples detected as such", core::carryingModeName(static_cast<CarryingMode>(m)),
                 100.0 * share);
     CHECK(share >= 0.9);
+  }
+  std::printf("\n");
+}
+
+// The steps detected from each walk's accelerometer (core/step_detector.hpp) against the phone's vertical
+// bounces in its motion capture (tools/nav/step_count.hpp), over the capture's stretches without dropouts. The
+// detector's thresholds come from the strikes' size (docs/eskf.md, "Steps"), not from a fit to these counts.
+// The walks carried steady, at the ear and swinging: per walk 0.7-1.2 of the reference's count, per mode
+// pooled 0.8-1.1, and most steps dated within 0.15 s of a reference step. The AR walks barely walk (0.1-0.3
+// m/s, looking around): under 0.2 steps a second detected, against the reference's noise.
+TEST(TyrexAccuracy, TheStepsDetectedOnThe24WalksAreTheMotionCapturesBounces) {
+  std::string root;
+  if (!tyrexRoot(root)) return;
+  const auto walks = allWalks(root);
+  CHECK_EQUAL(24u, walks.size());
+  const char* modes[] = {"Texting", "Phoning", "Swinging", "AR"};
+  tools::StepComparison pooled[4];
+  const tools::StepCountOptions options;
+  for (const auto& [platform, walk] : walks) {
+    tools::TyrexImport w;
+    if (!importWalk(root, platform.c_str(), walk.c_str(), w)) continue;
+    std::vector<tools::ReferencePose> truth;
+    std::vector<hal::ImuSample> imu;
+    readWalk(w, truth, imu);
+    const tools::StepComparison c = tools::compareSteps(tools::detectSteps(imu, options.detector), truth, options);
+    const std::string label = walk.substr(walk.rfind('_') + 1);
+    const int m = static_cast<int>(std::find(std::begin(modes), std::end(modes), label) - std::begin(modes));
+    CHECK_TEXT(m < 4, walk.c_str());
+    std::printf("\n%s: %zu steps detected, %zu in the reference over %.1f s; %zu dated within 0.15 s", walk.c_str(),
+                c.imu_steps, c.reference_steps, c.compared_s, c.matched);
+    CHECK(c.compared_s > 25.0);
+    if (m < 3) {
+      const double ratio = static_cast<double>(c.imu_steps) / static_cast<double>(c.reference_steps);
+      CHECK_TEXT(ratio >= 0.7 && ratio <= 1.2, walk.c_str());
+    } else {
+      CHECK_TEXT(c.imu_cadence_hz < 0.2, walk.c_str());
+    }
+    pooled[m].imu_steps += c.imu_steps;
+    pooled[m].reference_steps += c.reference_steps;
+    pooled[m].matched += c.matched;
+    std::filesystem::remove_all(scratchFor(walk.c_str()));
+  }
+  for (int m = 0; m < 3; ++m) {
+    const double ratio = static_cast<double>(pooled[m].imu_steps) / static_cast<double>(pooled[m].reference_steps);
+    const double dated = static_cast<double>(pooled[m].matched) / static_cast<double>(pooled[m].imu_steps);
+    std::printf("\n%s walks: %zu steps detected, %zu in the reference (%.2f); %.0f %% dated within 0.15 s", modes[m],
+                pooled[m].imu_steps, pooled[m].reference_steps, ratio, 100.0 * dated);
+    CHECK(ratio >= 0.8 && ratio <= 1.1);
+    CHECK(dated >= 0.75);
   }
   std::printf("\n");
 }

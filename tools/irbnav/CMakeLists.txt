@@ -21,6 +21,7 @@ add_executable(irbnav
   sim_command.cpp
   stream_lags_command.cpp
   lever_arm_command.cpp
+  steps_command.cpp
   table_command.cpp
 )
 target_link_libraries(irbnav PRIVATE irbnav_core irbnav_drv_gx3 irbnav_drv_fixlink irbnav_plat_posix irbnav_plat_replay irbnav_plat_phone irbnav_gx3_emulator irbnav_tool_nav CLI11::CLI11 fmt::fmt

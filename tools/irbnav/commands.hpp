@@ -75,4 +75,7 @@ CommandAction addStreamLagsCommand(CLI::App& app);
 /// `irbnav lever-arm --imu F --truth REF`: the IMU-to-reference lever arm from a walk with both.
 CommandAction addLeverArmCommand(CLI::App& app);
 
+/// `irbnav steps --imu F`: the walker's steps and cadence, checked against a reference when given.
+CommandAction addStepsCommand(CLI::App& app);
+
 }  // namespace irbnav::tools

@@ -38,6 +38,7 @@ int main(int argc, char** argv) {
   irbnav::tools::CommandAction noise = irbnav::tools::addNoiseCommand(app);
   irbnav::tools::CommandAction stream_lags = irbnav::tools::addStreamLagsCommand(app);
   irbnav::tools::CommandAction lever_arm = irbnav::tools::addLeverArmCommand(app);
+  irbnav::tools::CommandAction steps = irbnav::tools::addStepsCommand(app);
   irbnav::tools::CommandAction run = irbnav::tools::addRunCommand(app);
   irbnav::tools::CommandAction send_fix = irbnav::tools::addSendFixCommand(app);
   irbnav::tools::CommandAction listen = irbnav::tools::addListenCommand(app);
@@ -71,6 +72,7 @@ int main(int argc, char** argv) {
     else if (app.got_subcommand("noise")) rc = noise();
     else if (app.got_subcommand("stream-lags")) rc = stream_lags();
     else if (app.got_subcommand("lever-arm")) rc = lever_arm();
+    else if (app.got_subcommand("steps")) rc = steps();
     else if (app.got_subcommand("run")) rc = run();
     else if (app.got_subcommand("send-fix")) rc = send_fix();
     else if (app.got_subcommand("listen")) rc = listen();

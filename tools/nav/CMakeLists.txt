@@ -15,6 +15,7 @@ add_library(irbnav_tool_nav STATIC
   src/solution_stream.cpp
   src/stream_lags.cpp
   src/lever_arm.cpp
+  src/step_count.cpp
   src/tyrex_import.cpp
   src/svg_plot.cpp
   src/walk_simulator.cpp
