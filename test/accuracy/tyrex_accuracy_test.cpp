@@ -357,8 +357,11 @@ TEST(TyrexAccuracy, TheStepsDetectedOnThe24WalksAreTheMotionCapturesBounces) {
     const std::string label = walk.substr(walk.rfind('_') + 1);
     const int m = static_cast<int>(std::find(std::begin(modes), std::end(modes), label) - std::begin(modes));
     CHECK_TEXT(m < 4, walk.c_str());
-    std::printf("\n%s: %zu steps detected, %zu in the reference over %.1f s; %zu dated within 0.15 s", walk.c_str(),
-                c.imu_steps, c.reference_steps, c.compared_s, c.matched);
+    const tools::SpeedFromSteps v = tools::speedFromSteps(imu, truth, options);
+    std::printf("\n%s: %zu steps detected, %zu in the reference over %.1f s; %zu dated within 0.15 s; speed rms "
+                "about its median %.3f m/s, about %.2f m x the cadence %.3f m/s",
+                walk.c_str(), c.imu_steps, c.reference_steps, c.compared_s, c.matched, v.rms_about_median_mps,
+                v.step_length_m, v.rms_about_steps_mps);
     CHECK(c.compared_s > 25.0);
     if (m < 3) {
       const double ratio = static_cast<double>(c.imu_steps) / static_cast<double>(c.reference_steps);

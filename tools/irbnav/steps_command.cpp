@@ -67,6 +67,11 @@ int run(const StepsCliOptions& o) {
                "of a reference step\n",
                o.truth, c.stretches, c.compared_s, c.imu_steps, c.reference_steps, c.imu_cadence_hz,
                c.reference_cadence_hz, c.matched, so.match_s);
+    const SpeedFromSteps v = speedFromSteps(imu, ref, so);
+    fmt::print(report,
+               "  the reference's speed over 1 s ({} points): {:.2f} m/s median; about it rms {:.3f} m/s, about "
+               "{:.2f} m a step x the cadence (the best fit) rms {:.3f} m/s\n",
+               v.points, v.median_speed_mps, v.rms_about_median_mps, v.step_length_m, v.rms_about_steps_mps);
   }
   if (!o.out.empty() && !writeSteps(o.out, steps, err)) {
     fmt::print(stderr, "irbnav steps: {}\n", err);

@@ -87,3 +87,36 @@ TEST(StepCount, AReferenceWithoutAStretchLongEnoughComparesNothing) {
   CHECK_EQUAL(0u, c.imu_steps);
   DOUBLES_EQUAL(0.0, c.imu_cadence_hz, 0.0);
 }
+
+namespace {
+
+// A walk whose speed follows its cadence: 1.8 steps a second at 0.9 m/s for 10 s, then 1.2 at 0.6 m/s (0.5 m
+// a step throughout), the bounce's acceleration 2.6 m/s² in both, sampled as reference() and accelerometer()
+// are.
+double phaseAt(double t) { return t < 10.0 ? 1.8 * t : 18.0 + 1.2 * (t - 10.0); }
+double omegaAt(double t) { return 2.0 * M_PI * (t < 10.0 ? 1.8 : 1.2); }
+constexpr double kBounceMps2 = kBounceM * (2.0 * M_PI * kCadenceHz) * (2.0 * M_PI * kCadenceHz);
+double eastAt(double t) { return t < 10.0 ? 0.9 * t : 9.0 + 0.6 * (t - 10.0); }
+
+}  // namespace
+
+TEST(StepCount, ASpeedThatFollowsTheCadenceIsToldByItAndAConstantIsNot) {
+  std::vector<ReferencePose> ref;
+  for (const ReferencePose& p0 : reference()) {
+    ReferencePose p = p0;
+    const double t = irbnav::hal::durationToSeconds(p.t_us);
+    // sin(phase) is 0 at the change: the height stays continuous as the bounce's size changes.
+    p.p_n_m = {eastAt(t), 0.0, 1.2 + kBounceMps2 / (omegaAt(t) * omegaAt(t)) * std::sin(2.0 * M_PI * phaseAt(t))};
+    ref.push_back(p);
+  }
+  std::vector<ImuSample> imu = accelerometer(kCadenceHz);
+  for (ImuSample& s : imu) {  // ü of that bounce (its phase's rate is piecewise constant)
+    const double t = irbnav::hal::durationToSeconds(s.t_meas_us);
+    s.f_b_mps2[2] = 9.80665 - kBounceMps2 * std::sin(2.0 * M_PI * phaseAt(t));
+  }
+  const irbnav::tools::SpeedFromSteps v = irbnav::tools::speedFromSteps(imu, ref, irbnav::tools::StepCountOptions{});
+  CHECK(v.points > 25u);
+  DOUBLES_EQUAL(0.5, v.step_length_m, 0.03);
+  CHECK(v.rms_about_median_mps > 0.1);           // 0.9 and 0.6 m/s: a constant misses by 0.15
+  CHECK(v.rms_about_steps_mps < 0.5 * v.rms_about_median_mps);  // the cadence lags the change by a few steps
+}

@@ -84,4 +84,47 @@ StepComparison compareSteps(const std::vector<hal::TimeUs>& imu_steps, const std
   return out;
 }
 
+SpeedFromSteps speedFromSteps(const std::vector<hal::ImuSample>& samples, const std::vector<ReferencePose>& ref,
+                              const StepCountOptions& o) {
+  std::vector<std::pair<double, double>> points;  // (reference speed, cadence)
+  core::StepDetector<double> detector(o.detector);
+  std::size_t next = 0;
+  const hal::DurationUs half_us = 500'000;
+  for (const auto& [a, b] : stretchesOf(ref)) {
+    if (hal::durationToSeconds(ref[b].t_us - ref[a].t_us) < o.min_stretch_s) continue;
+    std::size_t lo = a;
+    for (hal::TimeUs t = ref[a].t_us + hal::secondsToDuration(o.settle_s); t + half_us <= ref[b].t_us; t += half_us) {
+      while (lo < b && ref[lo].t_us < t - half_us) ++lo;
+      std::size_t hi = lo;
+      while (hi < b && ref[hi].t_us < t + half_us) ++hi;
+      while (next < samples.size() && samples[next].t_meas_us <= t) detector.update(samples[next++]);
+      const double dt_s = hal::durationToSeconds(ref[hi].t_us - ref[lo].t_us);
+      if (dt_s < 0.9) continue;
+      const double speed = (ref[hi].p_n_m - ref[lo].p_n_m).head<2>().norm() / dt_s;
+      points.emplace_back(speed, detector.cadenceHz(t));
+    }
+  }
+  SpeedFromSteps out;
+  out.points = points.size();
+  if (points.empty()) return out;
+  std::vector<double> speeds;
+  double sc = 0.0, cc = 0.0;
+  for (const auto& [v, c] : points) {
+    speeds.push_back(v);
+    sc += v * c;
+    cc += c * c;
+  }
+  std::nth_element(speeds.begin(), speeds.begin() + static_cast<std::ptrdiff_t>(speeds.size() / 2), speeds.end());
+  out.median_speed_mps = speeds[speeds.size() / 2];
+  out.step_length_m = cc > 0.0 ? sc / cc : 0.0;
+  double e_const = 0.0, e_steps = 0.0;
+  for (const auto& [v, c] : points) {
+    e_const += (v - out.median_speed_mps) * (v - out.median_speed_mps);
+    e_steps += (v - out.step_length_m * c) * (v - out.step_length_m * c);
+  }
+  out.rms_about_median_mps = std::sqrt(e_const / static_cast<double>(points.size()));
+  out.rms_about_steps_mps = std::sqrt(e_steps / static_cast<double>(points.size()));
+  return out;
+}
+
 }  // namespace irbnav::tools

@@ -35,10 +35,25 @@ struct StepComparison {
   double reference_cadence_hz = 0.0;
 };
 
+/// Whether the cadence tells the walking speed, as a step-length model would use it (speed = L × cadence):
+/// the reference's horizontal speed over 1 s (its displacement between the frames 0.5 s either side), every
+/// 0.5 s inside the compared stretches, against a constant (its median) and against L × the detector's
+/// cadence then (0 while it says the walker stands), L fitted by least squares over the recording: the best
+/// a step length learnt from the fixes could do.
+struct SpeedFromSteps {
+  std::size_t points = 0;
+  double median_speed_mps = 0.0;
+  double rms_about_median_mps = 0.0;
+  double step_length_m = 0.0;
+  double rms_about_steps_mps = 0.0;
+};
+
 /// The step times (the peaks') of a recording's samples, in order.
 std::vector<hal::TimeUs> detectSteps(const std::vector<hal::ImuSample>& samples, const core::StepDetectorConfig& c);
 /// The reference's vertical bounces and the comparison with the recording's steps `imu_steps`.
 StepComparison compareSteps(const std::vector<hal::TimeUs>& imu_steps, const std::vector<ReferencePose>& ref,
                             const StepCountOptions& options);
+SpeedFromSteps speedFromSteps(const std::vector<hal::ImuSample>& samples, const std::vector<ReferencePose>& ref,
+                              const StepCountOptions& options);
 
 }  // namespace irbnav::tools
