@@ -1,5 +1,5 @@
 // Cost of one fix arrival (rewind, re-estimate, replay) in steady state, and the memory it needs, for the
-// paper's Navigator and the error-state FilterNavigator (issue 8):
+// paper's Navigator and the error-state FilterNavigator (docs/navigator.md, docs/eskf.md):
 //  - 100 Hz IMU, a fix every 1 s arriving 2 s late (history 512 records);
 //  - 100 Hz, 5 s late (the filter; history 1024, 16 checkpoints);
 //  - 1000 Hz IMU, a fix every 1 s arriving 5 s late (history 8192 records).

@@ -1,4 +1,4 @@
-// The replay's throughput (issue 6, "Figures to print"): a one-hour simulated walk at 100 Hz (the GX3-35
+// The replay's throughput (docs/navigator.md): a one-hour simulated walk at 100 Hz (the GX3-35
 // grade's errors) with a fix every second arriving 2 s late, replayed through the navigator in its timed
 // loop: IMU samples per second including every rewind and replay, and the real-time factor. The input is in
 // memory, so this is the navigator and loop alone; `irbnav replay` adds the file decoding and the CSV output

@@ -1,4 +1,4 @@
-# irbnav_strict(<target>): the firmware-grade flags of core/ and drivers/ (issue 2 §1): every warning is an
+# irbnav_strict(<target>): the firmware-grade flags of core/ and drivers/ (docs/architecture.md): every warning is an
 # error, no exceptions, no RTTI. Applied PRIVATE so that consumers (tests, tools) keep their own flags.
 function(irbnav_strict target)
   target_compile_options(${target} PRIVATE -Wall -Wextra -Werror -pedantic -Wshadow -Wconversion

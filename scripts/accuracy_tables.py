@@ -16,7 +16,7 @@ CASES = [("table-3", "without bias estimation, wavelet-denoised (db4, level 7, o
 INTERVALS = ["1", "2", "5"]
 SETTINGS = [("exact", "0", "exact fixes, no latency"), ("exact", "2", "exact fixes, 2 s latency"),
             ("irb", "0", "IRB-like fixes (0.3 m, 1°), no latency"), ("irb", "2", "IRB-like fixes (0.3 m, 1°), 2 s latency")]
-# Issue 8's targets for the error-state filter: 2D 67 %, median over the walks, at 1 / 2 / 5 s.
+# The error-state filter's first targets: 2D 67 %, median over the walks, at 1 / 2 / 5 s.
 TARGETS = [("irb", "2", "IRB-like fixes (0.3 m, 1°), 2 s latency", ["0.9", "1.0", "1.6"]),
            ("exact", "0", "exact fixes, no latency", ["0.04", "0.10", "0.50"]),
            ("exact", "2", "exact fixes, 2 s latency", ["0.30", "0.45", "0.90"])]

@@ -2,7 +2,8 @@
 # check-layering.sh [ROOT]: enforces the dependency rules of docs/architecture.md on the source tree.
 # Every #include of every layer must be on that layer's allowlist; platform code must not reach into the
 # core; only platform/ may name the serial and USB vendor headers; no CMakeLists.txt may set global
-# include directories or link libraries. Prints file:line: what and why for each violation; exit 1 if any.
+# include directories or link libraries; no comment names an issue. Prints file:line: what and why for
+# each violation; exit 1 if any.
 set -u
 root=${1:-$(cd "$(dirname "$0")/.." && pwd)}
 cd "$root" || { echo "check-layering: cannot enter $root" >&2; exit 2; }
@@ -73,6 +74,13 @@ while IFS= read -r f; do
     fail "$f:$line" "global include_directories()/link_libraries(): use target_* with PRIVATE/PUBLIC"
   done < <(grep -nE '^[[:space:]]*(include_directories|link_libraries)[[:space:]]*\(' "$f")
 done < <(find . -name CMakeLists.txt -not -path './build/*' -not -path './.git/*' | sort)
+
+# Comments cite docs/, never an issue: an issue is closed and gone, the docs stay (docs/conventions.md).
+while IFS=: read -r f line _; do
+  fail "$f:$line" "a comment names an issue: cite docs/ instead (docs/conventions.md)"
+done < <(find hal core drivers platform tools test bench cmake -type f \( -name '*.hpp' -o -name '*.cpp' -o -name '*.h' \
+           -o -name '*.c' -o -name '*.sh' -o -name '*.cmake' -o -name CMakeLists.txt \) 2>/dev/null | sort |
+         { mapfile -t list; [ "${#list[@]}" -gt 0 ] && grep -nHE '(//|#|/\*|^[[:space:]]*\*).*\b[Ii]ssues? #?[0-9]' "${list[@]}"; })
 
 if [ "$violations" -gt 0 ]; then
   echo "check-layering: $violations violation(s)"

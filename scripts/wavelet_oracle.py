@@ -1,4 +1,4 @@
-"""The oracle of the wavelet tests (issue 7): PyWavelets (Debian's python3-pywt; run with /usr/bin/python3).
+"""The oracle of the wavelet tests (docs/dsp.md): PyWavelets (Debian's python3-pywt; run with /usr/bin/python3).
 
 Writes two committed files:
   core/src/dsp/daubechies_filters.inc      the db1..db8 decomposition low-pass filters (pywt.Wavelet.dec_lo)

@@ -1,4 +1,4 @@
-# irbnav_drv_fixlink: the IRB fix link's protocol (issue 9 §2): the authenticated fix datagram's codec and
+# irbnav_drv_fixlink: the IRB fix link's protocol (docs/formats.md, "Fix datagrams"): the authenticated fix datagram's codec and
 # the admission policy (replay window, capture-time bound, rate limit), over irbnav_hal only. The MAC is a
 # hal::MessageAuthenticator implemented in platform/ (HMAC-SHA256 over nettle on the rig).
 add_library(irbnav_drv_fixlink STATIC

@@ -1,5 +1,5 @@
 # irbnav_drv_gx3: MicroStrain 3DM-GX3-35 (MIP protocol). Framing, decode and device layers land with
-# issue 4: framing, decode (AHRS, GPS, replies), command encoding, time mapping.
+# docs/gx3-35.md: framing, decode (AHRS, GPS, replies), command encoding, time mapping.
 add_library(irbnav_drv_gx3 STATIC
   src/gx3_device.cpp
   src/gx3_device_model.cpp

@@ -1,7 +1,7 @@
 // The real walks (../shared/data/tyrex/, SOURCE.md) through the whole chain: import (time alignment, units,
 // the rotation convention), fixes sampled from the motion capture, the replay on the virtual clock, and the
 // paper's statistics. The bounds are the numbers of docs/accuracy.md with a margin of about 40 %, so a
-// regression of the method, the importer or the replay fails here; issue 8's targets are held exactly, on
+// regression of the method, the importer or the replay fails here; the paper's targets are held exactly, on
 // the median walk. Prints every figure it checks.
 #include <algorithm>
 #include <array>

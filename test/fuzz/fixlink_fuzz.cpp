@@ -1,4 +1,4 @@
-// libFuzzer target for the fix link's datagram codec and admission policy (issue 9 §2). Built by the
+// libFuzzer target for the fix link's datagram codec and admission policy (docs/live.md). Built by the
 // host-fuzz preset and run by ctest for a fixed number of runs from a fixed seed.
 //
 // Input layout: byte 0 is the mode: bit 0 set = "repair": every datagram of the right length is signed

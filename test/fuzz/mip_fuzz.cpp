@@ -1,4 +1,4 @@
-// libFuzzer target for the GX3-35 framing and decode layers (issue 4 §5). Built by the host-fuzz preset
+// libFuzzer target for the GX3-35 framing and decode layers (docs/gx3-35.md). Built by the host-fuzz preset
 // (clang, -fsanitize=fuzzer,address,undefined) and run by ctest for a fixed number of runs from a fixed seed.
 //
 // Input layout: byte 0 selects the mode and the chunking; the rest is the stream.

@@ -36,7 +36,7 @@ if(IRBNAV_BUILD_TOOLS)
                    ${PROJECT_SOURCE_DIR}/../shared/data/microstrain/mip_data.bin)
   set_tests_properties(irbnav_hil_cli_emulated PROPERTIES TIMEOUT 120 LABELS hil-emulated RUN_SERIAL TRUE
                        ENVIRONMENT "ASAN_OPTIONS=verify_asan_link_order=0")
-  # The whole rig (issue 9 §4): emulator, send-fix with attacks, run, listen against the truth, record replayed.
+  # The whole rig (docs/live.md): emulator, send-fix with attacks, run, listen against the truth, record replayed.
   add_test(NAME irbnav_hil_rig_emulated
            COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/rig_emulated.sh $<TARGET_FILE:irbnav> $<TARGET_FILE:irbnav_pty_modem_shim>)
   set_tests_properties(irbnav_hil_rig_emulated PROPERTIES TIMEOUT 180 LABELS hil-emulated RUN_SERIAL TRUE

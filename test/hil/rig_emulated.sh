@@ -1,5 +1,5 @@
 #!/usr/bin/env bash
-# rig_emulated.sh IRBNAV SHIM [EMULATOR]: the whole rig on the bench (issue 9 §4, label hil-emulated; docs/live.md).
+# rig_emulated.sh IRBNAV SHIM [EMULATOR]: the whole rig on the bench (label hil-emulated; docs/live.md).
 # `irbnav emulate` plays the courtyard walk as a GX3-35 on a pseudo-terminal and writes its truth;
 # `irbnav send-fix` sends IRB-like fixes from that truth, 1-2 s late, stamped by a sender clock an hour off
 # drifting 80 ppm, with forgeries, replays and malformed datagrams among them; `irbnav run` navigates live
@@ -7,7 +7,7 @@
 # run and listen succeed within the error bounds; every forged, replayed and malformed datagram was rejected
 # and counted under its reason, and every signed fix accepted; the record replays bit for bit.
 # The fix link and the stream use Unix sockets here (parallel runs never collide on a port; UDP is tested
-# in datagram_socket_test.cpp). Prints the loop's figures (issue 9 §5).
+# in datagram_socket_test.cpp). Prints the loop's figures (docs/live.md).
 # EMULATOR (the aarch64 build: qemu-aarch64): every irbnav runs under it, the shim preloaded into the guest
 # only, at 115200 baud: qemu-user does not implement TCSETS2 (ioctl 0x802c542a), which libserialport uses to
 # set 921600 baud, so the fast line is tested on the build host only.
@@ -87,7 +87,7 @@ cmp <(grep -v '^#' "$dir/rec/solution.csv") <(grep -v '^#' "$dir/rec/replayed.cs
   || fail "the record does not replay to the live solution"
 rows=$(grep -vc '^#' "$dir/rec/solution.csv")
 
-# The loop at 1 kHz (issue 9 §5): the device at 1,000 Hz, the loop ticking at 1 kHz, for 10 s; the emulator
+# The loop at 1 kHz: the device at 1,000 Hz, the loop ticking at 1 kHz, for 10 s; the emulator
 # hangs up for 0.5 s in the middle (an unplug): the run must see it, reconnect, bring the device up again.
 # A second emulator, started just before this run, so that its hang-up (timed from its own start) falls
 # inside the run however long the first part took (a slow build, e.g. ASan, once put it before the run).

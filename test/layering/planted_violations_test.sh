@@ -49,6 +49,8 @@ plant platform/posix/src/clock.cpp '#include "irbnav/core/strapdown.hpp"' 'must 
 plant tools/irbnav/main.cpp '#include <libusb.h>' 'belong in platform/'
 plant tools/irbnav/main.cpp '#include <unistd.h>' 'belong in platform/'
 plant test/CMakeLists.txt 'include_directories(/usr/include)' 'global include_directories'
+plant core/src/gravity.cpp '// the gravity model of iss''ue 12' 'a comment names an issue'  # split: this file is checked too
+plant test/CMakeLists.txt '# see iss''ue #3' 'a comment names an issue'
 
 echo "$passed passed, $failed failed"
 [ "$failed" -eq 0 ]

@@ -1,4 +1,4 @@
-// `irbnav run`: the rig live (issue 9; docs/live.md). A GX3-35 on a serial port, fixes from the fix link
+// `irbnav run`: the rig live (docs/live.md). A GX3-35 on a serial port, fixes from the fix link
 // (UDP on loopback, optionally a Unix socket), the navigator on the device clock, the solution published
 // over UDP, an optional record that `irbnav replay` replays bit for bit. The loop ticks on the monotonic
 // clock; between ticks it waits for fix datagrams, so a fix is stamped the moment it arrives.

@@ -1,7 +1,7 @@
 #pragma once
 /// @file
-/// UartByteStream: hal::ByteStream for the board's UART, a STUB until the GX3-35 UART driver of issue 4:
-/// the receive side is a fixed 256-byte ring (UartRxRing) filled by onRxByte() (what the UART's RX interrupt will call,
+/// UartByteStream: hal::ByteStream for the board's UART. No UART interrupt is wired to it yet (docs/firmware.md):
+/// the receive side is a fixed 256-byte ring (UartRxRing) filled by onRxByte() (what the UART's RX interrupt is to call,
 /// with the arrival time of each byte); the transmit side counts bytes and drops them. Never blocks
 /// (timeouts are ignored: read returns what is buffered), never allocates. Single producer (ISR), single
 /// consumer (main loop); bytes arriving into a full ring are counted in rxOverruns(), never silently lost.

@@ -1,4 +1,4 @@
-// The error-state filter alone (issue 8 §1): covariance symmetric and positive through every step and
+// The error-state filter alone (docs/eskf.md): covariance symmetric and positive through every step and
 // update, biases recovered from fixes, an outlier gated (and nothing changed by it), noisy fixes smoothed
 // below their noise, the state inside its own 3σ, float following double.
 #include "irbnav/core/error_state_filter.hpp"

@@ -1,4 +1,4 @@
-// The error-state filter's rewind and replay (issue 8 §1): late, jittered and out-of-order fixes give the
+// The error-state filter's rewind and replay (docs/eskf.md, "Rewind and replay"): late, jittered and out-of-order fixes give the
 // on-time run's estimates bit for bit (double and float), split replays the same bits, rejections are
 // counted, position-only fixes before the first attitude wait, and whole runs never touch the heap.
 #include "irbnav/core/filter_navigator.hpp"

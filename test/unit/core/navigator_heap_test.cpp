@@ -1,5 +1,5 @@
 // No heap after initialisation through whole navigator runs with late, out-of-order fixes and replays
-// (issue 3 §6). Meaningful in host-nomalloc (see heap_guard.hpp); ignored elsewhere.
+// (docs/presets.md, "host-nomalloc"). Meaningful in host-nomalloc (see heap_guard.hpp); ignored elsewhere.
 #include "irbnav/core/navigator.hpp"
 
 #include "nav_scenario.hpp"

@@ -1,4 +1,4 @@
-// The navigator's required properties (issue 3 §3, §6). Figures measured when written are in
+// The navigator's required properties (docs/navigator.md). Figures measured when written are in
 // docs/navigator.md; IRBNAV_TEST_VERBOSE=1 prints them.
 #include "irbnav/core/navigator.hpp"
 

@@ -1,4 +1,4 @@
-// Zero heap use inside the strapdown's step and the self-check, float and double (issue 2 §5).
+// Zero heap use inside the strapdown's step and the self-check, float and double.
 // Meaningful in host-nomalloc only, where the heap guard counts (test/support/heap_guard.hpp); ignored
 // elsewhere, and shown as such in the summary.
 #include "irbnav/core/strapdown.hpp"

@@ -1,4 +1,4 @@
-// Accuracy of the strapdown against closed-form motion (issue 2 §5). Every bound is stated beside its
+// Accuracy of the strapdown against closed-form motion (docs/accuracy/strapdown.md). Every bound is stated beside its
 // test, a few times above the error measured when the test was written (docs/accuracy/strapdown.md lists
 // the measured figures); IRBNAV_TEST_VERBOSE=1 prints them again.
 #include "irbnav/core/strapdown.hpp"

@@ -1,4 +1,4 @@
-// The fix link's and the solution stream's sockets (issue 9 §2-3): endpoints parse or say what was
+// The fix link's and the solution stream's sockets (docs/live.md): endpoints parse or say what was
 // expected; UDP binds to loopback unless told otherwise; a datagram longer than the buffer is reported
 // with its true length; Unix sockets are owner-only, replace a stale socket, refuse any other file and a
 // live one, and disappear when closed.

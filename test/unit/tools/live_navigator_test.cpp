@@ -1,4 +1,4 @@
-// The live run's deterministic part (issue 9 §1-2): a simulated GX3-35's bytes arrive in uneven chunks on
+// The live run's deterministic part (docs/live.md): a simulated GX3-35's bytes arrive in uneven chunks on
 // a rig clock 1,000 s off the device's; fixes come as signed datagrams stamped by a sender clock an hour off
 // and drifting, 1.5 s after their capture, with forgeries, replays and a cut datagram among them. The live
 // navigator rejects and counts the bad ones, stays on the truth, and its record (the capture and the fixes

@@ -155,7 +155,7 @@ TEST(ReplayRunner, TheFloatCoreFollowsTheDoubleOne) {
 
 TEST(ReplayRunner, TheFilterBeatsThePapersMethodAndHoldingOnNoisyLateFixes) {
   // IRB-like fixes (0.3 m, 1°) every second, 2 s late: the paper's method resets to each noisy fix and
-  // differences them; the error-state filter weighs them (issue 8).
+  // differences them; the error-state filter weighs them (docs/eskf.md).
   std::vector<tools::ReferencePose> truth;
   std::string err;
   CHECK_TRUE(tools::readReference(walk().truth_csv, truth, err));

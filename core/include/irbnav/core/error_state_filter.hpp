@@ -1,6 +1,6 @@
 #pragma once
 /// @file
-/// ErrorStateFilter: a 15-state error-state Kalman filter around the strapdown's nominal state (issue 8),
+/// ErrorStateFilter: a 15-state error-state Kalman filter around the strapdown's nominal state (docs/eskf.md),
 /// after J. Solà, "Quaternion kinematics for the error-state Kalman filter" (2017), §5-§7, with the
 /// attitude error in the navigation frame (global, §7.2): q_true = Exp(δθ) ⊗ q_nb.
 ///

@@ -1,6 +1,6 @@
 #pragma once
 /// @file
-/// Simulated inertial sensor errors: the phones of the paper and the GX3-35, for the simulator (issue 6).
+/// Simulated inertial sensor errors: the phones of the paper and the GX3-35, for the simulator (docs/accuracy.md, "Simulated walk").
 /// A SensorErrorGenerator adds to true samples, per axis: a turn-on bias (drawn once, 1σ), a bias instability
 /// (first-order Gauss-Markov with steady-state σ and correlation time τ), and white noise.
 ///

@@ -1,4 +1,4 @@
-// The sender clock's offset (issue 9 §2, "Clock domains"): a sender clock an hour off and drifting by
+// The sender clock's offset (docs/live.md, "Clock domains"): a sender clock an hour off and drifting by
 // tens to hundreds of ppm, seen through a network with random delays and late outliers, is mapped onto the
 // local clock within a few milliseconds; a clock set back is followed after three datagrams; one late
 // datagram moves nothing. The same sender through FixIngest gives fixes whose capture times land where the

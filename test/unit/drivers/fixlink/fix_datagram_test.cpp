@@ -1,4 +1,4 @@
-// The fix datagram (issue 9 §2): its byte layout, a round trip, and that no corruption is ever accepted:
+// The fix datagram (docs/formats.md, "Fix datagrams"): its byte layout, a round trip, and that no corruption is ever accepted:
 // every single-bit flip of a signed datagram, every wrong length, another key's tag, and every
 // non-finite or negative value, each with its reason.
 #include "irbnav/drivers/fixlink/fix_datagram.hpp"

@@ -2,7 +2,7 @@
 /// @file
 /// The discrete wavelet transform with Daubechies filters (db1..db8), as PyWavelets computes it
 /// (pywt.dwt / idwt / wavedec / waverec), which is also Matlab's wavedec/waverec with the same mode: the
-/// paper's denoising (Dabove, Ghinamo, Lingua 2015: Daubechies 4 at level 7) and issue 7's oracle.
+/// paper's denoising (Dabove, Ghinamo, Lingua 2015: Daubechies 4 at level 7) and the tests' oracle (scripts/wavelet_oracle.py).
 ///
 /// One level, filter length L (2N for dbN), input length n:
 ///   symmetric (half-sample: … x1 x0 | x0 … x(n−1) | x(n−1) x(n−2) …), output length ⌊(n + L − 1)/2⌋:

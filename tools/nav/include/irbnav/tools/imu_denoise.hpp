@@ -3,8 +3,8 @@
 /// Wavelet denoising of a whole IMU recording (core/dsp/wavelet_denoise.hpp), the paper's offline procedure:
 /// each of the six channels (specific force and angular rate per axis; increments as rates over their dt,
 /// then back) is denoised over the whole recording at once, as Matlab's wden on the logged series. It is
-/// non-causal: a sample is smoothed with later ones, which a real-time loop cannot do (the bounded block
-/// mode for the loop is issue 7's next part). Device attitudes pass through unchanged. The samples are
+/// non-causal: a sample is smoothed with later ones, which a real-time loop cannot do (the loop has the
+/// bounded block mode of core/dsp/block_denoiser.hpp). Device attitudes pass through unchanged. The samples are
 /// taken as evenly spaced (the wavelet transform's premise); `spec` is "db4:7" (wavelet:level) or "none".
 /// Tools layer: allocates.
 

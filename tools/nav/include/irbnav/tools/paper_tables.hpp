@@ -10,7 +10,7 @@
 ///   table-5  drift from the device's own attitude (GX3-35 AHRS), bias estimated (needs a MIP input)
 ///   table-6  without bias estimation or denoising, drift from the fixes
 ///   table-7  without drift estimation, bias estimated
-///   eskf     the error-state filter (core/error_state_filter.hpp, issue 8): each fix weighed by its sigma.
+///   eskf     the error-state filter (core/error_state_filter.hpp): each fix weighed by its sigma.
 ///   hold, constant-velocity: the two baselines that use no IMU.
 /// TableSpec::case_ids picks and orders them (`irbnav table --methods`); the Markdown opens with the 2D
 /// 67 % error of every chosen case side by side.

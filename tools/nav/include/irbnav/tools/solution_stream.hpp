@@ -1,6 +1,6 @@
 #pragma once
 /// @file
-/// The solution stream of `irbnav run` (issue 9 §3; docs/formats.md, "Solution stream"): one message per
+/// The solution stream of `irbnav run` (docs/formats.md, "Solution stream"): one message per
 /// published solution and one UDP datagram each, in one of three forms: a JSON line, a compact 96-byte
 /// little-endian binary record ("IRBS", version 2: 100 bytes), or NMEA-0183 sentences (GGA and HDT) for tools that read them. Frames and units as everywhere: ENU metres,
 /// q_nb body → ENU (w, x, y, z), velocity ENU m/s, yaw = heading of the body x axis from north, clockwise,

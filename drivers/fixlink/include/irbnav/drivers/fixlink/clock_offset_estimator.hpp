@@ -1,7 +1,7 @@
 #pragma once
 /// @file
 /// ClockOffsetEstimator: maps a fix sender's clock (the phone's or the cloud client's) onto the rig's local
-/// clock (issue 9 §2, "Clock domains"; docs/live.md, "Clock domains").
+/// clock (docs/live.md, "Clock domains").
 ///
 /// Each authenticated datagram carries the sender's send time s; it arrives at local time r. The network
 /// delay d = r − (s + offset) is never negative, so every datagram gives an upper bound r − s on the offset

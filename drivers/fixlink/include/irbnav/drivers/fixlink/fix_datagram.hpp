@@ -1,6 +1,6 @@
 #pragma once
 /// @file
-/// The fix link's datagram (issue 9 §2; docs/formats.md, "Fix datagrams"): one IRB fix from the cloud
+/// The fix link's datagram (docs/formats.md, "Fix datagrams"): one IRB fix from the cloud
 /// client or the phone to the rig, 96 bytes, little-endian, authenticated by a tag over everything before it.
 ///
 ///   offset size  field

@@ -1,7 +1,7 @@
 #pragma once
 /// @file
 /// DatagramSocket: a non-blocking datagram endpoint, UDP (IPv4 or IPv6) or a Unix-domain socket, for the
-/// fix link and the solution stream (issue 9 §2-3; docs/live.md).
+/// fix link and the solution stream (docs/live.md).
 ///
 /// Endpoints are written `HOST:PORT` (`127.0.0.1:5600`, `[::1]:5600`) or `unix:PATH`. Hosts are numeric
 /// addresses only (no name lookup: nothing on the rig waits for DNS). A receiving socket binds to a loopback
