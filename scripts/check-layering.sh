@@ -2,8 +2,8 @@
 # check-layering.sh [ROOT]: enforces the dependency rules of docs/architecture.md on the source tree.
 # Every #include of every layer must be on that layer's allowlist; platform code must not reach into the
 # core; only platform/ may name the serial and USB vendor headers; no CMakeLists.txt may set global
-# include directories or link libraries; no comment names an issue. Prints file:line: what and why for
-# each violation; exit 1 if any.
+# include directories or link libraries; no comment names an issue or a document outside the repository.
+# Prints file:line: what and why for each violation; exit 1 if any.
 set -u
 root=${1:-$(cd "$(dirname "$0")/.." && pwd)}
 cd "$root" || { echo "check-layering: cannot enter $root" >&2; exit 2; }
@@ -75,12 +75,21 @@ while IFS= read -r f; do
   done < <(grep -nE '^[[:space:]]*(include_directories|link_libraries)[[:space:]]*\(' "$f")
 done < <(find . -name CMakeLists.txt -not -path './build/*' -not -path './.git/*' | sort)
 
-# Comments cite docs/, never an issue: an issue is closed and gone, the docs stay (docs/conventions.md).
+# Comments cite docs/, never an issue (closed and gone) nor a document outside the repository (the shared
+# notes: their facts are written into docs/); docs/conventions.md.
+comment_files() {
+  find hal core drivers platform tools test bench cmake -type f \( -name '*.hpp' -o -name '*.cpp' -o -name '*.h' \
+    -o -name '*.c' -o -name '*.sh' -o -name '*.cmake' -o -name CMakeLists.txt \) 2>/dev/null | sort
+}
+comment_grep() {  # regex: comment lines matching it, as FILE:LINE:TEXT
+  comment_files | { mapfile -t list; [ "${#list[@]}" -gt 0 ] && grep -nHE "(//|#|/\*|^[[:space:]]*\*).*$1" "${list[@]}"; }
+}
 while IFS=: read -r f line _; do
   fail "$f:$line" "a comment names an issue: cite docs/ instead (docs/conventions.md)"
-done < <(find hal core drivers platform tools test bench cmake -type f \( -name '*.hpp' -o -name '*.cpp' -o -name '*.h' \
-           -o -name '*.c' -o -name '*.sh' -o -name '*.cmake' -o -name CMakeLists.txt \) 2>/dev/null | sort |
-         { mapfile -t list; [ "${#list[@]}" -gt 0 ] && grep -nHE '(//|#|/\*|^[[:space:]]*\*).*\b[Ii]ssues? #?[0-9]' "${list[@]}"; })
+done < <(comment_grep '\b[Ii]ssues? #?[0-9]')
+while IFS=: read -r f line _; do
+  fail "$f:$line" "a comment cites a document outside the repository: write its facts into docs/ and cite that"
+done < <(comment_grep '\.\./shared/docs/')
 
 if [ "$violations" -gt 0 ]; then
   echo "check-layering: $violations violation(s)"

@@ -3,7 +3,7 @@
 # host (Eigen, libserialport, libusb, CppUTest, Google Benchmark, clang + libFuzzer for host-fuzz), aarch64-linux (cross g++, qemu-user,
 # arm64 multiarch libraries) and cortex-m4f (arm-none-eabi gcc + newlib, qemu-system-arm).
 # Idempotent: packages already installed are not fetched again; a second run does nothing and takes ~1 s.
-# Needs root (or sudo). See docs/presets.md and ../shared/docs/toolchain.md for why each package is here.
+# Needs root (or sudo). See docs/presets.md for why each package is here.
 set -euo pipefail
 
 SUDO=""

@@ -206,7 +206,7 @@ if(IRBNAV_BUILD_TOOLS)
     add_test(NAME irbnav_cli_devices_fake_bus COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/usb/devices.sh $<TARGET_FILE:irbnav>)
     set_tests_properties(irbnav_cli_devices_fake_bus PROPERTIES TIMEOUT 60 LABELS cli SKIP_RETURN_CODE 77
                          ENVIRONMENT "ASAN_OPTIONS=verify_asan_link_order=0")
-    # libusb_init hangs under qemu-aarch64 user mode (../shared/docs/toolchain.md §3): host only.
+    # libusb_init hangs under qemu-aarch64 user mode (docs/presets.md, "Why some tests are excluded"): host only.
     irbnav_cli_expect(irbnav_cli_devices 0 "(no MicroStrain USB device found|[0-9a-f]{4}:[0-9a-f]{4})" devices)
   endif()
 endif()

@@ -1,5 +1,5 @@
 // Writes the seed corpus of irbnav_mip_fuzz into the directory given: every command the driver encodes, the
-// golden replies of ../shared/docs/mip-gx3-35.md §8.2, and AHRS and GPS packets holding every field the
+// golden replies of docs/mip-protocol.md §8.2, and AHRS and GPS packets holding every field the
 // decoders know, each prefixed with a mode byte (mip_fuzz.cpp). Seeds let the fuzzer start behind the
 // checksum instead of having to find one. Exit 1 if a file cannot be written.
 #include <cstdio>

@@ -1,6 +1,6 @@
 /* pty_modem_shim.c: an LD_PRELOAD library for the hil-emulated bench tests only (never linked into irbnav).
  * Debian 12's libserialport 0.1.1 refuses pseudo-terminals: sp_open() fails on TIOCMGET ("Inappropriate
- * ioctl for device") because a pty has no modem lines (../shared/docs/toolchain.md §5). This wraps ioctl():
+ * ioctl for device") because a pty has no modem lines (docs/decisions/0005-bench-tests-on-pseudo-terminals.md). This wraps ioctl():
  * when a modem-line request (TIOCMGET, TIOCMSET, TIOCMBIS, TIOCMBIC) fails with ENOTTY, it succeeds, and
  * TIOCMGET reports DTR, RTS, CTS, DSR and CD raised. Every other ioctl passes through untouched.
  * Why this way: docs/decisions/0005-bench-tests-on-pseudo-terminals.md. */

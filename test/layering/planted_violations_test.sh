@@ -51,6 +51,7 @@ plant tools/irbnav/main.cpp '#include <unistd.h>' 'belong in platform/'
 plant test/CMakeLists.txt 'include_directories(/usr/include)' 'global include_directories'
 plant core/src/gravity.cpp '// the gravity model of iss''ue 12' 'a comment names an issue'  # split: this file is checked too
 plant test/CMakeLists.txt '# see iss''ue #3' 'a comment names an issue'
+plant drivers/gx3/src/tick_unwrapper.cpp '// the wrap (../sha''red/docs/mip-gx3-35.md §6)' 'outside the repository'
 
 echo "$passed passed, $failed failed"
 [ "$failed" -eq 0 ]

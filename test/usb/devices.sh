@@ -1,7 +1,7 @@
 #!/usr/bin/env bash
-# devices.sh IRBNAV: `irbnav devices` against a fake USB bus (umockdev, ../shared/docs/toolchain.md §6;
+# devices.sh IRBNAV: `irbnav devices` against a fake USB bus (umockdev: a hand-written device file, no recording, no root;
 # testbed test/usb/devices.umockdev, hand-written, no hardware). The bus holds a GX3-35 (199b:3d65, the only
-# public GX3-35 lsusb report, doc §7) whose cdc_acm interface has ttyACM0, and an STMicroelectronics VCP
+# public GX3-35 lsusb report, docs/mip-protocol.md §7) whose cdc_acm interface has ttyACM0, and an STMicroelectronics VCP
 # (0483:5740) whose product string cannot be read here (umockdev has no control transfers without a
 # recorded script), so it cannot be shown to be a "Lord Inertial Sensor" and must not be listed.
 set -u

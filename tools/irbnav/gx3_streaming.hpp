@@ -1,6 +1,6 @@
 #pragma once
 // How the commands that stream from a GX3-35 (`capture`, `run`) start it, once and after a reconnect:
-// with a rate, the bring-up of ../shared/docs/mip-gx3-35.md §3 for that format; without, the device's stored
+// with a rate, the bring-up of docs/mip-protocol.md §3 for that format; without, the device's stored
 // format resumed. A failure is printed as "<who>: <what went wrong, and what to try>".
 #include <cstdint>
 #include <string>

@@ -8,7 +8,7 @@
 
 namespace irbnav::tools {
 
-/// "1.1.02" from the device's decimal version number (doc §2.1).
+/// "1.1.02" from the device's decimal version number (docs/mip-protocol.md §2.1).
 inline std::string firmwareText(std::uint16_t v) {
   return fmt::format("{}.{}.{:02}", v / 1000, (v % 1000) / 100, v % 100);
 }

@@ -146,7 +146,7 @@ CommandResult Gx3Device::command(const MipPacket& packet, std::uint8_t command) 
 }
 
 CommandResult Gx3Device::changeBaud(std::uint32_t baud, hal::BaudRateControl& port_baud) {
-  // The old rate: the device ACKs at it, then switches (doc §3).
+  // The old rate: the device ACKs at it, then switches (docs/mip-protocol.md §3).
   CommandResult old;
   old = command(encodeUartBaud(MipFunction::kRead, 0), kCmdUartBaud);
   const std::uint32_t old_baud = old.ok() && (old.replies.fields & kReplyBaud) ? old.replies.baud : 0;
@@ -200,7 +200,7 @@ BringUpResult Gx3Device::bringUp(const StreamRequest& req) {
   if (!step(out, BringUpStep::kBaseRates, encodeGetGpsBaseRate(), kCmdGpsBaseRate)) return out;
   out.gps_base_rate_hz = out.command.replies.gps_base_rate_hz;
 
-  // Formats from the request, decimations from the device's own base rates (doc §3 step 6).
+  // Formats from the request, decimations from the device's own base rates (docs/mip-protocol.md §3, bring-up).
   out.step = BringUpStep::kFormats;
   if ((req.ahrs_rate_hz != 0 && (out.ahrs_base_rate_hz == 0 || out.ahrs_base_rate_hz % req.ahrs_rate_hz != 0)) ||
       (req.gps_rate_hz != 0 && (out.gps_base_rate_hz == 0 || out.gps_base_rate_hz % req.gps_rate_hz != 0))) {
@@ -233,7 +233,7 @@ BringUpResult Gx3Device::bringUp(const StreamRequest& req) {
     return out;
   }
   if (req.increments && ahrs_dec != 0) {
-    // Δθ/Δv must come at the orientation-calculation rate (doc §2.2): set it to the requested rate.
+    // Δθ/Δv must come at the orientation-calculation rate (docs/mip-protocol.md §2.2): set it to the requested rate.
     if (!step(out, BringUpStep::kSignalConditioning, encodeSignalConditioning(MipFunction::kRead, SignalConditioning{}),
               kCmdSignalConditioning)) {
       return out;

@@ -127,7 +127,7 @@ void Gx3DeviceModel::advance(hal::TimeUs now_us) {
 }
 
 void Gx3DeviceModel::stampDeviceTime(AhrsPacket& v, hal::TimeUs t_dev_us) const {
-  // 16 µs ticks since power-up (or since 0x0C 0x36), modulo 2³² (doc §6).
+  // 16 µs ticks since power-up (or since 0x0C 0x36), modulo 2³² (docs/mip-protocol.md §6).
   v.timestamp_ticks = static_cast<std::uint32_t>(tick_offset_ + static_cast<std::uint64_t>(t_dev_us) / 16u);
   v.beaconed.status = 0;  // no PPS: the internal pseudo-PPS
   v.beaconed.seconds = static_cast<std::uint32_t>(t_dev_us / 1'000'000);
@@ -176,7 +176,7 @@ void Gx3DeviceModel::emitGps(std::uint64_t tick, hal::TimeUs t_dev_us) {
       queue(b.packet(), true);
     }
   }
-  if (sv) {  // SV info always arrives in its own packet (doc §2.2)
+  if (sv) {  // SV info always arrives in its own packet (docs/mip-protocol.md §2.5)
     MipPacketBuilder b(kDataSetGps);
     encodeGpsField(b, kFieldGpsSvInfo, v);
     if (b.finish()) {

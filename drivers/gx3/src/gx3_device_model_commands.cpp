@@ -113,7 +113,7 @@ bool Gx3DeviceModel::formatValid(bool ahrs, std::span<const FormatEntry> entries
     if (e.decimation == 0) return false;
     if (ahrs) {
       if (!isKnownAhrsField(e.descriptor)) return false;
-      // Δθ/Δv only at the orientation-calculation rate (doc §2.2).
+      // Δθ/Δv only at the orientation-calculation rate (docs/mip-protocol.md §2.2).
       if ((e.descriptor == kFieldDeltaTheta || e.descriptor == kFieldDeltaVelocity) &&
           e.decimation != signal_.orientation_decimation) {
         return false;
@@ -140,7 +140,7 @@ std::uint8_t Gx3DeviceModel::handleFormat(bool ahrs, const MipField& f, MipPacke
       std::array<FormatEntry, kMaxFormatEntries> entries{};
       if (!r.ok() || f.data.size() != 2u + 3u * n || !readEntries(r, n, entries) ||
           !formatValid(ahrs, std::span<const FormatEntry>(entries.data(), n))) {
-        code = kNackParam;  // the whole command is refused if one descriptor is invalid (doc §2.2)
+        code = kNackParam;  // the whole command is refused if one descriptor is invalid (docs/mip-protocol.md §2.2)
         break;
       }
       format = entries;  // a write replaces the whole format (DCP p. 18)
@@ -306,7 +306,7 @@ std::uint8_t Gx3DeviceModel::handle3dm(const MipField& f, MipPacketBuilder& repl
         break;
       }
       baud_ = b;
-      pending_baud_ = b;  // ACKed at the old rate; the port switches after (doc §3)
+      pending_baud_ = b;  // ACKed at the old rate; the port switches after (docs/mip-protocol.md §3)
       break;
     }
     case kCmdDeviceStatus: {

@@ -82,7 +82,7 @@ UsbDiscovery discoverMicroStrainDevices() {
       info.note = std::string("strings not readable: ") + libusb_error_name(open_rc) +
                   (open_rc == LIBUSB_ERROR_ACCESS ? " (a udev rule granting access to 199b:* fixes this)" : "");
     }
-    // The ST VCP is shared by many products: only the one naming itself a Lord sensor is ours (doc §7).
+    // The ST VCP is shared by many products: only the one naming itself a Lord sensor is ours (docs/mip-protocol.md §7).
     if (st_vcp && info.product != "Lord Inertial Sensor") continue;
     info.tty = ttyOf(dev);
     out.devices.push_back(info);

@@ -4,7 +4,7 @@
 /// SO(3): the drift d (body, rad/s) for which the strapdown, started at q0 at t0 with the recorded gyro
 /// samples minus d, ends at q1 at t1. The closed form d = (Σ ω Δt - Log(q0ᵀ q1)) / T treats the rotation
 /// increments as commuting, and on handheld motion it is off by > 0.2 rad/s in 12-23 % of fix pairs
-/// (../shared/docs/method-notes.md); here Gauss-Newton iterates on the end-attitude residual
+/// (docs/navigator.md, "The estimators"); here Gauss-Newton iterates on the end-attitude residual
 ///   e(d) = Log(q_end(d)⁻¹ q1),  q_end(d + δ) ≈ q_end(d) Exp(A δ),  A = -C(q_end)ᵀ Σ_k C(q_k) Δt_k,
 /// δ = A⁻¹ e, each iteration re-integrating the segment through SegmentRunner (so the solution is exact
 /// for the integrator the navigator actually runs). Never allocates.

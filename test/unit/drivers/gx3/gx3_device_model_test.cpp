@@ -1,4 +1,4 @@
-// The emulator's device side answers the golden commands of ../shared/docs/mip-gx3-35.md §8.2 with the
+// The emulator's device side answers the golden commands of docs/mip-protocol.md §8.2 with the
 // golden replies byte for byte, NACKs what the DCP says it refuses, and streams at the configured rates.
 #include "irbnav/drivers/gx3/gx3_device_model.hpp"
 
@@ -84,7 +84,7 @@ TEST(Gx3DeviceModel, RefusesWhatTheDcpSaysTheDeviceRefuses) {
   CHECK_EQUAL(3, nackOf(gx3::encodeUartBaud(gx3::MipFunction::kApply, 57600)));
   CHECK_EQUAL(3, nackOf(gx3::encodeDeviceStatus(0x1854, 1)));  // a GX3-45's model number
   CHECK_EQUAL(3, nackOf(gx3::encodeCommunicationMode(gx3::MipFunction::kApply, 2)));  // emulator: MIP only
-  // The format was left as it was: the whole command is refused (doc §2.2).
+  // The format was left as it was: the whole command is refused (docs/mip-protocol.md §2.2).
   CHECK_EQUAL(3u, m.ahrsFormat().size());
   CHECK_EQUAL(0u, m.takePendingBaud());
 }

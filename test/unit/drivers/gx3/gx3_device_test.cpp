@@ -1,5 +1,5 @@
 // Gx3Device (the host side) against the device model behind an in-process port on a fake clock: the bring-up
-// of ../shared/docs/mip-gx3-35.md §3, NACK codes, timeouts and retries, data passed through while a command
+// of docs/mip-protocol.md §3, NACK codes, timeouts and retries, data passed through while a command
 // waits, the bandwidth check, baud changes and link errors.
 #include "irbnav/drivers/gx3/gx3_device.hpp"
 

@@ -1,4 +1,4 @@
-// AHRS decode against ../shared/docs/mip-gx3-35.md §8.2 (golden and constructed vectors) and §5.1 (the first
+// AHRS decode against docs/mip-protocol.md §8.2 (golden and constructed vectors) and §5 (the first
 // data packet of the real capture, decoded by SDK2 and an independent parser).
 #include "irbnav/drivers/gx3/mip_ahrs_decode.hpp"
 #include "irbnav/drivers/gx3/mip_packet_builder.hpp"

@@ -1,5 +1,5 @@
-// Command encoding, byte-exact against the golden vectors of ../shared/docs/mip-gx3-35.md §8.2 (G1-G33,
-// errata E3-E7 applied as the doc says).
+// Command encoding, byte-exact against the golden vectors of docs/mip-protocol.md §8.2 (G1-G33,
+// errata E3-E7 applied as docs/mip-protocol.md §8.3 says).
 #include "irbnav/drivers/gx3/mip_commands.hpp"
 
 #include "mip_test_util.hpp"

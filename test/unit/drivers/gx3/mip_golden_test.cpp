@@ -1,6 +1,6 @@
-// Every verified golden vector of ../shared/docs/mip-gx3-35.md §8.2 (G1-G38, the errata's corrected packets
+// Every verified golden vector of docs/mip-protocol.md §8.2 (G1-G38, the errata's corrected packets
 // and the constructed vectors) must frame as exactly one packet with no checksum failure, and the receive path
-// must accept or reject each as the doc says (G34-G36 carry the DCP's NaN, erratum E2).
+// must accept or reject each as docs/mip-protocol.md says (G34-G36 carry the DCP's NaN, erratum E2).
 #include "irbnav/drivers/gx3/gx3_stream_decoder.hpp"
 
 #include <string>

@@ -1,4 +1,4 @@
-// GPS data set 0x81 against ../shared/docs/mip-gx3-35.md §2.5 and §8.2 (the constructed LLH vector, which
+// GPS data set 0x81 against docs/mip-protocol.md §2.5 and §8.2 (the constructed LLH vector, which
 // SDK2 decoded back, §5.4), and round trips of every field layout through the packet builder.
 #include "irbnav/drivers/gx3/mip_gps_decode.hpp"
 

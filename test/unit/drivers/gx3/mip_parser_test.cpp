@@ -1,4 +1,4 @@
-// MIP framing against the verified golden vectors of ../shared/docs/mip-gx3-35.md §8.2 and the real capture
+// MIP framing against the verified golden vectors of docs/mip-protocol.md §8.2 and the real capture
 // ../shared/data/microstrain/mip_data.bin (§5.1: 8,384 packets, 0 checksum failures, 0 bytes skipped).
 #include "irbnav/drivers/gx3/mip_parser.hpp"
 

@@ -1,4 +1,4 @@
-// Replies of the Base, 3DM and System sets against ../shared/docs/mip-gx3-35.md §8.2 (golden replies and the
+// Replies of the Base, 3DM and System sets against docs/mip-protocol.md §8.2 (golden replies and the
 // constructed NACK and device-information vectors) and its errata E3 and E4.
 #include "irbnav/drivers/gx3/mip_reply_decode.hpp"
 

@@ -1,5 +1,5 @@
 #pragma once
-// Helpers for the GX3-35 driver tests: golden vectors written as the doc writes them ("75 65 01 ..."),
+// Helpers for the GX3-35 driver tests: golden vectors written as docs/mip-protocol.md §8.2 writes them ("75 65 01 ..."),
 // packet views of byte vectors, and framing a stream into packets.
 #include <cstdint>
 #include <cstdlib>

@@ -1,8 +1,9 @@
 #pragma once
 /// @file
 /// Estimates how late a phone's accelerometer and gyroscope streams are behind the motion, against a
-/// reference trajectory (motion capture) on the same clock (../shared/docs/method-notes.md, "Time alignment
-/// of phone streams": each stream 10-25 ms late on an aligned clock, the two up to 45 ms apart).
+/// reference trajectory (motion capture) on the same clock (docs/phone-formats.md,
+/// "Each stream's lag behind the motion": on the 24 Tyrex walks −36 to +27 ms after the recording's own
+/// alignment, the two streams up to 45 ms apart).
 ///
 /// Method: signals whose value does not depend on the frames, so no alignment of axes is needed.
 ///  - gyroscope: |ω_b| against the reference's rotation rate, the angle of q_nb(k−m)⁻¹ ⊗ q_nb(k+m) over

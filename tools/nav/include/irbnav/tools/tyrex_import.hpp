@@ -1,10 +1,10 @@
 #pragma once
 /// @file
-/// `irbnav import-tyrex`: a Tyrex walk (../shared/data/tyrex/SOURCE.md) as irbnav files: imu.csv (the phone's
+/// `irbnav import-tyrex`: a Tyrex walk (docs/phone-formats.md, "The Tyrex walks") as irbnav files: imu.csv (the phone's
 /// accelerometer and gyroscope merged, time-aligned to the motion capture by the recording's own alignment,
 /// specific force in m/s², rad/s, phone axes = body axes) and truth.csv (the rigid body's position in m and
 /// attitude q_nb, the room frame taken as ENU as the benchmark does; dropout frames left out and counted).
-/// Rotation convention, verified on the data (SOURCE.md): the 9 stored values read row-major are world →
+/// Rotation convention, verified on the data (docs/phone-formats.md): the 9 stored values read row-major are world →
 /// body, so q_nb is the quaternion of their transpose.
 /// With estimate_lags, each stream's lag behind the motion is estimated against that truth
 /// (stream_lags.hpp) and taken off its times before imu.csv is written; the lags are in the file's header

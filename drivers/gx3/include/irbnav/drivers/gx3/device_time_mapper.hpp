@@ -1,6 +1,6 @@
 #pragma once
 /// @file
-/// DeviceTimeMapper: puts a device clock onto the host's monotonic time base (../shared/docs/mip-gx3-35.md §6).
+/// DeviceTimeMapper: puts a device clock onto the host's monotonic time base (docs/mip-protocol.md §6).
 ///
 /// The GX3-35 stamps data with its own clock (0x80 0x0E, 16 µs ticks, ±0.01 %); the host sees the bytes
 /// later, by a transport delay that is never negative but varies (USB delivers in spurts, DCP p. 26). The

@@ -1,9 +1,9 @@
 #pragma once
 /// @file
 /// Gx3Device: the host side of a GX3-35 over any hal::ByteStream (serial, USB CDC-ACM, a replay, a test
-/// double): commands with timeouts, retries and NACK codes; the bring-up of ../shared/docs/mip-gx3-35.md §3;
+/// double): commands with timeouts, retries and NACK codes; the bring-up of docs/mip-protocol.md §3;
 /// baud changes; streaming. Every byte read goes through one Gx3StreamDecoder, so data that arrives while a
-/// command waits for its reply is decoded and passed to the listener, never dropped (doc §3: "let data
+/// command waits for its reply is decoded and passed to the listener, never dropped (docs/mip-protocol.md §3: "let data
 /// packets through"). A reply is matched by its descriptor set and the ACK field's echo of the command.
 ///
 /// Time: `now` is the platform's monotonic clock (hal::monotonicNow() on the host), injected so tests run on
@@ -42,10 +42,10 @@ struct CommandResult {
 };
 
 struct Gx3DeviceConfig {
-  hal::DurationUs command_timeout_us = 1'000'000;  ///< SDK1's timeout for ordinary commands (doc §3).
+  hal::DurationUs command_timeout_us = 1'000'000;  ///< SDK1's timeout for ordinary commands (docs/mip-protocol.md §3).
   std::uint8_t attempts = 3;                        ///< Sends per command before kTimeout.
   hal::DurationUs read_slice_us = 20'000;           ///< Longest single read while waiting.
-  hal::DurationUs baud_settle_us = 250'000;         ///< Pause after switching the port's baud (doc §3).
+  hal::DurationUs baud_settle_us = 250'000;         ///< Pause after switching the port's baud (docs/mip-protocol.md §3).
   Gx3DecoderConfig decoder{};
 };
 
@@ -103,7 +103,7 @@ class Gx3Device {
 
   /// Sends `packet` (one command field, descriptor `command`) and waits for its ACK/NACK, resending on timeout.
   CommandResult command(const MipPacket& packet, std::uint8_t command);
-  /// The bring-up sequence of doc §3 for `request`; stops at the first failing step.
+  /// The bring-up sequence of docs/mip-protocol.md §3 for `request`; stops at the first failing step.
   BringUpResult bringUp(const StreamRequest& request);
   /// 0x0C 0x40: ACKed at the old rate, then the port switches and a ping confirms the new rate. If the ping
   /// fails the port is switched back and the result says kTimeout.

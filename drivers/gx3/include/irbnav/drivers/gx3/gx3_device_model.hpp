@@ -1,7 +1,7 @@
 #pragma once
 /// @file
 /// Gx3DeviceModel: the device side of the GX3-35's MIP protocol, for the emulator (`irbnav emulate`) and the
-/// bench tests. It answers commands as ../shared/docs/mip-gx3-35.md §2-3 describe (ACK/NACK with the DCP's
+/// bench tests. It answers commands as docs/mip-protocol.md §2-3 describe (ACK/NACK with the DCP's
 /// error codes, replies, one ACK field per command in a multi-command packet) and streams AHRS and GPS data
 /// at the configured decimations of the base rates, packed as the device packs them (DCP p. 24: each packet
 /// holds the fields whose schedule falls on that base tick, all sampled at that instant).

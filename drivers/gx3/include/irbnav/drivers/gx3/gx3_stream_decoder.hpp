@@ -3,7 +3,7 @@
 /// Gx3StreamDecoder: the whole receive path of the GX3-35 from bytes to typed outputs: MIP framing
 /// (mip_parser.hpp), routing by descriptor set, decode (AHRS 0x80, GPS 0x81, replies 0x01/0x0C/0x7F), time.
 ///
-/// Time (../shared/docs/mip-gx3-35.md §6): an AHRS packet's internal timestamp (0x0E) is unwrapped
+/// Time (docs/mip-protocol.md §6): an AHRS packet's internal timestamp (0x0E) is unwrapped
 /// (tick_unwrapper.hpp) and mapped onto the host time base (device_time_mapper.hpp); that is its samples'
 /// t_meas_us. An AHRS packet without 0x0E is counted as `untimed_ahrs`; its t_meas_us is its receive time
 /// and its samples carry kImuFlagTimeFromRx. t_rx_us is always the receive time of the packet's first byte.

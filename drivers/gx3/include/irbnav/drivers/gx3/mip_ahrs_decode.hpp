@@ -1,6 +1,6 @@
 #pragma once
 /// @file
-/// Decode of the GX3-35 AHRS data set 0x80 (../shared/docs/mip-gx3-35.md §2.4; DCP pp. 72-82): pure
+/// Decode of the GX3-35 AHRS data set 0x80 (docs/mip-protocol.md §2.4; DCP pp. 72-82): pure
 /// functions from a framed packet to typed values, then one visible conversion to hal::ImuSample in SI.
 ///
 /// Big-endian IEEE-754 floats (DCP p. 14). Fields and their exact lengths (field length byte included):

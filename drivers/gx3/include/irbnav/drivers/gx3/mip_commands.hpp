@@ -1,7 +1,7 @@
 #pragma once
 /// @file
-/// Command encoders of the GX3-35 (../shared/docs/mip-gx3-35.md §2.1-2.3 and §8.1; DCP pp. 28-70): each
-/// returns one finished packet, byte-exact against the doc's golden vectors G1-G33. Descriptor constants
+/// Command encoders of the GX3-35 (docs/mip-protocol.md §2.1-2.3 and §8.1; DCP pp. 28-70): each
+/// returns one finished packet, byte-exact against the golden vectors G1-G33 (docs/mip-protocol.md §8.2). Descriptor constants
 /// here are shared with the reply decoder and the emulator. Pure; never allocates.
 ///
 /// Errata applied: Device Reset is the 2-byte form (E7); function selectors are 1..5 (E6 is a negative

@@ -1,12 +1,12 @@
 #pragma once
 /// @file
-/// Decode of the GX3-35 GPS data set 0x81 (../shared/docs/mip-gx3-35.md §2.5; DCP pp. 83-93): pure
+/// Decode of the GX3-35 GPS data set 0x81 (docs/mip-protocol.md §2.5; DCP pp. 83-93): pure
 /// functions from a framed packet to typed values in the receiver's units, then one visible conversion to
 /// hal::GnssFix. Big-endian (DCP p. 14). Field lengths (length byte included):
 ///   0x03 LLH (44)            0x04 ECEF position (32)   0x05 NED velocity (36)   0x06 ECEF velocity (20)
 ///   0x07 DOP (32)            0x08 UTC time (15)        0x09 GPS time (14)       0x0A clock info (28)
 ///   0x0B fix info (8)        0x0C SV info (14; one SV per packet)             0x0D hardware status (7)
-/// Every field ends in a U16 of valid flags (bits per field in the doc's table). A known field with another
+/// Every field ends in a U16 of valid flags (bits per field: docs/mip-protocol.md §2.5). A known field with another
 /// length makes the packet malformed; a non-finite float or double anywhere rejects it, and a value flagged
 /// valid outside its documented range (latitude beyond ±90°, time of week outside a week, a month of 13, a
 /// fix type above 4) rejects it too. Unknown fields (0x01/0x02 wrapped NMEA/UBX) are skipped by length and

@@ -1,6 +1,6 @@
 #pragma once
 /// @file
-/// MipPacketBuilder: builds one MIP packet (../shared/docs/mip-gx3-35.md §1; DCP pp. 11-14, 94-95) in a
+/// MipPacketBuilder: builds one MIP packet (docs/mip-protocol.md §1; DCP pp. 11-14, 94-95) in a
 /// fixed 261-byte buffer: header, fields `[len][descriptor][data]`, Fletcher checksum. Used for commands
 /// (the device layer), replies and data (the emulator, tests). A payload over 255 bytes fails (ok() false),
 /// never truncates silently. Owns its buffer; never allocates.

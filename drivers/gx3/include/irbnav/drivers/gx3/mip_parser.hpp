@@ -1,6 +1,6 @@
 #pragma once
 /// @file
-/// MIP packet framing for the 3DM-GX3-35 (../shared/docs/mip-gx3-35.md §1; DCP pp. 11-14, 23, 94-95).
+/// MIP packet framing for the 3DM-GX3-35 (docs/mip-protocol.md §1; DCP pp. 11-14, 23, 94-95).
 ///
 /// A packet is `75 65 <set> <L> <L payload bytes> <A> <B>`: the payload is a run of fields
 /// `[len][descriptor][len-2 bytes]` whose lengths add up to L, and A, B are a Fletcher checksum over every

@@ -1,6 +1,6 @@
 #pragma once
 /// @file
-/// Decode of replies in the Base 0x01, 3DM 0x0C and System 0x7F sets (../shared/docs/mip-gx3-35.md §2.1-2.3,
+/// Decode of replies in the Base 0x01, 3DM 0x0C and System 0x7F sets (docs/mip-protocol.md §2.1-2.3,
 /// §3; DCP pp. 13-14, 28-71). A reply packet holds one ACK/NACK field (0xF1: U8 echo of the command, U8
 /// error code) per command, in order, each optionally followed by a reply-data field (descriptor ≥ 0x80).
 /// Reply fields decoded: 01/81 device info, 01/82 descriptor sets, 01/83 BIT; 0C/80 0C/81 message formats,

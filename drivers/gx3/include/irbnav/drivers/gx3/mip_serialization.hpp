@@ -1,6 +1,6 @@
 #pragma once
 /// @file
-/// Big-endian reading and writing of MIP values (../shared/docs/mip-gx3-35.md §1; DCP p. 14): every
+/// Big-endian reading and writing of MIP values (docs/mip-protocol.md §1; DCP p. 14): every
 /// multi-byte value on the wire is big-endian; floats are IEEE-754 single, doubles IEEE-754 double.
 ///
 /// BeReader walks a span and turns sticky-false on the first read past its end (then yields zeros), so a

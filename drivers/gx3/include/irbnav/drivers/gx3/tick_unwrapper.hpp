@@ -3,7 +3,7 @@
 /// TickUnwrapper: turns a free-running unsigned 32-bit device tick counter into int64 µs, explicitly.
 ///
 /// The GX3-35's internal timestamp (AHRS field 0x80 0x0E) is a U32 of 16 µs ticks, 62,500 per second,
-/// that wraps every 2³²/62,500 = 68,719.476736 s (../shared/docs/mip-gx3-35.md §6; DCP manual pp. 24, 78).
+/// that wraps every 2³²/62,500 = 68,719.476736 s (docs/mip-protocol.md §6; DCP manual pp. 24, 78).
 /// Successive counts are differenced modulo 2³² and read as signed: a forward step of less than 2³¹ ticks
 /// (9.5 h at 62,500 Hz) is a forward step across any number of wraps; a larger one is read as the counter
 /// going backwards (a reset by the AHRS Timestamp command 0x0C 0x36), applied and counted.

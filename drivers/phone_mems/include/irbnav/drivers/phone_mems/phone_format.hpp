@@ -1,6 +1,6 @@
 #pragma once
 /// @file
-/// The phone apps' recording formats (../shared/data/phone-formats/SOURCE.md; docs/phone-formats.md) and how
+/// The phone apps' recording formats (docs/phone-formats.md) and how
 /// their columns become inertial samples. A RowPlan says, for one file, where the time and the three axes of
 /// each sensor are, how to turn them into SI (specific force in m/s², angular rate in rad/s, phone axes) and
 /// on which time base. Plans come from the header line (detectFormat / planFor); decodeRow (phone_row.hpp)

@@ -2,7 +2,7 @@
 /// @file
 /// Splitting one line of a delimited text recording into fields, and reading numbers from them, without
 /// allocating: fields are views into the caller's line. Handles the quirks of the phone apps' exports
-/// (../shared/data/phone-formats/SOURCE.md): a byte-order mark, CR before LF, double-quoted fields (phyphox
+/// (docs/phone-formats.md): a byte-order mark, CR before LF, double-quoted fields (phyphox
 /// headers), spaces around values, and the separators `,` `;` `|` `\t` and runs of spaces (Tyrex text files).
 
 #include <array>

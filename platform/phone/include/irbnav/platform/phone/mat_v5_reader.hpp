@@ -1,7 +1,7 @@
 #pragma once
 /// @file
 /// A reader of MATLAB level-5 MAT-files (MathWorks, "MAT-File Format", R2021b, ch. 1), enough for the
-/// Qualisys exports of the Tyrex walks (../shared/data/tyrex/SOURCE.md): a 128-byte header (text, subsystem
+/// Qualisys exports of the Tyrex walks (docs/phone-formats.md, "The Tyrex walks"): a 128-byte header (text, subsystem
 /// offset, version 0x0100, endian indicator "IM" = little-endian), then data elements, each an 8-byte tag
 /// (type, byte count) or a 4-byte "small element" tag (count in the upper half), padded to 8 bytes.
 /// Supported: miMATRIX of the numeric classes (data of any numeric type, read as double), mxCHAR (UTF-8,

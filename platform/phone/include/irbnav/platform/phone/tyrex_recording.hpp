@@ -1,6 +1,6 @@
 #pragma once
 /// @file
-/// The Tyrex smartphone walks (Inria, ../shared/data/tyrex/SOURCE.md): one folder per recording holding
+/// The Tyrex smartphone walks (Inria; docs/phone-formats.md, "The Tyrex walks"): one folder per recording holding
 /// space-separated text files without a header, column 1 the phone time in seconds. This builds the
 /// PhoneSourceConfig that reads a folder's accelerometer and gyroscope through PhoneRecordingSource, with the
 /// recording's own time alignment applied, so samples are on the motion-capture time base (t = 0 at the

@@ -2,7 +2,7 @@
 /// @file
 /// SerialPort: hal::ByteStream and hal::BaudRateControl over libserialport (a UART, or a USB CDC-ACM virtual
 /// COM port such as the GX3-35's /dev/ttyACM*), 8N1, no flow control (the GX3-35 UART has no handshake,
-/// ../shared/docs/mip-gx3-35.md §3).
+/// docs/mip-protocol.md §3).
 ///
 /// read() waits with poll() on the port's descriptor for at most timeout_us and stamps t_rx_us with
 /// hal::monotonicNow() as soon as bytes are available (the best host bound of the first byte's arrival).

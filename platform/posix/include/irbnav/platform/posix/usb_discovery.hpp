@@ -1,6 +1,6 @@
 #pragma once
 /// @file
-/// Discovery of MicroStrain inertial sensors on USB (../shared/docs/mip-gx3-35.md §7), over libusb for the
+/// Discovery of MicroStrain inertial sensors on USB (docs/mip-protocol.md §7), over libusb for the
 /// enumeration only: the kernel's cdc_acm driver owns the interface, so I/O goes through the tty found here.
 /// Matches vendor 0x199B ("MicroStrain, Inc.", any product; the GX3-35 has been seen as 199b:3d65) and the
 /// STMicroelectronics VCP 0483:5740 when its product string is "Lord Inertial Sensor". Each device's tty is
