@@ -51,6 +51,15 @@ for bad in 1e300 nan -0.5 1e-30; do
   expect 2 "'direction-sigma=$bad': the value must be 0 \(off\) or a number from 0.001 to 10" "${irbnav[@]}" replay \
     --imu "$dir/w/imu.bin" --fixes "$dir/f2.csv" --method eskf-ped --ped-at-ear "direction-sigma=$bad"
 done
+# A NaN is no number in any option (CLI11's range check compares, and a NaN compares false with everything).
+for opt in --ped-speed-sigma --ped-learning-max-sigma --working-area-km --noise-scale; do
+  expect 2 "$opt: Value nan is not a number" "${irbnav[@]}" replay --imu "$dir/w/imu.bin" --fixes "$dir/f2.csv" \
+    --method eskf-ped "$opt" nan
+done
+expect 2 "--interval: Value NaN is not a number" "${irbnav[@]}" fixes --truth "$dir/w/truth.csv" --interval NaN \
+  --latency 1 --out "$dir/fn.csv"
+expect 2 "--ped-learning-max-sigma: Value 0 not in range" "${irbnav[@]}" replay --imu "$dir/w/imu.bin" \
+  --fixes "$dir/f2.csv" --method eskf-ped --ped-learning-max-sigma 0
 # The fixes' lever arm: the trajectory is that point's, its header says so; each value checked as it is read.
 expect 0 "fixes: 31 in the file" "${irbnav[@]}" replay --imu "$dir/w/imu.bin" --fixes "$dir/f2.csv" --method eskf \
   --out "$dir/tl.csv" --quiet --lever-arm-m 0.05,-0.08,0.01

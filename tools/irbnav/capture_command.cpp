@@ -10,6 +10,7 @@
 
 #include <fmt/core.h>
 
+#include "finite_range.hpp"
 #include "commands.hpp"
 #include "gx3_streaming.hpp"
 #include "irbnav/hal/clock.hpp"
@@ -152,7 +153,7 @@ CommandAction addCaptureCommand(CLI::App& app) {
   cmd->add_option("--gps-rate", opts->gps_rate_hz, "GPS rate with --rate, Hz (1, 2 or 4; 0 = off)")
       ->check(CLI::IsMember({0, 1, 2, 4}));
   cmd->add_flag("--increments", opts->increments, "With --rate: stream Δθ/Δv instead of accel/gyro");
-  cmd->add_option("--duration", opts->duration_s, "Seconds to record (default: until Ctrl-C)")->check(CLI::Range(0.0, 1e7));
+  cmd->add_option("--duration", opts->duration_s, "Seconds to record (default: until Ctrl-C)")->check(finiteRange(0.0, 1e7));
   cmd->add_option("--out", opts->out, "Capture file: .bin = raw bytes, anything else = timestamped .irbcap")->required();
   cmd->footer("Every record is flushed when written. Exit code 0 when the capture ended by duration or Ctrl-C, 1 on\n"
               "an error (port, device, file), 2 on bad usage.");

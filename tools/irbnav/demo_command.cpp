@@ -8,6 +8,7 @@
 
 #include <fmt/format.h>
 
+#include "finite_range.hpp"
 #include "commands.hpp"
 #include "irbnav/tools/paper_tables.hpp"
 #include "irbnav/tools/walk_simulator.hpp"
@@ -125,11 +126,11 @@ CommandAction addDemoCommand(CLI::App& app) {
       ->check(CLI::IsMember({"gx3-35", "galaxy-s5", "iphone-4"}))
       ->capture_default_str();
   cmd->add_option("--duration", o->duration_s, "Length of the walk, s")
-      ->check(CLI::Range(10.0, 3600.0))
+      ->check(finiteRange(10.0, 3600.0))
       ->capture_default_str();
-  cmd->add_option("--latency", o->latency_s, "Fix latency, s")->check(CLI::Range(0.0, 30.0))->capture_default_str();
+  cmd->add_option("--latency", o->latency_s, "Fix latency, s")->check(finiteRange(0.0, 30.0))->capture_default_str();
   cmd->add_option("--sigma-pos", o->sigma_pos_m, "Fix position noise, 1 sigma, m")
-      ->check(CLI::Range(0.0, 100.0))
+      ->check(finiteRange(0.0, 100.0))
       ->capture_default_str();
   cmd->add_option("--seed", o->seed, "Seed of the simulated errors")->capture_default_str();
   cmd->footer("Exit codes: 0 done; 1 a file could not be written; 2 bad usage.");

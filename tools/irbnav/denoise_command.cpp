@@ -5,6 +5,7 @@
 
 #include <fmt/format.h>
 
+#include "finite_range.hpp"
 #include "commands.hpp"
 #include "irbnav/tools/imu_denoise.hpp"
 #include "irbnav/tools/nav_files.hpp"
@@ -87,7 +88,7 @@ CommandAction addDenoiseCommand(CLI::App& app) {
   cmd->add_option("--wavelet", o->wavelet, "Daubechies wavelet")
       ->check(CLI::IsMember({"db1", "db2", "db3", "db4", "db5", "db6", "db7", "db8", "haar"}))
       ->capture_default_str();
-  cmd->add_option("--level", o->level, "Decomposition levels")->check(CLI::Range(1, core::dsp::kMaxLevels))->capture_default_str();
+  cmd->add_option("--level", o->level, "Decomposition levels")->check(finiteRange(1, core::dsp::kMaxLevels))->capture_default_str();
   cmd->add_option("--mode", o->mode, "Boundary extension")
       ->check(CLI::IsMember({"symmetric", "periodization"}))
       ->capture_default_str();

@@ -8,6 +8,7 @@
 
 #include <fmt/core.h>
 
+#include "finite_range.hpp"
 #include "commands.hpp"
 #include "irbnav/hal/clock.hpp"
 #include "irbnav/platform/posix/pseudo_terminal.hpp"
@@ -161,7 +162,7 @@ CommandAction addEmulateCommand(CLI::App& app) {
   cmd->add_option("--truth-out", opts->truth_out, "Write the motion's truth (a reference CSV, t = 0 at the start) for --duration");
   cmd->add_option("--origin-out", opts->origin_out, "Write the CLOCK_MONOTONIC µs of the motion's t = 0 (for send-fix --t0-mono-us)");
   cmd->add_option("--capture", opts->capture, "Stream the AHRS values of this capture instead")->check(CLI::ExistingFile);
-  cmd->add_option("--duration", opts->duration_s, "Seconds to run (default: until Ctrl-C)")->check(CLI::Range(0.0, 1e7));
+  cmd->add_option("--duration", opts->duration_s, "Seconds to run (default: until Ctrl-C)")->check(finiteRange(0.0, 1e7));
   cmd->add_option("--drop-every", opts->drop_every, "Fault: drop every Nth output byte");
   cmd->add_option("--corrupt-every", opts->corrupt_every, "Fault: corrupt the checksum of every Nth data packet");
   cmd->add_option("--stall-at", opts->stall_at_s, "Fault: stop the output at this time, s");

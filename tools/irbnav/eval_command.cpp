@@ -6,6 +6,7 @@
 #include <fmt/core.h>
 #include <nlohmann/json.hpp>
 
+#include "finite_range.hpp"
 #include "commands.hpp"
 #include "irbnav/tools/svg_plot.hpp"
 
@@ -88,7 +89,7 @@ CommandAction addEvalCommand(CLI::App& app) {
   cmd->add_option("--truth", o->truth, "Reference trajectory CSV")->required();
   cmd->add_option("--traj", o->traj, "Trajectory CSV written by irbnav replay")->required();
   cmd->add_option("--after", o->after_s, "Ignore rows in the first S seconds of the reference")
-      ->check(CLI::Range(0.0, 1e6))
+      ->check(finiteRange(0.0, 1e6))
       ->capture_default_str();
   cmd->add_flag("--json", o->json, "Print the figures as JSON");
   cmd->add_option("--plot", o->plot, "Write an SVG: both trajectories, the fixes and the error over time");

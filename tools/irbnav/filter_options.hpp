@@ -11,6 +11,7 @@
 #include <CLI/CLI.hpp>
 #include <fmt/format.h>
 
+#include "finite_range.hpp"
 #include "irbnav/core/filter_navigator.hpp"
 #include "irbnav/core/sensor_error_model.hpp"
 
@@ -25,6 +26,7 @@ struct FilterOptions {
   double gyro_noise = 0.0;   ///< > 0: overrides the model's angle random walk, rad/√s
   double ped_vertical_sigma = 0.1;
   double ped_speed_sigma = 0.4;
+  double ped_learning_max_sigma = core::PedestrianConfig{}.speed_learning_max_sigma_mps;  ///< m/s
   double ped_max_gyro_rms = 1.6;  ///< rad/s; 0 keeps the constraints on whatever the phone does
   double ped_noise_inflation = 1.4;
   double ped_standstill_std = 0.3;  ///< m/s²; 0: no standstill detection
@@ -106,71 +108,76 @@ inline void addFilterOptions(CLI::App* cmd, FilterOptions& o) {
       ->check(CLI::IsMember({"phone", "gx3-35", "galaxy-s5", "iphone-4"}))
       ->capture_default_str();
   cmd->add_option("--noise-scale", o.noise_scale, "eskf: multiplies every noise density (unmodelled errors)")
-      ->check(CLI::Range(0.01, 1000.0))
+      ->check(finiteRange(0.01, 1000.0))
       ->capture_default_str();
   cmd->add_option("--gate", o.gate_chi2, "eskf: innovation gate, chi-square of 3 degrees of freedom (0: off)")
-      ->check(CLI::Range(0.0, 1e6))
+      ->check(finiteRange(0.0, 1e6))
       ->capture_default_str();
   cmd->add_option("--huber", o.huber_k,
                   "eskf: a fix farther than this many sigma from the estimate is weighed down (Huber), not fused in "
                   "full (0: off)")
-      ->check(CLI::Range(0.0, 100.0))
+      ->check(finiteRange(0.0, 100.0))
       ->capture_default_str();
   cmd->add_option("--radius-scale", o.radius_scale,
                   "eskf: the r95_m column is this times the 95 % radius of the covariance scaled as learnt (docs/accuracy.md, "
                   "\"Uncertainty\")")
-      ->check(CLI::Range(0.01, 100.0))
+      ->check(finiteRange(0.01, 100.0))
       ->capture_default_str();
   cmd->add_option("--radius-learning", o.radius_learning,
                   "eskf: the radius's scale is learnt from the fixes' innovations, settling over this many fixes "
                   "(0: it stays --radius-scale)")
-      ->check(CLI::Range(0, 1000))
+      ->check(finiteRange(0, 1000))
       ->capture_default_str();
   cmd->add_option("--fix-noise-learning", o.fix_noise_learning,
                   "eskf: the position fixes' noise is learnt from their post-fit residuals, settling over this many "
                   "fixes, and their stated sigma scaled by it (0: the stated sigma as given)")
-      ->check(CLI::Range(0, 1000))
+      ->check(finiteRange(0, 1000))
       ->capture_default_str();
   cmd->add_option("--attitude-floor-deg", o.attitude_floor_deg,
                   "eskf: least attitude sigma a fix is trusted with, deg (the fix frame's misalignment and time offset)")
-      ->check(CLI::Range(0.0, 90.0))
+      ->check(finiteRange(0.0, 90.0))
       ->capture_default_str();
   cmd->add_option("--accel-noise", o.accel_noise,
                   "eskf: velocity random walk, m/s/sqrt(s) (irbnav noise's VRW), instead of the model's")
-      ->check(CLI::Range(0.0, 100.0));
+      ->check(finiteRange(0.0, 100.0));
   cmd->add_option("--gyro-noise", o.gyro_noise,
                   "eskf: angle random walk, rad/sqrt(s) (irbnav noise's ARW), instead of the model's")
-      ->check(CLI::Range(0.0, 10.0));
+      ->check(finiteRange(0.0, 10.0));
   cmd->add_option("--ped-vertical-sigma", o.ped_vertical_sigma, "eskf-ped: level walking, sigma of v_up = 0, m/s")
-      ->check(CLI::Range(0.001, 10.0))
+      ->check(finiteRange(0.001, 10.0))
       ->capture_default_str();
   cmd->add_option("--ped-speed-sigma", o.ped_speed_sigma,
                   "eskf-ped: sigma of the horizontal speed against the walking speed learnt at the fixes, m/s")
-      ->check(CLI::Range(0.001, 10.0))
+      ->check(finiteRange(0.001, 10.0))
+      ->capture_default_str();
+  cmd->add_option("--ped-learning-max-sigma", o.ped_learning_max_sigma,
+                  "eskf-ped: a fix teaches the walking speed and direction only while the filter's horizontal "
+                  "velocity sigma after it is below this, m/s")
+      ->check(finiteRange(0.001, 10.0))
       ->capture_default_str();
   cmd->add_option("--ped-max-gyro-rms", o.ped_max_gyro_rms,
                   "eskf-ped: the constraints pause while the gyro's rms rate over 2 s exceeds this, rad/s (a phone "
                   "swinging in the hand; 0: never pause)")
-      ->check(CLI::Range(0.0, 100.0))
+      ->check(finiteRange(0.0, 100.0))
       ->capture_default_str();
   cmd->add_option("--ped-noise-inflation", o.ped_noise_inflation,
                   "eskf-ped: multiplies every noise density (on top of --noise-scale) while the constraints are on")
-      ->check(CLI::Range(0.01, 100.0))
+      ->check(finiteRange(0.01, 100.0))
       ->capture_default_str();
   cmd->add_option("--ped-standstill-std", o.ped_standstill_std,
                   "eskf-ped: the walker stands while the specific force's magnitude varies by less than this "
                   "(standard deviation over 0.5 s), m/s^2, and zero velocity is fused (0: never)")
-      ->check(CLI::Range(0.0, 10.0))
+      ->check(finiteRange(0.0, 10.0))
       ->capture_default_str();
   cmd->add_option("--ped-speed-window", o.ped_speed_window,
                   "eskf-ped: the walking speed constrains the mean velocity over this window, s (0: the "
                   "instantaneous velocity; at most 1 s)")
-      ->check(CLI::Range(0.0, 1.0))
+      ->check(finiteRange(0.0, 1.0))
       ->capture_default_str();
   cmd->add_option("--ped-direction-sigma", o.ped_direction_sigma,
                   "eskf-ped: sigma of the velocity across the walking direction learnt in the phone's frame at the "
                   "fixes, m/s (0: not constrained)")
-      ->check(CLI::Range(0.0, 10.0))
+      ->check(finiteRange(0.0, 10.0))
       ->capture_default_str();
   const char* mode_help[3] = {"held steady in front (texting, augmented reality)", "at the ear (phoning)",
                               "swinging in the hand"};
@@ -189,7 +196,7 @@ inline void addFilterOptions(CLI::App* cmd, FilterOptions& o) {
   }
   cmd->add_option("--ped-standstill-sigma", o.ped_standstill_sigma,
                   "eskf-ped: sigma of the zero velocity fused while standing, m/s")
-      ->check(CLI::Range(0.001, 10.0))
+      ->check(finiteRange(0.001, 10.0))
       ->capture_default_str();
   cmd->add_option("--lever-arm-m", o.lever_arm_m,
                   "eskf: the fixes' reference point (camera, motion-capture body) from the IMU in the IMU's frame, "
@@ -240,6 +247,7 @@ inline core::FilterNavigatorConfig filterConfig(const FilterOptions& o) {
   c.filter.fix_noise_learning_fixes = o.fix_noise_learning;
   c.filter.pedestrian.vertical_sigma_mps = o.ped_vertical_sigma;
   c.filter.pedestrian.speed_sigma_mps = o.ped_speed_sigma;
+  c.filter.pedestrian.speed_learning_max_sigma_mps = o.ped_learning_max_sigma;
   c.filter.pedestrian.max_gyro_rms_radps = o.ped_max_gyro_rms;
   c.filter.pedestrian.noise_inflation = o.ped_noise_inflation;
   c.filter.pedestrian.standstill_accel_std_mps2 = o.ped_standstill_std;

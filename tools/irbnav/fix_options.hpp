@@ -9,6 +9,7 @@
 #include <CLI/CLI.hpp>
 #include <fmt/format.h>
 
+#include "finite_range.hpp"
 #include "irbnav/hal/plausibility.hpp"
 #include "irbnav/tools/fix_generator.hpp"
 
@@ -35,14 +36,14 @@ inline CLI::Validator zeroOrRange(double lo, double hi) {
 
 inline void addFixNoiseOptions(CLI::App* cmd, FixPlan& plan, FixNoiseOptions& extra, bool latency_required) {
   CLI::Option* latency = cmd->add_option("--latency", plan.latency_s, "Fix arrival after capture, s")
-                             ->check(CLI::Range(0.0, 600.0));
+                             ->check(finiteRange(0.0, 600.0));
   if (latency_required) {
     latency->required();
   } else {
     latency->capture_default_str();
   }
   cmd->add_option("--jitter", plan.jitter_s, "Latency varies uniformly by ± this, s")
-      ->check(CLI::Range(0.0, 600.0))
+      ->check(finiteRange(0.0, 600.0))
       ->capture_default_str();
   const hal::FixLimits limits;
   cmd->add_option("--sigma-pos", plan.sigma_pos_m, "Fix position noise per axis, 1 sigma, m")
@@ -54,19 +55,19 @@ inline void addFixNoiseOptions(CLI::App* cmd, FixPlan& plan, FixNoiseOptions& ex
   cmd->add_option("--stated-scale", plan.stated_scale,
                   "The sigma each fix states is this times the noise's (1: honest; 0.5: the service claims half its "
                   "noise)")
-      ->check(CLI::Range(0.1, 10.0))
+      ->check(finiteRange(0.1, 10.0))
       ->capture_default_str();
   cmd->add_flag("--no-attitude", extra.no_attitude, "Position-only fixes");
   cmd->add_option("--outliers", plan.outlier_fraction,
                   "Fraction of the fixes that are outliers (a wrong scene match), displaced by --outlier-m and "
                   "turned by --outlier-deg, their sigma unchanged")
-      ->check(CLI::Range(0.0, 1.0))
+      ->check(finiteRange(0.0, 1.0))
       ->capture_default_str();
   cmd->add_option("--outlier-m", plan.outlier_pos_m, "An outlier's horizontal displacement, m")
-      ->check(CLI::Range(0.0, 1000.0))
+      ->check(finiteRange(0.0, 1000.0))
       ->capture_default_str();
   cmd->add_option("--outlier-deg", plan.outlier_att_deg, "An outlier's attitude error, deg")
-      ->check(CLI::Range(0.0, 180.0))
+      ->check(finiteRange(0.0, 180.0))
       ->capture_default_str();
 }
 

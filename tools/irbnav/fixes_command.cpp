@@ -5,6 +5,7 @@
 
 #include <fmt/core.h>
 
+#include "finite_range.hpp"
 #include "commands.hpp"
 #include "fix_options.hpp"
 #include "irbnav/tools/fix_generator.hpp"
@@ -66,10 +67,10 @@ CommandAction addFixesCommand(CLI::App& app) {
   cmd->add_option("--truth", o->truth, "Reference trajectory CSV (t_s,e_m,n_m,u_m,qw,qx,qy,qz)")->required();
   cmd->add_option("--interval", o->plan.interval_s, "Seconds between captures")
       ->required()
-      ->check(CLI::Range(0.01, 3600.0));
+      ->check(finiteRange(0.01, 3600.0));
   addFixNoiseOptions(cmd, o->plan, o->noise, true);
   cmd->add_option("--first", o->plan.first_s, "Offset of the first capture from the reference's start, s")
-      ->check(CLI::Range(0.0, 1e6))
+      ->check(finiteRange(0.0, 1e6))
       ->capture_default_str();
   cmd->add_option("--seed", o->plan.seed, "Random seed (the same seed gives the same fixes)")->capture_default_str();
   cmd->add_option("--out", o->out, "Fixes CSV to write (- for standard output)")->required();

@@ -8,6 +8,7 @@
 #include <CLI/CLI.hpp>
 #include <fmt/core.h>
 
+#include "finite_range.hpp"
 #include "gx3_text.hpp"
 
 namespace irbnav::tools {
@@ -53,7 +54,7 @@ inline CLI::Option* addStreamingPortOptions(CLI::App* cmd, std::string& port, st
       ->check(CLI::IsMember({9600, 19200, 115200, 230400, 460800, 921600}))
       ->capture_default_str();
   cmd->add_option("--rate", rate_hz, "AHRS rate to configure, Hz (divides 1000); omitted: keep the stored format")
-      ->check(CLI::Range(1, 1000));
+      ->check(finiteRange(1, 1000));
   return p;
 }
 

@@ -7,6 +7,7 @@
 
 #include <fmt/format.h>
 
+#include "finite_range.hpp"
 #include "commands.hpp"
 #include "reference_input.hpp"
 #include "irbnav/tools/lever_arm.hpp"
@@ -67,7 +68,7 @@ CommandAction addLeverArmCommand(CLI::App& app) {
   addReferenceInputOptions(cmd, o->in);
   cmd->add_option("--max-std-error-cm", o->max_std_error_cm,
                   "Refuse an estimate whose standard error exceeds this on any axis, cm")
-      ->check(CLI::Range(0.01, 100.0))
+      ->check(finiteRange(0.01, 100.0))
       ->capture_default_str();
   addStencilFramesOption(cmd, o->stencil_frames);
   cmd->footer(

@@ -12,6 +12,7 @@
 #include <fmt/format.h>
 #include <nlohmann/json.hpp>
 
+#include "finite_range.hpp"
 #include "commands.hpp"
 #include "irbnav/hal/clock.hpp"
 #include "irbnav/platform/posix/datagram_socket.hpp"
@@ -214,7 +215,7 @@ CommandAction addListenCommand(CLI::App& app) {
   CLI::App* cmd = app.add_subcommand("listen", "Receive the solution stream of `irbnav run`; with a truth, measure its error");
   cmd->add_option("--from", o->from, "The UDP endpoint to listen on (HOST:PORT, or unix:PATH)")->capture_default_str();
   cmd->add_flag("--allow-remote", o->allow_remote, "Allow a non-loopback address");
-  cmd->add_option("--duration", o->duration_s, "Seconds to listen (default: until Ctrl-C)")->check(CLI::Range(0.0, 1e7));
+  cmd->add_option("--duration", o->duration_s, "Seconds to listen (default: until Ctrl-C)")->check(finiteRange(0.0, 1e7));
   cmd->add_option("--truth", o->truth, "A reference trajectory to compare with (docs/formats.md)");
   cmd->add_option("--t0-mono-us", o->t0_mono_us, "CLOCK_MONOTONIC µs at the truth's t = 0 (irbnav emulate --origin-out)");
   cmd->add_option("--settle-s", o->settle_s, "Leave the first seconds of the truth out of the error figures")

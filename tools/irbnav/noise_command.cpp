@@ -8,6 +8,7 @@
 
 #include <fmt/format.h>
 
+#include "finite_range.hpp"
 #include "commands.hpp"
 #include "progress.hpp"
 #include "irbnav/tools/imu_input.hpp"
@@ -85,7 +86,7 @@ CommandAction addNoiseCommand(CLI::App& app) {
       ->check(CLI::IsMember(inputFormatNames()))
       ->capture_default_str();
   cmd->add_option("--octaves", o->octaves, "Averaging times 1, 2, 4, ... 2^(octaves-1) samples")
-      ->check(CLI::Range(std::size_t{2}, core::dsp::kMaxAllanOctaves))
+      ->check(finiteRange(std::size_t{2}, core::dsp::kMaxAllanOctaves))
       ->capture_default_str();
   cmd->add_option("--plot", o->plot, "Write the log-log plot as SVG");
   cmd->add_option("--csv", o->csv, "Write the deviations as CSV (axis,tau_s,adev,adev_low,adev_high)");

@@ -7,6 +7,7 @@
 
 #include <fmt/core.h>
 
+#include "finite_range.hpp"
 #include "commands.hpp"
 #include "irbnav/platform/phone/phone_recording_source.hpp"
 #include "irbnav/platform/phone/tyrex_recording.hpp"
@@ -132,7 +133,7 @@ CommandAction addPhoneCommand(CLI::App& app) {
   cmd->add_flag("--calibrated-gyro", o->calibrated_gyro, "Tyrex Android: use gyroscope-calibrated.txt");
   cmd->add_flag("--allow-unsorted", o->allow_unsorted, "Drop and count rows whose time goes backwards");
   cmd->add_option("--max-gap-ms", o->max_gap_ms, "No interpolation across a longer accelerometer step")
-      ->check(CLI::Range(1.0, 10'000.0))
+      ->check(finiteRange(1.0, 10'000.0))
       ->capture_default_str();
   cmd->add_option("--csv", o->csv, "Write the merged samples as irbnav IMU CSV (t_s,ax_mps2,...,gz_radps)");
   cmd->footer("Exit code 0 with merged samples, 1 on unreadable input or none merged, 2 on bad usage.");

@@ -8,6 +8,7 @@
 #include <CLI/CLI.hpp>
 #include <fmt/format.h>
 
+#include "finite_range.hpp"
 #include "irbnav/hal/plausibility.hpp"
 
 namespace irbnav::tools {
@@ -20,12 +21,12 @@ struct PlausibilityOptions {
 inline void addPlausibilityOptions(CLI::App* cmd, PlausibilityOptions& o) {
   cmd->add_option("--working-area-km", o.working_area_km,
                   "Fixes: each ENU axis within ± this of the origin, km; a fix beyond is refused")
-      ->check(CLI::Range(0.001, 20'000.0))
+      ->check(finiteRange(0.001, 20'000.0))
       ->capture_default_str();
   cmd->add_option("--range-margin", o.range_margin,
                   "IMU: readings beyond the sensor's range times this are skipped and counted (GX3-35: 18 g, "
                   "1200 deg/s; a phone: 16 g, 35 rad/s)")
-      ->check(CLI::Range(1.0, 10.0))
+      ->check(finiteRange(1.0, 10.0))
       ->capture_default_str();
 }
 

@@ -7,6 +7,7 @@
 
 #include <CLI/CLI.hpp>
 
+#include "finite_range.hpp"
 #include "stream_lag_options.hpp"
 #include "irbnav/tools/imu_input.hpp"
 #include "irbnav/tools/nav_files.hpp"
@@ -32,7 +33,7 @@ inline void addReferenceInputOptions(CLI::App* cmd, ReferenceInputOptions& o) {
 inline void addStencilFramesOption(CLI::App* cmd, int& stencil_frames) {
   cmd->add_option("--stencil-frames", stencil_frames,
                   "The reference's accelerations and rates are differences over ± this many frames")
-      ->check(CLI::Range(1, 50))
+      ->check(finiteRange(1, 50))
       ->capture_default_str();
 }
 

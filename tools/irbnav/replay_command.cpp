@@ -7,6 +7,7 @@
 
 #include <fmt/format.h>
 
+#include "finite_range.hpp"
 #include "commands.hpp"
 #include "stream_lag_options.hpp"
 #include "filter_options.hpp"
@@ -195,10 +196,10 @@ CommandAction addReplayCommand(CLI::App& app) {
       ->capture_default_str();
   cmd->add_option("--out", o->out, "Trajectory CSV to write (- for standard output: the summary then goes to standard error)");
   cmd->add_option("--horizon-s", o->horizon_s, "Longest fix latency accepted, s")
-      ->check(CLI::Range(0.1, 600.0))
+      ->check(finiteRange(0.1, 600.0))
       ->capture_default_str();
   cmd->add_option("--budget-steps", o->budget_steps, "Strapdown steps one loop step may spend on a replay")
-      ->check(CLI::Range(std::uint64_t{1}, std::uint64_t{100'000'000}))
+      ->check(finiteRange(std::uint64_t{1}, std::uint64_t{100'000'000}))
       ->capture_default_str();
   cmd->add_flag("--increments", o->increments, "GX3-35: integrate delta theta / delta velocity when present");
   addPlausibilityOptions(cmd, o->limits);

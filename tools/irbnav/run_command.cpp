@@ -12,6 +12,7 @@
 
 #include <fmt/format.h>
 
+#include "finite_range.hpp"
 #include "commands.hpp"
 #include "stream_lag_options.hpp"
 #include "filter_options.hpp"
@@ -449,12 +450,12 @@ CommandAction addRunCommand(CLI::App& app) {
       ->capture_default_str();
   addFilterOptions(cmd, o->filter);
   cmd->add_option("--scalar", o->scalar, "The core's scalar")->check(CLI::IsMember({"double", "float"}))->capture_default_str();
-  cmd->add_option("--horizon-s", o->horizon_s, "Longest fix latency accepted, s")->check(CLI::Range(0.1, 600.0))->capture_default_str();
+  cmd->add_option("--horizon-s", o->horizon_s, "Longest fix latency accepted, s")->check(finiteRange(0.1, 600.0))->capture_default_str();
   cmd->add_option("--budget-steps", o->budget_steps, "Strapdown steps one loop step may spend on a replay")
-      ->check(CLI::Range(std::uint64_t{1}, std::uint64_t{100'000'000}))
+      ->check(finiteRange(std::uint64_t{1}, std::uint64_t{100'000'000}))
       ->capture_default_str();
   cmd->add_option("--loop-hz", o->loop_hz, "The loop's tick rate on the monotonic clock, Hz")
-      ->check(CLI::Range(1.0, 2000.0))
+      ->check(finiteRange(1.0, 2000.0))
       ->capture_default_str();
   cmd->add_option("--solution-to", o->solution_to, "Publish the solution as JSON lines to this UDP endpoint (docs/formats.md)");
   cmd->add_option("--solution-format", o->solution_format,
@@ -465,18 +466,18 @@ CommandAction addRunCommand(CLI::App& app) {
       ->delimiter(',')
       ->expected(3);
   cmd->add_option("--solution-rate", o->solution_hz, "Solutions a second on the stream (and one at once after each applied fix)")
-      ->check(CLI::Range(0.1, 1000.0))
+      ->check(finiteRange(0.1, 1000.0))
       ->capture_default_str();
   cmd->add_option("--record", o->record, "Record the run into this folder: capture, fixes as delivered, datagrams, solution");
   addPlausibilityOptions(cmd, o->limits);
   cmd->add_option("--record-max-rejected", o->record_max_rejected,
                   "Rejected fix datagrams kept in the record; beyond, counted only (a flood cannot fill the disk)")
-      ->check(CLI::Range(std::uint64_t{0}, std::uint64_t{100'000'000}))
+      ->check(finiteRange(std::uint64_t{0}, std::uint64_t{100'000'000}))
       ->capture_default_str();
-  cmd->add_option("--duration", o->duration_s, "Seconds to run (default: until Ctrl-C or SIGTERM)")->check(CLI::Range(0.0, 1e7));
+  cmd->add_option("--duration", o->duration_s, "Seconds to run (default: until Ctrl-C or SIGTERM)")->check(finiteRange(0.0, 1e7));
   cmd->add_flag("--quiet", o->quiet, "No status line");
   cmd->add_option("--realtime", o->realtime, "Run the loop SCHED_FIFO at this priority with memory locked (needs CAP_SYS_NICE)")
-      ->check(CLI::Range(1, 99));
+      ->check(finiteRange(1, 99));
   cmd->footer("One of --port, --phone-listen and --imu is required. Ctrl-C or SIGTERM stops cleanly: what was read is navigated, the record closed, the summary printed.\n"
               "Exit codes: 0 stopped by duration or signal; 1 a port, device, key, socket or file error; 2 bad usage.");
   return [o]() { return runLive(*o); };

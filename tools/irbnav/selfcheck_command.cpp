@@ -6,6 +6,7 @@
 
 #include <fmt/core.h>
 
+#include "finite_range.hpp"
 #include "commands.hpp"
 #include "irbnav/core/strapdown_check.hpp"
 
@@ -88,10 +89,10 @@ CommandAction addSelfcheckCommand(CLI::App& app) {
       ->check(CLI::IsMember({"walk", "circle", "coning", "stationary"}))
       ->capture_default_str();
   cmd->add_option("--duration-s", opts->duration_s, "Length of the run, s")
-      ->check(CLI::Range(0.1, 3600.0))
+      ->check(finiteRange(0.1, 3600.0))
       ->capture_default_str();
   cmd->add_option("--rate-hz", opts->rate_hz, "IMU rate, Hz (must divide 1,000,000)")
-      ->check(CLI::Range(1, 10000))
+      ->check(finiteRange(1, 10000))
       ->check(CLI::Validator(
           [](const std::string& v) {
             const int hz = std::stoi(v);

@@ -10,6 +10,7 @@
 
 #include <fmt/format.h>
 
+#include "finite_range.hpp"
 #include "commands.hpp"
 #include "irbnav/hal/clock.hpp"
 #include "irbnav/platform/posix/datagram_socket.hpp"
@@ -101,7 +102,7 @@ CommandAction addSendImuCommand(CLI::App& app) {
   cmd->add_option("--corrupt-every", o->corrupt_every, "Fault: a corrupt line before every Nth sample");
   cmd->add_option("--chunk-bytes", o->chunk_bytes, "Cut the stream into datagrams of this many bytes, across lines "
                                                    "(as a TCP relay would); default: whole lines")
-      ->check(CLI::Range(std::size_t{1}, std::size_t{65000}));
+      ->check(finiteRange(std::size_t{1}, std::size_t{65000}));
   cmd->add_flag("--quiet", o->quiet, "No progress line");
   cmd->footer("Exit codes: 0 sent (a send refused by the network is counted); 1 unreadable input or endpoint; 2 bad usage.");
   return [o]() { return runSendImu(*o); };

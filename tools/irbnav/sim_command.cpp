@@ -5,6 +5,7 @@
 
 #include <fmt/core.h>
 
+#include "finite_range.hpp"
 #include "commands.hpp"
 #include "fix_options.hpp"
 #include "irbnav/core/sensor_error_model.hpp"
@@ -54,14 +55,14 @@ CommandAction addSimCommand(CLI::App& app) {
       ->check(CLI::IsMember({"gx3-35", "galaxy-s5", "iphone-4"}))
       ->capture_default_str();
   cmd->add_option("--duration", o->spec.duration_s, "Length of the walk, s")
-      ->check(CLI::Range(1.0, 86'400.0))
+      ->check(finiteRange(1.0, 86'400.0))
       ->capture_default_str();
   cmd->add_option("--rate-hz", o->spec.rate_hz, "IMU rate, Hz (must divide 1,000,000)")
-      ->check(CLI::Range(1, 10'000))
+      ->check(finiteRange(1, 10'000))
       ->capture_default_str();
   cmd->add_option("--seed", o->spec.seed, "Random seed of the sensor errors and the fixes")->capture_default_str();
   cmd->add_option("--interval", o->spec.fixes.interval_s, "Seconds between fixes")
-      ->check(CLI::Range(0.01, 3600.0))
+      ->check(finiteRange(0.01, 3600.0))
       ->capture_default_str();
   addFixNoiseOptions(cmd, o->spec.fixes, o->noise, false);
   cmd->add_option("--out", o->spec.out_dir, "Folder to write (created if needed)")->required();

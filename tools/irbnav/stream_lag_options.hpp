@@ -6,6 +6,7 @@
 
 #include <CLI/CLI.hpp>
 
+#include "finite_range.hpp"
 #include "irbnav/tools/imu_input.hpp"
 
 namespace irbnav::tools {
@@ -15,11 +16,11 @@ inline void addStreamLagOptions(CLI::App* cmd, hal::DurationUs& accel_lag_us, ha
   cmd->add_option_function<double>(
          "--accel-lag-ms", [&accel_lag_us, to_us](double ms) { accel_lag_us = to_us(ms); },
          "Phone recordings: the accelerometer's lag behind the motion, taken off its times, ms (see stream-lags)")
-      ->check(CLI::Range(-1000.0, 1000.0));
+      ->check(finiteRange(-1000.0, 1000.0));
   cmd->add_option_function<double>(
          "--gyro-lag-ms", [&gyro_lag_us, to_us](double ms) { gyro_lag_us = to_us(ms); },
          "Phone recordings: the gyroscope's lag behind the motion, taken off its times, ms")
-      ->check(CLI::Range(-1000.0, 1000.0));
+      ->check(finiteRange(-1000.0, 1000.0));
 }
 
 inline void addStreamLagOptions(CLI::App* cmd, InputOptions& in) {

@@ -6,6 +6,7 @@
 
 #include <fmt/format.h>
 
+#include "finite_range.hpp"
 #include "commands.hpp"
 #include "reference_input.hpp"
 #include "irbnav/tools/stream_lags.hpp"
@@ -59,10 +60,10 @@ CommandAction addStreamLagsCommand(CLI::App& app) {
       "stream-lags", "How late a phone's accelerometer and gyroscope are behind the motion, against a reference");
   addReferenceInputOptions(cmd, o->in);
   cmd->add_option("--max-lag-ms", o->max_lag_ms, "Search the lags within ± this, ms")
-      ->check(CLI::Range(5.0, 2000.0))
+      ->check(finiteRange(5.0, 2000.0))
       ->capture_default_str();
   cmd->add_option("--min-r", o->min_r, "Refuse a lag whose correlation is below this")
-      ->check(CLI::Range(0.0, 1.0))
+      ->check(finiteRange(0.0, 1.0))
       ->capture_default_str();
   addStencilFramesOption(cmd, o->stencil_frames);
   cmd->footer(

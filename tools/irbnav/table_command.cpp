@@ -5,6 +5,7 @@
 
 #include <fmt/core.h>
 
+#include "finite_range.hpp"
 #include "commands.hpp"
 #include "stream_lag_options.hpp"
 #include "filter_options.hpp"
@@ -70,16 +71,16 @@ CommandAction addTableCommand(CLI::App& app) {
   addFilterOptions(cmd, o->filter);
   cmd->add_option("--intervals", o->spec.intervals_s, "Fix intervals, s")
       ->delimiter(',')
-      ->check(CLI::Range(0.01, 3600.0))
+      ->check(finiteRange(0.01, 3600.0))
       ->capture_default_str();
   addFixNoiseOptions(cmd, o->spec.fixes, o->noise, false);
   cmd->add_option("--seed", o->spec.fixes.seed, "Seed of the fixes' noise")->capture_default_str();
   cmd->add_option("--after", o->spec.after_s, "Do not measure the first S seconds")
-      ->check(CLI::Range(0.0, 1e6))
+      ->check(finiteRange(0.0, 1e6))
       ->capture_default_str();
   cmd->add_option("--after-fixes", o->spec.after_fixes,
                   "Do not measure before the N-th fix has arrived (per interval: its capture time plus the latency)")
-      ->check(CLI::Range(0, 1000))
+      ->check(finiteRange(0, 1000))
       ->capture_default_str();
   cmd->add_option("--scalar", o->scalar, "The core's scalar")
       ->check(CLI::IsMember({"double", "float"}))
