@@ -52,6 +52,8 @@ GRIDS = {
         "--ped-speed-sigma": ["0.2", "0.4"],
         "--ped-speed-window": ["0", "1"],
         "--ped-direction-sigma": ["0", "0.3", "0.6", "1"],
+        "--ped-gyro-inflation": ["1", "2"],
+        "--ped-learning-max-sigma": ["0.15", "0.3"],
     },
     "full": {
         "--methods": ["eskf-ped"],

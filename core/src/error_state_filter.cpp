@@ -208,7 +208,8 @@ void ErrorStateFilter<S>::flushBlock() {
     return static_cast<S>(density * density * inflation * inflation) * t;
   };
   p_.diagonal().template segment<3>(kV).array() += q(n.accel_white_mps2_per_sqrt_hz);
-  p_.diagonal().template segment<3>(kTh).array() += q(n.gyro_white_radps_per_sqrt_hz);
+  const double gyro_inflation = pedestrianOn(pc) ? pc.gyro_noise_inflation : 1.0;
+  p_.diagonal().template segment<3>(kTh).array() += q(n.gyro_white_radps_per_sqrt_hz * gyro_inflation);
   p_.diagonal().template segment<3>(kBa).array() += q(n.accel_bias_walk_mps2_per_sqrt_s);
   p_.diagonal().template segment<3>(kBg).array() += q(n.gyro_bias_walk_radps_per_sqrt_s);
   symmetrise();

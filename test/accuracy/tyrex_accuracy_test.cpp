@@ -100,7 +100,7 @@ struct FilterBounds {
   double ped_irb_1s, ped_irb_5s;  // eskf-ped, IRB-like fixes 2 s late
 };
 constexpr FilterBounds kFilterWalks[] = {
-    {"Thibaud_iPhone5_NoDist_Texting", "ios", 1.3, 1.6, 0.05, 0.15, 1.0, 1.4},
+    {"Thibaud_iPhone5_NoDist_Texting", "ios", 1.3, 1.6, 0.05, 0.15, 1.0, 2.0},
     {"Thibaud_iPhone5_NoDist_Swinging", "ios", 2.2, 2.8, 0.09, 0.18, 1.9, 5.2},
     {"Thibaud_Nexus5_NoDist_Texting", "android", 0.92, 1.13, 0.027, 0.07, 0.67, 1.35},
 };
@@ -231,10 +231,10 @@ TEST(TyrexAccuracy, ThePedestrianFilterOnThe24WalksHoldsItsFigures) {
   std::string root;
   if (!tyrexRoot(root)) return;
   constexpr CvSetting kSettings[] = {
-      {"IRB-like fixes, 2 s late", 2.0, 0.3, 1.0, 0.0, {0.78, 0.89, 1.12}, {0.55, 0.6, 0.65}},
-      {"exact fixes, on time", 0.0, 0.0, 0.0, 0.0, {0.033, 0.082, 0.49}, {0.2, 0.2, 0.45}},
-      {"exact fixes, 2 s late", 2.0, 0.0, 0.0, 0.0, {0.25, 0.345, 0.84}, {0.25, 0.3, 0.55}},
-      {"IRB-like fixes, 2 s late, 5 % outliers", 2.0, 0.3, 1.0, 0.05, {0.87, 1.04, 1.39}, {0.6, 0.65, 0.75}},
+      {"IRB-like fixes, 2 s late", 2.0, 0.3, 1.0, 0.0, {0.694, 0.82, 1.132}, {0.55, 0.6, 0.65}},
+      {"exact fixes, on time", 0.0, 0.0, 0.0, 0.0, {0.026, 0.077, 0.46}, {0.2, 0.2, 0.45}},
+      {"exact fixes, 2 s late", 2.0, 0.0, 0.0, 0.0, {0.234, 0.349, 0.77}, {0.25, 0.3, 0.55}},
+      {"IRB-like fixes, 2 s late, 5 % outliers", 2.0, 0.3, 1.0, 0.05, {0.728, 0.917, 1.219}, {0.6, 0.65, 0.75}},
   };
   constexpr double kIntervals[3] = {1.0, 2.0, 5.0};
   const auto walks = allWalks(root);

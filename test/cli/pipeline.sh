@@ -52,7 +52,7 @@ for bad in 1e300 nan -0.5 1e-30; do
     --imu "$dir/w/imu.bin" --fixes "$dir/f2.csv" --method eskf-ped --ped-at-ear "direction-sigma=$bad"
 done
 # A NaN is no number in any option (CLI11's range check compares, and a NaN compares false with everything).
-for opt in --ped-speed-sigma --ped-learning-max-sigma --working-area-km --noise-scale; do
+for opt in --ped-speed-sigma --ped-learning-max-sigma --ped-gyro-inflation --working-area-km --noise-scale; do
   expect 2 "$opt: Value nan is not a number" "${irbnav[@]}" replay --imu "$dir/w/imu.bin" --fixes "$dir/f2.csv" \
     --method eskf-ped "$opt" nan
 done

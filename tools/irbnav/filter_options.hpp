@@ -29,9 +29,10 @@ struct FilterOptions {
   double ped_learning_max_sigma = core::PedestrianConfig{}.speed_learning_max_sigma_mps;  ///< m/s
   double ped_max_gyro_rms = 1.6;  ///< rad/s; 0 keeps the constraints on whatever the phone does
   double ped_noise_inflation = 1.4;
+  double ped_gyro_inflation = core::PedestrianConfig{}.gyro_noise_inflation;
   double ped_standstill_std = 0.3;  ///< m/s²; 0: no standstill detection
   double ped_standstill_sigma = 0.2;
-  double ped_speed_window = 1.0;  ///< s; 0: the instantaneous speed
+  double ped_speed_window = hal::durationToSeconds(core::PedestrianConfig{}.speed_window_us);  ///< s; 0: instantaneous
   double ped_direction_sigma = 0.6;  ///< m/s; 0: the walking direction is not constrained
   double huber_k = 2.0;           ///< 0: fixes fused in full within the gate
   double radius_scale = core::FilterConfig{}.radius_scale;  ///< The reported radius over the learnt one
@@ -164,6 +165,10 @@ inline void addFilterOptions(CLI::App* cmd, FilterOptions& o) {
                   "eskf-ped: multiplies every noise density (on top of --noise-scale) while the constraints are on")
       ->check(finiteRange(0.01, 100.0))
       ->capture_default_str();
+  cmd->add_option("--ped-gyro-inflation", o.ped_gyro_inflation,
+                  "eskf-ped: multiplies the gyro's white noise density too (on top of --ped-noise-inflation)")
+      ->check(finiteRange(0.1, 100.0))
+      ->capture_default_str();
   cmd->add_option("--ped-standstill-std", o.ped_standstill_std,
                   "eskf-ped: the walker stands while the specific force's magnitude varies by less than this "
                   "(standard deviation over 0.5 s), m/s^2, and zero velocity is fused (0: never)")
@@ -250,6 +255,7 @@ inline core::FilterNavigatorConfig filterConfig(const FilterOptions& o) {
   c.filter.pedestrian.speed_learning_max_sigma_mps = o.ped_learning_max_sigma;
   c.filter.pedestrian.max_gyro_rms_radps = o.ped_max_gyro_rms;
   c.filter.pedestrian.noise_inflation = o.ped_noise_inflation;
+  c.filter.pedestrian.gyro_noise_inflation = o.ped_gyro_inflation;
   c.filter.pedestrian.standstill_accel_std_mps2 = o.ped_standstill_std;
   c.filter.pedestrian.standstill_sigma_mps = o.ped_standstill_sigma;
   c.filter.pedestrian.speed_window_us = hal::secondsToDuration(o.ped_speed_window);

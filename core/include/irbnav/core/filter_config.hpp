@@ -57,8 +57,9 @@ struct PedestrianConfig {
   double speed_learning_rate = 0.2;
   /// A fix teaches the speed only when the filter's horizontal velocity σ after it is below this: with
   /// sparse fixes its velocity is too poor a teacher (at 5 s intervals the constraint then drove the
-  /// estimate tens of metres off: docs/eskf.md).
-  double speed_learning_max_sigma_mps = 0.15;
+  /// estimate tens of metres off: docs/eskf.md). 0.3 m/s, the cross-validation's choice (0.15 before):
+  /// with the gyro's density doubled the velocity σ after a fix 5 s late exceeds 0.15.
+  double speed_learning_max_sigma_mps = 0.3;
   hal::DurationUs period_us = 250'000;
   /// The constraints hold for a phone carried with the body (texting, at the ear, in a pocket). A phone
   /// swinging in the hand rotates faster, and its velocity swings about the walking velocity: while the
@@ -71,11 +72,15 @@ struct PedestrianConfig {
   /// bound the velocity, so the filter can weigh the IMU less (tuned with the sigmas on the iPhone 5
   /// texting walk, docs/eskf.md).
   double noise_inflation = 1.4;
+  /// And the gyro's white noise density by this too (2: an angle random walk of 1.2e-3 rad/√s before the
+  /// inflation above): the phones' attitude between fixes wanders more than their gyros' white noise says
+  /// (stream lags, scale factors, the hand's vibration). Chosen by the cross-validation (docs/accuracy.md).
+  double gyro_noise_inflation = 2.0;
   /// The walking speed's measure: 0 the filter's instantaneous horizontal speed; > 0 its mean velocity over
   /// this window (whole pedestrian periods, at most kSpeedWindowSlots of them), which a phone swinging in
   /// the hand carries along with the walker, so this form is not paused for swinging; the speed is then
-  /// also learnt from the window's mean.
-  hal::DurationUs speed_window_us = 1'000'000;
+  /// also learnt from the window's mean. The default 0 is the cross-validation's latest choice (docs/accuracy.md).
+  hal::DurationUs speed_window_us = 0;
   /// Standstill (zero velocity): while the specific force's magnitude varies by less than
   /// standstill_accel_std_mps2 (its standard deviation, exponential over standstill_tau_us) the walker
   /// stands (no steps: the phone may still turn in the hand), and v_n = 0 ± standstill_sigma_mps is fused
