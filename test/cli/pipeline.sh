@@ -51,6 +51,12 @@ for bad in 1e300 nan -0.5 1e-30; do
   expect 2 "'direction-sigma=$bad': the value must be 0 \(off\) or a number from 0.001 to 10" "${irbnav[@]}" replay \
     --imu "$dir/w/imu.bin" --fixes "$dir/f2.csv" --method eskf-ped --ped-at-ear "direction-sigma=$bad"
 done
+# A reference row beyond any working area is refused where it is read (file, line, column).
+printf 't_s,e_m,n_m,u_m,qw,qx,qy,qz\n0,0,0,1,1,0,0,0\n0.1,0,0,1e300,1,0,0,0\n' > "$dir/far.csv"
+expect 1 "far.csv:3: column 4 'u_m': position beyond ±20000 km" "${irbnav[@]}" steps --imu "$dir/w/imu.csv" \
+  --truth "$dir/far.csv"
+expect 1 "far.csv:3: column 4 'u_m': position beyond" "${irbnav[@]}" eval --truth "$dir/far.csv" \
+  --traj "$dir/tp.csv"
 # A NaN is no number in any option (CLI11's range check compares, and a NaN compares false with everything).
 for opt in --ped-speed-sigma --ped-learning-max-sigma --ped-gyro-inflation --working-area-km --noise-scale; do
   expect 2 "$opt: Value nan is not a number" "${irbnav[@]}" replay --imu "$dir/w/imu.bin" --fixes "$dir/f2.csv" \

@@ -21,7 +21,7 @@ struct PlausibilityOptions {
 inline void addPlausibilityOptions(CLI::App* cmd, PlausibilityOptions& o) {
   cmd->add_option("--working-area-km", o.working_area_km,
                   "Fixes: each ENU axis within ± this of the origin, km; a fix beyond is refused")
-      ->check(finiteRange(0.001, 20'000.0))
+      ->check(finiteRange(0.001, hal::kMaxWorkingAreaM / 1000.0))
       ->capture_default_str();
   cmd->add_option("--range-margin", o.range_margin,
                   "IMU: readings beyond the sensor's range times this are skipped and counted (GX3-35: 18 g, "

@@ -201,6 +201,13 @@ bool readReference(const std::string& path, std::vector<ReferencePose>& out, std
     Eigen::Vector3d v;
     if (!r.seconds(0, p.t_us) || !numbers<3>(r, 1, v) || !quaternion(r, 4, p.q_nb)) break;
     p.p_n_m = v;
+    int far = -1;
+    for (int i = 0; i < 3 && far < 0; ++i) far = std::fabs(v(i)) <= hal::kMaxWorkingAreaM ? -1 : i;
+    if (far >= 0) {
+      r.fail(static_cast<std::size_t>(1 + far),
+             fmt::format("position beyond ±{:.0f} km of the origin (the widest working area)", hal::kMaxWorkingAreaM / 1000.0));
+      break;
+    }
     if (!out.empty() && p.t_us <= out.back().t_us) {
       r.fail(0, fmt::format("time does not increase ({} after {})", seconds(p.t_us), seconds(out.back().t_us)));
       break;

@@ -131,6 +131,10 @@ inline bool isUnitQuaternion(const std::array<double, 4>& q, double* norm = null
 inline constexpr double kMaxRadiusM = 1e6;
 inline bool isPlausibleRadius(double r_m) { return std::isfinite(r_m) && r_m >= 0.0 && r_m <= kMaxRadiusM; }
 
+/// The widest working area, m: an ENU position axis beyond ± this of the origin is no place on Earth's surface
+/// (a reference trajectory's rows, and the most `--working-area-km` widens the fixes' limit to).
+inline constexpr double kMaxWorkingAreaM = 2e7;
+
 struct FixLimits {
   double max_position_m = 100'000.0;  ///< Working area: each ENU axis within ± this of the origin.
   double min_sigma_pos_m = 1e-3, max_sigma_pos_m = 1e3;

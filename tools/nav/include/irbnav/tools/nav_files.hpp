@@ -27,8 +27,8 @@ struct ReferencePose {
   Eigen::Quaterniond q_nb = Eigen::Quaterniond::Identity();
 };
 
-/// Reads a reference; times must increase strictly, quaternions be within hal::kQuatNormTolerance of unit norm
-/// (normalised).
+/// Reads a reference; times must increase strictly, each position axis be within ±hal::kMaxWorkingAreaM of
+/// the origin, quaternions within hal::kQuatNormTolerance of unit norm (normalised).
 bool readReference(const std::string& path, std::vector<ReferencePose>& out, std::string& error);
 bool writeReference(const std::string& path, const std::vector<ReferencePose>& poses, const std::string& comment,
                     std::string& error);
