@@ -130,7 +130,11 @@ struct FilterConfig {
   double gate_floor_att_rad = 0.1;
   /// After this many consecutive gated updates of one kind the next is fused regardless (counted as
   /// kForced): a filter whose own error grew past the gate would otherwise reject every fix from then on.
-  int gate_lockout = 3;
+  /// 1: past the 10σ gate (10 m, 57°) a fix is a gross mismatch or the filter is lost, and two in a row mean
+  /// the filter is. With 3, plain eskf lost itself on a walk's first 30 s with exact fixes every 5 s, rejected
+  /// the next two true fixes and coasted 15 s to 90 m off (docs/eskf.md, "Gate"); on the 24 walks 1 changes
+  /// one walk of eskf-ped's, for the better, and no other.
+  int gate_lockout = 1;
   /// An attitude fix forced past the gate resets the attitude to the fix's (σ² I, uncorrelated) and the
   /// velocity to 0 ± init_sigma_vel_mps (it was integrated with that wrong attitude) instead of a linearised
   /// update: an attitude error of tens of degrees, which a gyro stream out of step with the motion causes
