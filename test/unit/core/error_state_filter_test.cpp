@@ -449,6 +449,65 @@ TEST(ErrorStateFilter, HuberWeightingLimitsWhatFivePercentOfFiveMetreOutliersDo)
 }
 
 namespace {
+/// The heading error after each fix, its worst over the run and its rms, rad: the noisy minute with every
+/// 20th fix (from the 4th) turned 20° about the vertical, its σ unchanged (a wrong scene match).
+struct HeadingRun {
+  double worst_rad = 0.0;
+  double rms_rad = 0.0;
+};
+
+HeadingRun runTurnedFixes(double huber_k) {
+  Scenario sc(noisyMinute());
+  const Eigen::Quaterniond turn(Eigen::AngleAxisd(20.0 * 3.14159265358979 / 180.0, Eigen::Vector3d::UnitZ()));
+  for (std::size_t i = 3; i < sc.fixes().size(); i += 20) {
+    AbsoluteFix& fx = sc.fixes()[i];
+    const Eigen::Quaterniond q = turn * Eigen::Quaterniond(fx.q_nb[0], fx.q_nb[1], fx.q_nb[2], fx.q_nb[3]);
+    fx.q_nb = {q.w(), q.x(), q.y(), q.z()};
+  }
+  FilterConfig cfg = biasedWalkConfig();
+  cfg.fix_huber_k = huber_k;
+  ErrorStateFilter<double> f(cfg);
+  HeadingRun out;
+  double sum2 = 0.0;
+  int n = 0;
+  std::size_t next_fix = 0;
+  for (const irbnav::hal::ImuSample& s : sc.samples()) {
+    f.predict(s);
+    while (next_fix < sc.fixes().size() && sc.fixes()[next_fix].t_meas_us == s.t_meas_us) {
+      const AbsoluteFix& fx = sc.fixes()[next_fix++];
+      if (!f.initialised()) {
+        f.initialise(fx);
+        continue;
+      }
+      f.updatePosition(irbnav::core::toVec3<double>(fx.p_n_m), fx.sigma_pos_m);
+      f.updateAttitude(irbnav::core::Quat<double>(fx.q_nb[0], fx.q_nb[1], fx.q_nb[2], fx.q_nb[3]), fx.sigma_att_rad);
+      const Eigen::Vector3d e = irbnav::core::logQuat<double>(sc.truthAt(fx.t_meas_us).q_nb * f.state().q_nb.conjugate());
+      out.worst_rad = std::fmax(out.worst_rad, std::fabs(e.z()));
+      sum2 += e.z() * e.z();
+      ++n;
+    }
+  }
+  out.rms_rad = std::sqrt(sum2 / n);
+  return out;
+}
+}  // namespace
+
+// A fix whose attitude is 20° off (5 % of them) passes the gate (its floor puts it near 57°) and is weighed
+// down by the Huber weight: the heading error it leaves is about half what fusing it in full does (8° at
+// worst against 14°, rms 1.3° against 2.5°; docs/eskf.md, "The gate").
+TEST(ErrorStateFilter, HuberWeightingLimitsWhatFixesTwentyDegreesOffDoToTheHeading) {
+  const HeadingRun full = runTurnedFixes(0.0);
+  const HeadingRun huber = runTurnedFixes(2.0);
+  if (verbose()) {
+    std::printf("\n  heading after the fixes: fused in full worst %.2f deg rms %.2f deg; Huber worst %.2f deg rms %.2f deg",
+                full.worst_rad * 57.2958, full.rms_rad * 57.2958, huber.worst_rad * 57.2958, huber.rms_rad * 57.2958);
+  }
+  CHECK(huber.worst_rad < 0.7 * full.worst_rad);
+  CHECK(huber.rms_rad < 0.65 * full.rms_rad);
+  CHECK(huber.worst_rad < 10.0 * 3.14159265358979 / 180.0);
+}
+
+namespace {
 struct RadiusRun {
   double within = 0.0;        // share of the samples whose horizontal error is inside the radius
   double grew_between = 0.0;  // share of the fix intervals over which the radius grew
