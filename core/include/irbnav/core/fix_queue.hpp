@@ -47,7 +47,8 @@ const char* fixVerdictName(FixVerdict v);
 
 class FixQueueBase {
  public:
-  /// horizon_us: the longest latency the navigator's history can absorb (NavigatorConfig::horizon_us).
+  /// horizon_us: the longest latency the navigator's history can absorb (its owner sets it from the history's
+  /// length: tools::ReplayConfig::horizon_us on the host, the rig's kMaxLatencyS in the firmware).
   void setHorizon(hal::DurationUs horizon_us) { horizon_us_ = horizon_us; }
   /// The working area and the σ intervals (hal::FixLimits' defaults until set).
   void setLimits(const hal::FixLimits& limits) { limits_ = limits; }
