@@ -231,7 +231,7 @@ TEST(TyrexAccuracy, ThePedestrianFilterOnThe24WalksHoldsItsFigures) {
   std::string root;
   if (!tyrexRoot(root)) return;
   constexpr CvSetting kSettings[] = {
-      {"IRB-like fixes, 2 s late", 2.0, 0.3, 1.0, 0.0, {0.694, 0.82, 1.132}, {0.55, 0.6, 0.65}},
+      {"IRB-like fixes, 2 s late", 2.0, 0.3, 1.0, 0.0, {0.692, 0.806, 1.132}, {0.55, 0.6, 0.65}},
       {"exact fixes, on time", 0.0, 0.0, 0.0, 0.0, {0.026, 0.077, 0.46}, {0.2, 0.2, 0.45}},
       {"exact fixes, 2 s late", 2.0, 0.0, 0.0, 0.0, {0.234, 0.349, 0.77}, {0.25, 0.3, 0.55}},
       {"IRB-like fixes, 2 s late, 5 % outliers", 2.0, 0.3, 1.0, 0.05, {0.728, 0.917, 1.219}, {0.6, 0.65, 0.75}},
