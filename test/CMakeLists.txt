@@ -78,7 +78,7 @@ if(IRBNAV_BUILD_TOOLS)
     SOURCES unit/tools/nav_files_test.cpp unit/tools/error_stats_test.cpp unit/tools/fix_generator_test.cpp
             unit/tools/replay_runner_test.cpp unit/tools/imu_denoise_test.cpp unit/tools/noise_analysis_test.cpp
             unit/tools/live_navigator_test.cpp unit/tools/solution_stream_test.cpp unit/tools/stream_lags_test.cpp
-            unit/tools/lever_arm_test.cpp unit/tools/step_count_test.cpp
+            unit/tools/lever_arm_test.cpp unit/tools/step_count_test.cpp unit/tools/tum_trajectory_test.cpp
     LIBS irbnav_tool_nav irbnav_plat_posix nlohmann_json::nlohmann_json)
   target_compile_definitions(irbnav_tools_tests PRIVATE IRBNAV_SHARED_DATA_DIR="${PROJECT_SOURCE_DIR}/../shared/data")
 endif()

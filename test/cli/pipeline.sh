@@ -35,6 +35,23 @@ expect 0 "^2D +[0-9.]+ +[0-9.]+ +[0-9.]+" "${irbnav[@]}" eval --truth "$dir/w/tr
   --after 5 --plot "$dir/p.svg" --fixes "$dir/f2.csv"
 grep -q "<svg" "$dir/p.svg" || fail "eval --plot wrote no SVG"
 expect 0 '"horizontal": \{' "${irbnav[@]}" eval --truth "$dir/w/truth.csv" --traj "$dir/t.csv" --json
+# The TUM form (t x y z qx qy qz qw) that evo and the SLAM tools read: eval gives the same figures on both
+# forms of one trajectory, and of the reference too; the plot's title names the walk's folder.
+expect 0 "trajectory: $dir/t.tum" "${irbnav[@]}" replay --imu "$dir/w/imu.bin" --fixes "$dir/f2.csv" \
+  --out "$dir/t.tum" --quiet
+grep -q "^# t x y z qx qy qz qw" "$dir/t.tum" || fail "replay --out .tum wrote no TUM header"
+awk '!/^#/ && NF != 8 { bad = 1 } END { exit bad }' "$dir/t.tum" || fail "a TUM row without 8 fields"
+awk -F, '!/^#/ && NR > 1 && $2 != "" { printf "%s %s %s %s %s %s %s %s\n", $1, $2, $3, $4, $6, $7, $8, $5 }' \
+  "$dir/w/truth.csv" | tail -n +2 > "$dir/truth.tum"
+csv_2d=$("${irbnav[@]}" eval --truth "$dir/w/truth.csv" --traj "$dir/t.csv" --after 5 | grep "^2D ")
+tum_2d=$("${irbnav[@]}" eval --truth "$dir/truth.tum" --traj "$dir/t.tum" --after 5 --plot "$dir/pt.svg" | grep "^2D ")
+[ -n "$csv_2d" ] && [ "$csv_2d" = "$tum_2d" ] || fail "eval on the TUM forms: '$tum_2d', on the CSV: '$csv_2d'"
+grep -q ">w: t.csv against the reference<" "$dir/p.svg" || fail "the plot's title does not name the walk"
+expect 0 "^# t x y z" "${irbnav[@]}" replay --imu "$dir/w/imu.bin" --fixes "$dir/f2.csv" --out - --out-format tum --quiet
+expect 1 "t.csv:[0-9]+: 1 fields, expected 8 .*comma-separated line" "${irbnav[@]}" eval --truth "$dir/w/truth.csv" --traj "$dir/t.csv" \
+  --traj-format tum
+expect 2 "--out-format: kitti not in" "${irbnav[@]}" replay --imu "$dir/w/imu.bin" --fixes "$dir/f2.csv" \
+  --out "$dir/k.txt" --out-format kitti
 # The filter's rows carry the 95 % radius, and eval measures what it covers; the paper's method has none.
 expect 0 "fixes: 31 in the file" "${irbnav[@]}" replay --imu "$dir/w/imu.bin" --fixes "$dir/f2.csv" --method eskf \
   --out "$dir/te.csv" --quiet

@@ -9,13 +9,15 @@
 #include "finite_range.hpp"
 #include "commands.hpp"
 #include "irbnav/tools/svg_plot.hpp"
+#include "irbnav/tools/tum_trajectory.hpp"
 
 namespace irbnav::tools {
 
 namespace {
 
 struct EvalOptions {
-  std::string truth, traj, plot, fixes;
+  std::string truth, traj, plot, fixes, title;
+  std::string truth_format = "auto", traj_format = "auto";
   double after_s = 0.0;
   bool json = false;
 };
@@ -29,7 +31,10 @@ int run(const EvalOptions& o) {
   std::vector<ReferencePose> ref;
   std::vector<TrajectoryRow> traj;
   std::vector<hal::AbsoluteFix> fixes;
-  if (!readReference(o.truth, ref, err) || !readTrajectory(o.traj, traj, err) ||
+  TrajectoryFormat truth_format = TrajectoryFormat::kIrbnav, traj_format = TrajectoryFormat::kIrbnav;
+  trajectoryFormatFromName(o.truth_format, o.truth, truth_format);  // the options' checks admit the names only
+  trajectoryFormatFromName(o.traj_format, o.traj, traj_format);
+  if (!readReferenceAs(truth_format, o.truth, ref, err) || !readTrajectoryAs(traj_format, o.traj, traj, err) ||
       (!o.fixes.empty() && !readFixes(o.fixes, fixes, err))) {
     fmt::print(stderr, "irbnav eval: {}\n", err);
     return 1;
@@ -71,7 +76,8 @@ int run(const EvalOptions& o) {
     }
   }
   if (!o.plot.empty()) {
-    PlotData d{fmt::format("{} vs {}", o.traj, o.truth), &ref, &traj, o.fixes.empty() ? nullptr : &fixes, &r};
+    PlotData d{o.title.empty() ? plotTitle(o.traj, o.truth) : o.title, &ref, &traj, o.fixes.empty() ? nullptr : &fixes,
+               &r};
     if (!writeTextFile(o.plot, renderSvg(d), err)) {
       fmt::print(stderr, "irbnav eval: {}\n", err);
       return 1;
@@ -86,14 +92,25 @@ int run(const EvalOptions& o) {
 CommandAction addEvalCommand(CLI::App& app) {
   auto o = std::make_shared<EvalOptions>();
   CLI::App* cmd = app.add_subcommand("eval", "Measure a trajectory against a reference (mean, 67 %, 95 % of |E|, |N|, 2D)");
-  cmd->add_option("--truth", o->truth, "Reference trajectory CSV")->required();
-  cmd->add_option("--traj", o->traj, "Trajectory CSV written by irbnav replay")->required();
+  cmd->add_option("--truth", o->truth, "Reference trajectory (irbnav's CSV or TUM)")->required();
+  cmd->add_option("--traj", o->traj, "Trajectory written by irbnav replay, or any tool's in the TUM form")->required();
+  cmd->add_option("--truth-format", o->truth_format,
+                  "The reference's form: irbnav (t_s,e_m,n_m,u_m,qw,qx,qy,qz), tum (t x y z qx qy qz qw), auto (tum "
+                  "when the name ends in .tum)")
+      ->check(CLI::IsMember({"auto", "irbnav", "tum"}))
+      ->capture_default_str();
+  cmd->add_option("--traj-format", o->traj_format, "The trajectory's form: irbnav, tum, auto (as --truth-format)")
+      ->check(CLI::IsMember({"auto", "irbnav", "tum"}))
+      ->capture_default_str();
   cmd->add_option("--after", o->after_s, "Ignore rows in the first S seconds of the reference")
       ->check(finiteRange(0.0, 1e6))
       ->capture_default_str();
   cmd->add_flag("--json", o->json, "Print the figures as JSON");
   cmd->add_option("--plot", o->plot, "Write an SVG: both trajectories, the fixes and the error over time");
   cmd->add_option("--fixes", o->fixes, "Fixes CSV to mark on the plot");
+  cmd->add_option("--title", o->title,
+                  "The plot's title (default: the walk, named by the reference's file or, for a file named truth or "
+                  "reference, its folder; then the trajectory's file)");
   cmd->footer("Exit codes: 0 measured; 1 unreadable input or no row to measure; 2 bad usage.\n"
               "Percentiles are of the absolute errors, linear between order statistics (numpy's default).");
   return [o]() { return run(*o); };

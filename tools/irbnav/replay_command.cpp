@@ -31,6 +31,7 @@ struct ReplayOptions {
   std::string method = "dabove";
   std::string scalar = "double";
   std::string out;
+  std::string out_format = "auto";
   double horizon_s = 30.0;
   std::uint64_t budget_steps = 20'000;
   bool increments = false;
@@ -74,13 +75,15 @@ int run(const ReplayOptions& o) {
   cfg.use_float = o.scalar == "float";
   cfg.filter = filterConfig(o.filter);
   ReplayRunner runner(cfg, fixes);
+  TrajectoryFormat out_format = TrajectoryFormat::kIrbnav;
+  trajectoryFormatFromName(o.out_format, o.out, out_format);  // the option's check admits the names only
   TextWriter out;
   if (!o.out.empty()) {
     if (!out.open(o.out, err)) {
       fmt::print(stderr, "irbnav replay: {}\n", err);
       return 1;
     }
-    writeHeader(out,
+    const std::string comment =
                 fmt::format("irbnav {} replay: imu {} ({}), fixes {}, method {}, bias {}, drift {}, denoise {}, "
                             "scalar {}{}\ntimes: seconds on the IMU's time base{}",
                             IRBNAV_VERSION, fmt::join(o.imu, " "), input->formatName(), o.fixes, o.method, o.bias,
@@ -96,8 +99,12 @@ int run(const ReplayOptions& o) {
                                       ? fmt::format(", with stream lags taken off: accelerometer {:.1f} ms, gyroscope "
                                                     "{:.1f} ms", static_cast<double>(in_opts.accel_lag_us) / 1000.0,
                                                     static_cast<double>(in_opts.gyro_lag_us) / 1000.0)
-                                      : std::string()),
-                kTrajectoryHeader);
+                                      : std::string());
+    if (out_format == TrajectoryFormat::kTum) {
+      writeTumHeader(out, comment);
+    } else {
+      writeHeader(out, comment, kTrajectoryHeader);
+    }
   }
   // --denoise: the whole recording is read and denoised first (offline, as the paper did: imu_denoise.hpp).
   std::vector<InputEvent> events;
@@ -114,7 +121,7 @@ int run(const ReplayOptions& o) {
   Progress bar("replay", !o.quiet);
   const auto t0 = std::chrono::steady_clock::now();
   const bool ok = replayInput(*source, runner, &out, nullptr,
-                              [&](std::uint64_t d, std::uint64_t t) { bar.update(d, t); }, err);
+                              [&](std::uint64_t d, std::uint64_t t) { bar.update(d, t); }, err, out_format);
   const double wall_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
   bar.done();
   std::string close_err;
@@ -194,7 +201,12 @@ CommandAction addReplayCommand(CLI::App& app) {
   cmd->add_option("--scalar", o->scalar, "The core's scalar: double, or float as on the firmware")
       ->check(CLI::IsMember({"double", "float"}))
       ->capture_default_str();
-  cmd->add_option("--out", o->out, "Trajectory CSV to write (- for standard output: the summary then goes to standard error)");
+  cmd->add_option("--out", o->out, "Trajectory to write (- for standard output: the summary then goes to standard error)");
+  cmd->add_option("--out-format", o->out_format,
+                  "The trajectory's form: irbnav (CSV, every row, docs/formats.md), tum (t x y z qx qy qz qw, the rows "
+                  "with a position), auto (tum when --out ends in .tum)")
+      ->check(CLI::IsMember({"auto", "irbnav", "tum"}))
+      ->capture_default_str();
   cmd->add_option("--horizon-s", o->horizon_s, "Longest fix latency accepted, s")
       ->check(finiteRange(0.1, 600.0))
       ->capture_default_str();

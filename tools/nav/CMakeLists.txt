@@ -18,6 +18,7 @@ add_library(irbnav_tool_nav STATIC
   src/step_count.cpp
   src/tyrex_import.cpp
   src/svg_plot.cpp
+  src/tum_trajectory.cpp
   src/walk_simulator.cpp
 )
 target_include_directories(irbnav_tool_nav PUBLIC include)

@@ -46,6 +46,7 @@ bool CsvReader::open(const std::string& path, std::span<const std::string_view> 
                      std::span<const std::string_view> earlier) {
   path_ = path;
   legacy_ = false;
+  separator_ = ',';
   if (!in_.open(path, error_)) return false;
   std::string_view head;
   if (!readLine(head)) {
@@ -82,10 +83,19 @@ bool CsvReader::open(const std::string& path, std::span<const std::string_view> 
   return true;
 }
 
+bool CsvReader::openWithoutHeader(const std::string& path, std::span<const std::string_view> columns,
+                                  char separator) {
+  path_ = path;
+  legacy_ = false;
+  separator_ = separator;
+  names_.assign(columns.begin(), columns.end());
+  return in_.open(path, error_);
+}
+
 bool CsvReader::next() {
   std::string_view row;
   if (!readLine(row)) return false;
-  pm::splitFields(row, ',', split_);
+  pm::splitFields(row, separator_, split_);
   if (split_.too_many || split_.count != names_.size()) {
     error_ = fmt::format("{}:{}: {} fields, expected {} ('{}')", path_, line_no_,
                          split_.too_many ? fmt::format("more than {}", pm::kMaxFields) : std::to_string(split_.count),

@@ -35,24 +35,45 @@ bool numbers(CsvReader& r, std::size_t first, Eigen::Matrix<double, N, 1>& out) 
   return true;
 }
 
-// A quaternion from four fields: near unit norm (1e-3), normalised, so a file with 6 printed digits reads.
-bool quaternion(CsvReader& r, std::size_t first, Eigen::Quaterniond& q) {
+// A quaternion from four fields (w, x, y, z, or x, y, z, w when scalar_last): near unit norm (1e-3),
+// normalised, so a file with 6 printed digits reads.
+bool quaternion(CsvReader& r, std::size_t first, Eigen::Quaterniond& q, bool scalar_last = false) {
   Eigen::Vector4d v;
   if (!numbers<4>(r, first, v)) return false;
+  if (scalar_last) v = Eigen::Vector4d(v(3), v(0), v(1), v(2));
   std::string why;
   if (!unitQuaternionAsRead(v, why)) return r.fail(first, why);
   q = Eigen::Quaterniond(v(0), v(1), v(2), v(3));
   return true;
 }
 
-std::string seconds(hal::TimeUs t_us) {
+std::string seconds(hal::TimeUs t_us) { return secondsText(t_us); }
+
+}  // namespace
+
+std::string secondsText(hal::TimeUs t_us) {
   // Exact µs: integer part and six decimals from the integer, never through a double.
   const bool neg = t_us < 0;
   const std::uint64_t a = neg ? static_cast<std::uint64_t>(-(t_us + 1)) + 1u : static_cast<std::uint64_t>(t_us);
   return fmt::format("{}{}.{:06}", neg ? "-" : "", a / 1'000'000u, a % 1'000'000u);
 }
 
-}  // namespace
+bool readPose(CsvReader& r, bool scalar_last, const std::vector<ReferencePose>& before, ReferencePose& p) {
+  Eigen::Vector3d v;
+  if (!r.seconds(0, p.t_us) || !numbers<3>(r, 1, v) || !quaternion(r, 4, p.q_nb, scalar_last)) return false;
+  p.p_n_m = v;
+  int far = -1;
+  for (int i = 0; i < 3 && far < 0; ++i) far = std::fabs(v(i)) <= hal::kMaxWorkingAreaM ? -1 : i;
+  if (far >= 0) {
+    return r.fail(static_cast<std::size_t>(1 + far),
+                  fmt::format("position beyond ±{:.0f} km of the origin (the widest working area)",
+                              hal::kMaxWorkingAreaM / 1000.0));
+  }
+  if (!before.empty() && p.t_us <= before.back().t_us) {
+    return r.fail(0, fmt::format("time does not increase ({} after {})", seconds(p.t_us), seconds(before.back().t_us)));
+  }
+  return true;
+}
 
 bool unitQuaternionAsRead(Eigen::Vector4d& wxyz, std::string& why) {
   double n = 0.0;
@@ -198,20 +219,7 @@ bool readReference(const std::string& path, std::vector<ReferencePose>& out, std
   }
   while (r.next()) {
     ReferencePose p;
-    Eigen::Vector3d v;
-    if (!r.seconds(0, p.t_us) || !numbers<3>(r, 1, v) || !quaternion(r, 4, p.q_nb)) break;
-    p.p_n_m = v;
-    int far = -1;
-    for (int i = 0; i < 3 && far < 0; ++i) far = std::fabs(v(i)) <= hal::kMaxWorkingAreaM ? -1 : i;
-    if (far >= 0) {
-      r.fail(static_cast<std::size_t>(1 + far),
-             fmt::format("position beyond ±{:.0f} km of the origin (the widest working area)", hal::kMaxWorkingAreaM / 1000.0));
-      break;
-    }
-    if (!out.empty() && p.t_us <= out.back().t_us) {
-      r.fail(0, fmt::format("time does not increase ({} after {})", seconds(p.t_us), seconds(out.back().t_us)));
-      break;
-    }
+    if (!readPose(r, false, out, p)) break;
     out.push_back(p);
   }
   if (!r.error().empty()) {
@@ -335,6 +343,13 @@ bool trajectoryRowIsFinite(const TrajectoryRow& r) {
   return r.p_n_m.allFinite() && r.v_n_mps.allFinite() && r.q_nb.coeffs().allFinite() && std::isfinite(r.fix_age_s);
 }
 
+void appendFixed(std::string& out, char separator, double v, int precision) {
+  out += separator;
+  char buf[400];  // any finite double in fixed notation (up to 309 digits before the point)
+  const std::to_chars_result res = std::to_chars(buf, buf + sizeof buf, v, std::chars_format::fixed, precision);
+  if (res.ec == std::errc()) out.append(buf, res.ptr);
+}
+
 std::string formatTrajectoryRow(const TrajectoryRow& r) {
   // std::to_chars (correctly rounded, twice as fast as fmt here): one row per IMU sample is the replay's
   // heaviest output. The buffer holds any finite double in fixed notation (up to 309 digits before the point),
@@ -343,12 +358,7 @@ std::string formatTrajectoryRow(const TrajectoryRow& r) {
   const bool valid = r.position_valid && finite;
   std::string out = seconds(r.t_us);
   out.reserve(176);
-  char buf[400];
-  const auto fixed = [&](double v, int precision) {
-    out += ',';
-    const std::to_chars_result res = std::to_chars(buf, buf + sizeof buf, v, std::chars_format::fixed, precision);
-    if (res.ec == std::errc()) out.append(buf, res.ptr);
-  };
+  const auto fixed = [&](double v, int precision) { appendFixed(out, ',', v, precision); };
   if (valid) {
     for (int i = 0; i < 3; ++i) fixed(r.p_n_m(i), 6);
     fixed(r.q_nb.w(), 9);

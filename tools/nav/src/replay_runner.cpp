@@ -302,7 +302,8 @@ ReplaySummary ReplayRunner::summary() const {
 namespace irbnav::tools {
 
 bool replayInput(ImuInput& input, ReplayRunner& runner, TextWriter* out, std::vector<TrajectoryRow>* rows,
-                 const std::function<void(std::uint64_t, std::uint64_t)>& progress, std::string& error) {
+                 const std::function<void(std::uint64_t, std::uint64_t)>& progress, std::string& error,
+                 TrajectoryFormat format) {
   InputEvent e;
   TrajectoryRow row;
   std::uint64_t n = 0;
@@ -313,7 +314,11 @@ bool replayInput(ImuInput& input, ReplayRunner& runner, TextWriter* out, std::ve
     }
     if (!runner.onImu(e.imu, row)) continue;
     if (out != nullptr && out->isOpen()) {
-      out->line(formatTrajectoryRow(row));
+      if (format == TrajectoryFormat::kIrbnav) {
+        out->line(formatTrajectoryRow(row));
+      } else if (const std::string tum = formatTumRow(row); !tum.empty()) {
+        out->line(tum);
+      }
       if (out->failed()) {  // a full disk or a closed pipe: no point replaying the rest
         error = out->failure();
         return false;

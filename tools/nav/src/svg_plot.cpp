@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <filesystem>
 #include <limits>
 
 #include <fmt/format.h>
@@ -61,13 +62,18 @@ std::string polyline(const std::vector<T>& v, F&& xy, const char* colour, double
 std::string axes(const Box& b, const char* xlabel, const char* ylabel) {
   std::string s = fmt::format("<rect x=\"{}\" y=\"{}\" width=\"{}\" height=\"{}\" fill=\"none\" stroke=\"#444\"/>\n",
                               b.x0, b.y0, b.w, b.h);
-  for (int i = 0; i <= 4; ++i) {
-    const double fx = b.min_x + (b.max_x - b.min_x) * i / 4.0;
-    const double fy = b.min_y + (b.max_y - b.min_y) * i / 4.0;
-    s += fmt::format("<text x=\"{:.1f}\" y=\"{:.1f}\" font-size=\"11\" text-anchor=\"middle\">{:.1f}</text>\n",
-                     b.px(fx), b.y0 + b.h + 14, fx);
-    s += fmt::format("<text x=\"{:.1f}\" y=\"{:.1f}\" font-size=\"11\" text-anchor=\"end\">{:.2f}</text>\n",
-                     b.x0 - 4, b.py(fy) + 4, fy);
+  const AxisTicks tx = niceTicks(b.min_x, b.max_x), ty = niceTicks(b.min_y, b.max_y);
+  for (const double fx : tx.values) {
+    s += fmt::format("<line x1=\"{0:.1f}\" y1=\"{1:.1f}\" x2=\"{0:.1f}\" y2=\"{2:.1f}\" stroke=\"#444\"/>\n", b.px(fx),
+                     b.y0 + b.h, b.y0 + b.h + 4);
+    s += fmt::format("<text x=\"{:.1f}\" y=\"{:.1f}\" font-size=\"11\" text-anchor=\"middle\">{:.{}f}</text>\n",
+                     b.px(fx), b.y0 + b.h + 16, fx, tx.decimals);
+  }
+  for (const double fy : ty.values) {
+    s += fmt::format("<line x1=\"{0:.1f}\" y1=\"{1:.1f}\" x2=\"{2:.1f}\" y2=\"{1:.1f}\" stroke=\"#444\"/>\n", b.x0 - 4,
+                     b.py(fy), b.x0);
+    s += fmt::format("<text x=\"{:.1f}\" y=\"{:.1f}\" font-size=\"11\" text-anchor=\"end\">{:.{}f}</text>\n",
+                     b.x0 - 6, b.py(fy) + 4, fy, ty.decimals);
   }
   s += fmt::format("<text x=\"{:.1f}\" y=\"{:.1f}\" font-size=\"12\" text-anchor=\"middle\">{}</text>\n",
                    b.x0 + b.w / 2, b.y0 + b.h + 30, xlabel);
@@ -78,6 +84,36 @@ std::string axes(const Box& b, const char* xlabel, const char* ylabel) {
 }
 
 }  // namespace
+
+AxisTicks niceTicks(double lo, double hi, int max_ticks) {
+  AxisTicks t;
+  if (!std::isfinite(lo) || !std::isfinite(hi) || !(hi > lo) || max_ticks < 2) return t;
+  // The step of 10^k below (hi - lo) / (max_ticks - 1) gives too many ticks or just enough; 10^(k+1) above
+  // it never too many: the search ends by then.
+  const int k = static_cast<int>(std::floor(std::log10((hi - lo) / (max_ticks - 1))));
+  for (int e = k; e <= k + 1; ++e) {
+    for (const double m : {1.0, 2.0, 5.0}) {
+      const double step = m * std::pow(10.0, e);
+      const double first = std::ceil(lo / step), last = std::floor(hi / step);
+      if (last - first + 1.0 > max_ticks && e <= k) continue;
+      t.step = step;
+      t.decimals = e < 0 ? -e : 0;
+      for (double i = first; i <= last; i += 1.0) t.values.push_back(i == 0.0 ? 0.0 : i * step);  // never "-0"
+      return t;
+    }
+  }
+  return t;
+}
+
+std::string plotTitle(std::string_view trajectory_path, std::string_view reference_path) {
+  const std::filesystem::path ref(reference_path), traj(trajectory_path);
+  std::string walk = ref.stem().string();
+  if ((walk == "truth" || walk == "reference") && ref.has_parent_path()) {
+    const std::string folder = ref.parent_path().filename().string();
+    if (!folder.empty() && folder != "." && folder != "..") walk = folder;
+  }
+  return fmt::format("{}: {} against the reference", walk, traj.filename().string());
+}
 
 std::string renderSvg(const PlotData& d) {
   const double width = 1100, height = 520;

@@ -1,7 +1,7 @@
 #pragma once
 /// @file
 /// CsvReader: irbnav's own comma-separated files (docs/formats.md: reference trajectories, fixes,
-/// trajectories), read line by line with errors that name the file, the line, the column and what was
+/// trajectories) and blank-separated ones without a header (TUM trajectories), read line by line with errors that name the file, the line, the column and what was
 /// expected. Lines starting with '#' are comments (anywhere); blank lines are skipped and counted; the first
 /// other line is the header, which must hold the expected column names in order. Numbers are read with the
 /// phone readers' strict parser (drivers/phone_mems/text_fields.hpp): finite, the whole field, nothing after.
@@ -28,6 +28,9 @@ class CsvReader {
   /// earlier version, still read; legacy() tells). False with error(), which names `columns`.
   bool open(const std::string& path, std::span<const std::string_view> columns,
             std::span<const std::string_view> earlier = {});
+  /// Opens `path`, a file without a header whose rows hold `columns` (the names its errors give), fields
+  /// separated by `separator` (' ': one or more blanks, the TUM trajectory format). False with error().
+  bool openWithoutHeader(const std::string& path, std::span<const std::string_view> columns, char separator);
   /// The header was the earlier version's.
   bool legacy() const { return legacy_; }
   /// The next data row: true with a row, false at the end (error() empty) or on a malformed row (error() set).
@@ -62,6 +65,7 @@ class CsvReader {
   drivers::phone_mems::FieldSplit split_{};
   std::size_t line_no_ = 0, rows_ = 0, blank_ = 0, comments_ = 0;
   bool legacy_ = false;
+  char separator_ = ',';
 };
 
 }  // namespace irbnav::tools

@@ -32,6 +32,13 @@ struct ReferencePose {
 bool readReference(const std::string& path, std::vector<ReferencePose>& out, std::string& error);
 bool writeReference(const std::string& path, const std::vector<ReferencePose>& poses, const std::string& comment,
                     std::string& error);
+class CsvReader;
+/// One pose from the current row of `r`: time (column 0), E, N, U (1-3), a quaternion (4-7: w, x, y, z, or
+/// x, y, z, w when `scalar_last`), checked as readReference says against the poses `before` it. False with
+/// r.error() naming the column.
+bool readPose(CsvReader& r, bool scalar_last, const std::vector<ReferencePose>& before, ReferencePose& p);
+/// Seconds with six decimals, exact for integer µs (never through a double).
+std::string secondsText(hal::TimeUs t_us);
 /// The reference at t: position linear, attitude slerp between the two rows around t. False outside the
 /// reference's span. `hint` (an index, updated) makes monotone queries O(1).
 bool interpolateReference(const std::vector<ReferencePose>& ref, hal::TimeUs t_us, ReferencePose& out,
@@ -113,6 +120,8 @@ void writeHeader(TextWriter& w, const std::string& comment, const char* header);
 inline constexpr const char* kTrajectoryHeader = "t_s,e_m,n_m,u_m,qw,qx,qy,qz,ve_mps,vn_mps,vu_mps,fix_age_s,r95_m,status";
 inline constexpr const char* kImuCsvHeader = "t_s,ax_mps2,ay_mps2,az_mps2,gx_radps,gy_radps,gz_radps";
 
+/// `separator`, then `v` in fixed notation with `precision` decimals (std::to_chars: correctly rounded).
+void appendFixed(std::string& out, char separator, double v, int precision);
 /// Every number of the row is finite.
 bool trajectoryRowIsFinite(const TrajectoryRow& r);
 /// The row as text. Never writes a non-finite number: a valid row that is not finite is written as `lost`

@@ -28,6 +28,7 @@
 #include "irbnav/core/nav_loop.hpp"
 #include "irbnav/hal/attitude_sample.hpp"
 #include "irbnav/tools/nav_files.hpp"
+#include "irbnav/tools/tum_trajectory.hpp"
 
 namespace irbnav::tools {
 
@@ -117,11 +118,13 @@ class ReplayRunner {
 
 namespace irbnav::tools {
 
-/// Runs every event of `input` through `runner`; each output row goes to `out` (if open) and to `rows` (if
-/// given). `progress(done, total)` is called every 4,096 samples. False with `error` when the input broke
-/// (the rows before the break were written) or a write to `out` failed (it stops there).
+/// Runs every event of `input` through `runner`; each output row goes to `out` (if open) in `format` (TUM
+/// leaves out the rows without a position) and to `rows` (if given). `progress(done, total)` is called every
+/// 4,096 samples. False with `error` when the input broke (the rows before the break were written) or a
+/// write to `out` failed (it stops there).
 bool replayInput(ImuInput& input, ReplayRunner& runner, TextWriter* out, std::vector<TrajectoryRow>* rows,
-                 const std::function<void(std::uint64_t, std::uint64_t)>& progress, std::string& error);
+                 const std::function<void(std::uint64_t, std::uint64_t)>& progress, std::string& error,
+                 TrajectoryFormat format = TrajectoryFormat::kIrbnav);
 
 }  // namespace irbnav::tools
 
