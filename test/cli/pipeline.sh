@@ -74,6 +74,15 @@ expect 1 "far.csv:3: column 4 'u_m': position beyond ±20000 km" "${irbnav[@]}" 
   --truth "$dir/far.csv"
 expect 1 "far.csv:3: column 4 'u_m': position beyond" "${irbnav[@]}" eval --truth "$dir/far.csv" \
   --traj "$dir/tp.csv"
+# And a trajectory's rows (a position of 1e300 m squared would make every statistic infinite).
+awk -F, 'BEGIN { OFS = "," } !/^#/ && $2 != "" && !done && NR > 100 { $2 = "1e300"; done = 1 } { print }' \
+  "$dir/te.csv" > "$dir/tfar.csv"
+expect 1 "tfar.csv:[0-9]+: column 2 'e_m': position beyond ±20000 km" "${irbnav[@]}" eval --truth "$dir/w/truth.csv" \
+  --traj "$dir/tfar.csv"
+awk -F, 'BEGIN { OFS = "," } !/^#/ && $2 != "" && !done && NR > 100 { $10 = "-2e4"; done = 1 } { print }' \
+  "$dir/te.csv" > "$dir/tfast.csv"
+expect 1 "tfast.csv:[0-9]+: column 10 'vn_mps': velocity beyond" "${irbnav[@]}" eval --truth "$dir/w/truth.csv" \
+  --traj "$dir/tfast.csv"
 # A NaN is no number in any option (CLI11's range check compares, and a NaN compares false with everything).
 for opt in --ped-speed-sigma --ped-learning-max-sigma --ped-gyro-inflation --working-area-km --noise-scale; do
   expect 2 "$opt: Value nan is not a number" "${irbnav[@]}" replay --imu "$dir/w/imu.bin" --fixes "$dir/f2.csv" \

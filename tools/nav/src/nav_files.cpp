@@ -35,8 +35,8 @@ bool numbers(CsvReader& r, std::size_t first, Eigen::Matrix<double, N, 1>& out) 
   return true;
 }
 
-// A quaternion from four fields (w, x, y, z, or x, y, z, w when scalar_last): near unit norm (1e-3),
-// normalised, so a file with 6 printed digits reads.
+// A quaternion from four fields (w, x, y, z, or x, y, z, w when scalar_last): near unit norm (within
+// hal::kQuatNormTolerance), normalised, so a file with 6 printed digits reads.
 bool quaternion(CsvReader& r, std::size_t first, Eigen::Quaterniond& q, bool scalar_last = false) {
   Eigen::Vector4d v;
   if (!numbers<4>(r, first, v)) return false;
@@ -49,6 +49,10 @@ bool quaternion(CsvReader& r, std::size_t first, Eigen::Quaterniond& q, bool sca
 
 std::string seconds(hal::TimeUs t_us) { return secondsText(t_us); }
 
+const std::string kBeyondWorkingArea =
+    fmt::format("position beyond ±{:.0f} km of the origin (the widest working area)", hal::kMaxWorkingAreaM / 1000.0);
+const std::string kBeyondSpeed = fmt::format("velocity beyond ±{:g} m/s", hal::kMaxSpeedMps);
+
 }  // namespace
 
 std::string secondsText(hal::TimeUs t_us) {
@@ -58,17 +62,23 @@ std::string secondsText(hal::TimeUs t_us) {
   return fmt::format("{}{}.{:06}", neg ? "-" : "", a / 1'000'000u, a % 1'000'000u);
 }
 
+namespace {
+
+// Each of the three axes of `v` (read from the columns from `first` on) within ±limit; false naming the column.
+bool withinAxes(CsvReader& r, std::size_t first, const Eigen::Vector3d& v, double limit, const std::string& what) {
+  for (int i = 0; i < 3; ++i) {
+    if (!(std::fabs(v(i)) <= limit)) return r.fail(first + static_cast<std::size_t>(i), what);
+  }
+  return true;
+}
+
+}  // namespace
+
 bool readPose(CsvReader& r, bool scalar_last, const std::vector<ReferencePose>& before, ReferencePose& p) {
   Eigen::Vector3d v;
   if (!r.seconds(0, p.t_us) || !numbers<3>(r, 1, v) || !quaternion(r, 4, p.q_nb, scalar_last)) return false;
   p.p_n_m = v;
-  int far = -1;
-  for (int i = 0; i < 3 && far < 0; ++i) far = std::fabs(v(i)) <= hal::kMaxWorkingAreaM ? -1 : i;
-  if (far >= 0) {
-    return r.fail(static_cast<std::size_t>(1 + far),
-                  fmt::format("position beyond ±{:.0f} km of the origin (the widest working area)",
-                              hal::kMaxWorkingAreaM / 1000.0));
-  }
+  if (!withinAxes(r, 1, v, hal::kMaxWorkingAreaM, kBeyondWorkingArea)) return false;
   if (!before.empty() && p.t_us <= before.back().t_us) {
     return r.fail(0, fmt::format("time does not increase ({} after {})", seconds(p.t_us), seconds(before.back().t_us)));
   }
@@ -414,11 +424,19 @@ bool readTrajectory(const std::string& path, std::vector<TrajectoryRow>& out, st
     t.position_valid = !r.empty(1);
     if (t.position_valid) {
       Eigen::Vector3d p, v;
-      if (!numbers<3>(r, 1, p) || !quaternion(r, 4, t.q_nb) || !numbers<3>(r, 8, v)) break;
+      if (!numbers<3>(r, 1, p) || !quaternion(r, 4, t.q_nb) || !numbers<3>(r, 8, v) ||
+          !withinAxes(r, 1, p, hal::kMaxWorkingAreaM, kBeyondWorkingArea) ||
+          !withinAxes(r, 8, v, hal::kMaxSpeedMps, kBeyondSpeed)) {
+        break;
+      }
       t.p_n_m = p;
       t.v_n_mps = v;
     }
     if (!r.empty(11) && !r.number(11, t.fix_age_s)) break;
+    if (!r.empty(11) && !(t.fix_age_s >= 0.0 && t.fix_age_s <= hal::durationToSeconds(hal::kTimeLimitUs))) {
+      r.fail(11, fmt::format("expected a fix age from 0 to {:.3g} s", hal::durationToSeconds(hal::kTimeLimitUs)));
+      break;
+    }
     if (!r.legacy() && !r.empty(12)) {
       if (!r.number(12, t.r95_m)) break;
       if (!hal::isPlausibleRadius(t.r95_m) || !t.position_valid) {

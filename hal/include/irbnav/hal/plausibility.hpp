@@ -132,8 +132,11 @@ inline constexpr double kMaxRadiusM = 1e6;
 inline bool isPlausibleRadius(double r_m) { return std::isfinite(r_m) && r_m >= 0.0 && r_m <= kMaxRadiusM; }
 
 /// The widest working area, m: an ENU position axis beyond ± this of the origin is no place on Earth's surface
-/// (a reference trajectory's rows, and the most `--working-area-km` widens the fixes' limit to).
+/// (a reference trajectory's rows, a trajectory's, and the most `--working-area-km` widens the fixes' limit to).
 inline constexpr double kMaxWorkingAreaM = 2e7;
+/// The fastest velocity axis a trajectory file may state, m/s: far beyond any vehicle's (the estimators'
+/// integrity check stops a tracked state at 100 m/s).
+inline constexpr double kMaxSpeedMps = 1e4;
 
 struct FixLimits {
   double max_position_m = 100'000.0;  ///< Working area: each ENU axis within ± this of the origin.
