@@ -8,3 +8,8 @@ endif()
 # The decode benchmark reads the real capture in place (never copied into the repository).
 target_compile_definitions(irbnav_bench PRIVATE IRBNAV_SHARED_DATA_DIR="${PROJECT_SOURCE_DIR}/../shared/data")
 irbnav_warnings(irbnav_bench)
+# One hot path per run, for callgrind's instruction counts (scripts/perf.sh): deterministic where time is not.
+add_executable(irbnav_instruction_counts instruction_counts.cpp)
+target_link_libraries(irbnav_instruction_counts PRIVATE irbnav_core irbnav_drv_gx3)
+target_compile_definitions(irbnav_instruction_counts PRIVATE IRBNAV_SHARED_DATA_DIR="${PROJECT_SOURCE_DIR}/../shared/data")
+irbnav_warnings(irbnav_instruction_counts)

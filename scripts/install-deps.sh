@@ -11,7 +11,7 @@ if [ "$(id -u)" -ne 0 ]; then SUDO="sudo"; fi
 
 host_pkgs=(cmake ninja-build pkg-config g++ git libeigen3-dev libserialport-dev libusb-1.0-0-dev
            cpputest libbenchmark-dev libcli11-dev libfmt-dev nlohmann-json3-dev clang-tidy clang libclang-rt-14-dev
-           umockdev nettle-dev)
+           umockdev nettle-dev valgrind)
 cross_pkgs=(g++-aarch64-linux-gnu qemu-user gcc-arm-none-eabi libstdc++-arm-none-eabi-newlib
             qemu-system-arm)
 arm64_pkgs=(libcpputest-dev:arm64 libserialport-dev:arm64 libusb-1.0-0-dev:arm64 libbenchmark-dev:arm64
