@@ -4,6 +4,8 @@
 
 #include <cstdio>
 #include <random>
+#include <string>
+#include <utility>
 #include <vector>
 
 #include "shared_capture.hpp"
@@ -188,4 +190,76 @@ TEST(MipParser, TheRealCaptureParsesCompletely) {
   CHECK_EQUAL(7'157u, set80);
   CHECK_EQUAL(0u, parser.counters().checksum_failures);
   CHECK_EQUAL(0u, parser.counters().bytes_skipped);
+}
+
+// The checksum's eight-bytes-at-once path against the definition (a += x, b += a, modulo 256), over every
+// length up to 600 and long inputs that cross its 4,096-byte reduction.
+TEST(MipParser, TheChecksumIsTheDefinitionAtEveryLength) {
+  std::mt19937 rng(11);
+  std::uniform_int_distribution<int> byte(0, 255);
+  Bytes data(20'000);
+  for (std::uint8_t& b : data) b = static_cast<std::uint8_t>(byte(rng));
+  const auto reference = [&](std::size_t off, std::size_t n) {
+    std::uint8_t a = 0, b = 0;
+    for (std::size_t i = off; i < off + n; ++i) {
+      a = static_cast<std::uint8_t>(a + data[i]);
+      b = static_cast<std::uint8_t>(b + a);
+    }
+    return static_cast<std::uint16_t>((a << 8) | b);
+  };
+  for (std::size_t n = 0; n <= 600; ++n) {
+    const std::size_t off = n % 7;  // unaligned starts too
+    CHECK_EQUAL(reference(off, n), irbnav::drivers::gx3::mipChecksum(std::span<const std::uint8_t>(data.data() + off, n)));
+  }
+  for (const std::size_t n : {4095u, 4096u, 4097u, 8200u, 19'990u}) {
+    CHECK_EQUAL(reference(3, n), irbnav::drivers::gx3::mipChecksum(std::span<const std::uint8_t>(data.data() + 3, n)));
+  }
+  Bytes all_ff(9000, 0xFF);  // the largest sums
+  std::uint8_t a = 0, b = 0;
+  for (std::uint8_t x : all_ff) {
+    a = static_cast<std::uint8_t>(a + x);
+    b = static_cast<std::uint8_t>(b + a);
+  }
+  CHECK_EQUAL(static_cast<std::uint16_t>((a << 8) | b), irbnav::drivers::gx3::mipChecksum(all_ff));
+}
+
+// Packets found whole in a chunk are validated in place, the others through the buffer: every chunking of a
+// hostile stream (junk, lone 0x75s, ghost syncs, a bad checksum, bad field lengths, a packet cut at the end)
+// gives the same packets and the same counters as feeding it byte by byte.
+TEST(MipParser, EveryChunkingGivesThePacketsAndCountersOfTheByteByByteMachine) {
+  Bytes bad_sum = kAccel;
+  bad_sum[9] ^= 0x10;
+  Bytes bad_fields = {0x75, 0x65, 0x80, 0x04, 0x03, 0x0E, 0x00, 0x00};
+  const std::uint16_t s = irbnav::drivers::gx3::mipChecksum(std::span<const std::uint8_t>(bad_fields.data(), 8));
+  bad_fields.push_back(static_cast<std::uint8_t>(s >> 8));
+  bad_fields.push_back(static_cast<std::uint8_t>(s & 0xFF));
+  const Bytes junk = {0x00, 0x75, 0x75, 0x13, 0x75, 0x65};  // a lone sync, a double one, a ghost pair
+  Bytes stream;
+  std::mt19937 rng(5);
+  for (int round = 0; round < 40; ++round) {
+    for (const Bytes* p : std::initializer_list<const Bytes*>{&kAccel, &junk, &kPing, &bad_sum, &kTwoStreams,
+                                                              &bad_fields, &kAhrsFormat, &kEmpty}) {
+      if (rng() % 3 != 0) stream = concat({stream, *p});
+    }
+    if (round % 9 == 4) stream.insert(stream.end(), 130, 0x00);  // lets a ghost's claimed length run out
+  }
+  stream = concat({stream, Bytes(kAccel.begin(), kAccel.end() - 3)});  // cut at the end
+  const auto run = [&](std::size_t chunk) {
+    MipParser parser(irbnav::drivers::gx3::mipPacketTimeoutUs(115200) * 1000);  // no timeout in this test
+    const Collected c = feedAll(parser, stream, chunk);
+    return std::make_pair(c.packets, parser.counters());
+  };
+  const auto [want, want_n] = run(1);
+  CHECK(want.size() > 100);
+  CHECK(want_n.checksum_failures > 10 && want_n.bad_field_lengths > 10 && want_n.resyncs > 20);
+  for (const std::size_t chunk : {2u, 3u, 5u, 7u, 13u, 44u, 64u, 256u, 4096u, 100'000u}) {
+    const auto [got, got_n] = run(chunk);
+    CHECK_TEXT(got == want, ("packets differ at chunk " + std::to_string(chunk)).c_str());
+    CHECK_EQUAL(want_n.packets, got_n.packets);
+    CHECK_EQUAL(want_n.checksum_failures, got_n.checksum_failures);
+    CHECK_EQUAL(want_n.bad_field_lengths, got_n.bad_field_lengths);
+    CHECK_EQUAL(want_n.resyncs, got_n.resyncs);
+    CHECK_EQUAL(want_n.bytes_skipped, got_n.bytes_skipped);
+    CHECK_EQUAL(want_n.timeouts, got_n.timeouts);
+  }
 }

@@ -12,9 +12,11 @@
 /// failed a check. Time: each packet carries the receive time of the chunk holding its first byte.
 /// Never allocates, never blocks; single-threaded.
 
+#include <algorithm>
 #include <array>
 #include <cstddef>
 #include <cstdint>
+#include <cstring>
 #include <span>
 
 #include "irbnav/hal/time.hpp"
@@ -30,7 +32,7 @@ inline constexpr std::size_t kMipMaxPacketSize = kMipHeaderSize + 255 + kMipChec
 /// The Fletcher checksum of MIP (DCP p. 95): A += byte, B += A (mod 256) over `bytes`; returns (A << 8) | B.
 std::uint16_t mipChecksum(std::span<const std::uint8_t> bytes);
 
-/// One valid packet, viewed in the parser's buffer: valid only during the sink call.
+/// One valid packet, viewed in the parser's buffer or the chunk fed: valid only during the sink call.
 struct MipPacketView {
   std::uint8_t descriptor_set = 0;
   std::span<const std::uint8_t> payload{};  ///< The L payload bytes (fields).
@@ -103,7 +105,9 @@ class MipParser {
   bool push(std::uint8_t b, hal::TimeUs t_rx_us);
   std::size_t expectedLength() const { return kMipHeaderSize + buf_[3] + kMipChecksumSize; }
   // Validates the complete candidate; true if it is a packet (the sink is then called by the caller).
-  bool validate();
+  bool validate() { return validatePacket(buf_.data(), len_); }
+  // The checksum and the field lengths of the `len` bytes at `packet` (sync to checksum), counted on failure.
+  bool validatePacket(const std::uint8_t* packet, std::size_t len);
   // Drops the candidate's first byte and re-scans the rest (resync at the byte after the sync).
   template <typename Sink>
   void resync(Sink&& sink);
@@ -122,17 +126,69 @@ class MipParser {
 
 template <typename Sink>
 void MipParser::feed(std::span<const std::uint8_t> chunk, hal::TimeUs t_rx_us, Sink&& sink) {
-  for (std::uint8_t b : chunk) {
-    while (len_ > 0 && t_rx_us - t_rx_[0] > timeout_us_) {
-      ++counters_.timeouts;
-      resync(sink);
-    }
-    if (push(b, t_rx_us)) {
+  // The same byte-by-byte state machine as push(), with the common case taken in bulk: with nothing buffered,
+  // the next sync is searched with memchr and a packet lying whole in the chunk is validated and delivered
+  // in place, never copied. Only a candidate begun in an earlier chunk (or cut by this chunk's end) goes
+  // through the buffer, byte by byte. The counters, the packets and their times are those of the byte-by-byte
+  // machine: every chunking gives the same (mip_parser_test).
+  const std::uint8_t* const p = chunk.data();
+  const std::size_t n = chunk.size();
+  std::size_t i = 0;
+  while (i < n) {
+    if (len_ > 0) {  // a candidate from an earlier chunk, the timeout checked before each byte
+      while (len_ > 0 && t_rx_us - t_rx_[0] > timeout_us_) {
+        ++counters_.timeouts;
+        resync(sink);
+      }
+      if (len_ >= kMipHeaderSize) {
+        // Its length known: the rest of it at once (nothing in it is checked before it is complete, and the
+        // timeout's condition cannot change within a chunk).
+        const std::size_t take = std::min(expectedLength() - len_, n - i);
+        std::memcpy(buf_.data() + len_, p + i, take);
+        std::fill_n(t_rx_.data() + len_, take, t_rx_us);
+        len_ += take;
+        i += take;
+        if (len_ < expectedLength()) return;
+      } else if (!push(p[i++], t_rx_us)) {
+        continue;
+      }
       if (validate()) {
         deliver(sink);
       } else {
         resync(sink);
       }
+      continue;
+    }
+    const void* sync = std::memchr(p + i, kMipSync1, n - i);
+    if (sync == nullptr) {
+      counters_.bytes_skipped += n - i;
+      return;
+    }
+    const auto k = static_cast<std::size_t>(static_cast<const std::uint8_t*>(sync) - p);
+    counters_.bytes_skipped += k - i;
+    i = k;
+    if (i + 1 < n && p[i + 1] != kMipSync2) {  // a 0x75 that is no sync: skipped, the next byte looked at again
+      ++counters_.bytes_skipped;
+      ++i;
+      continue;
+    }
+    const std::size_t total = i + kMipHeaderSize <= n ? kMipHeaderSize + p[i + 3] + kMipChecksumSize : n + 1;
+    if (i + total > n) {  // cut by the chunk's end: buffered (push checks nothing past the sync pair)
+      for (; i < n; ++i, ++len_) {
+        buf_[len_] = p[i];
+        t_rx_[len_] = t_rx_us;
+      }
+      return;
+    }
+    if (validatePacket(p + i, total)) {
+      ++counters_.packets;
+      sink(MipPacketView{p[i + 2], std::span<const std::uint8_t>(p + i + kMipHeaderSize, p[i + 3]),
+                         std::span<const std::uint8_t>(p + i, total), t_rx_us});
+      i += total;
+    } else {  // resync at the byte after the failed sync, as resync() does with a buffered candidate
+      ++counters_.resyncs;
+      ++counters_.bytes_skipped;
+      ++i;
     }
   }
 }
