@@ -49,9 +49,10 @@ bool quaternion(CsvReader& r, std::size_t first, Eigen::Quaterniond& q, bool sca
 
 std::string seconds(hal::TimeUs t_us) { return secondsText(t_us); }
 
-const std::string kBeyondWorkingArea =
-    fmt::format("position beyond ±{:.0f} km of the origin (the widest working area)", hal::kMaxWorkingAreaM / 1000.0);
-const std::string kBeyondSpeed = fmt::format("velocity beyond ±{:g} m/s", hal::kMaxSpeedMps);
+std::string beyondWorkingArea() {
+  return fmt::format("position beyond ±{:.0f} km of the origin (the widest working area)", hal::kMaxWorkingAreaM / 1000.0);
+}
+std::string beyondSpeed() { return fmt::format("velocity beyond ±{:g} m/s", hal::kMaxSpeedMps); }
 
 }  // namespace
 
@@ -65,9 +66,10 @@ std::string secondsText(hal::TimeUs t_us) {
 namespace {
 
 // Each of the three axes of `v` (read from the columns from `first` on) within ±limit; false naming the column.
-bool withinAxes(CsvReader& r, std::size_t first, const Eigen::Vector3d& v, double limit, const std::string& what) {
+// `what` names the limit, formatted only for a refusal (a trajectory has a row per IMU sample).
+bool withinAxes(CsvReader& r, std::size_t first, const Eigen::Vector3d& v, double limit, std::string (*what)()) {
   for (int i = 0; i < 3; ++i) {
-    if (!(std::fabs(v(i)) <= limit)) return r.fail(first + static_cast<std::size_t>(i), what);
+    if (!(std::fabs(v(i)) <= limit)) return r.fail(first + static_cast<std::size_t>(i), what());
   }
   return true;
 }
@@ -78,7 +80,7 @@ bool readPose(CsvReader& r, bool scalar_last, const std::vector<ReferencePose>& 
   Eigen::Vector3d v;
   if (!r.seconds(0, p.t_us) || !numbers<3>(r, 1, v) || !quaternion(r, 4, p.q_nb, scalar_last)) return false;
   p.p_n_m = v;
-  if (!withinAxes(r, 1, v, hal::kMaxWorkingAreaM, kBeyondWorkingArea)) return false;
+  if (!withinAxes(r, 1, v, hal::kMaxWorkingAreaM, beyondWorkingArea)) return false;
   if (!before.empty() && p.t_us <= before.back().t_us) {
     return r.fail(0, fmt::format("time does not increase ({} after {})", seconds(p.t_us), seconds(before.back().t_us)));
   }
@@ -425,8 +427,8 @@ bool readTrajectory(const std::string& path, std::vector<TrajectoryRow>& out, st
     if (t.position_valid) {
       Eigen::Vector3d p, v;
       if (!numbers<3>(r, 1, p) || !quaternion(r, 4, t.q_nb) || !numbers<3>(r, 8, v) ||
-          !withinAxes(r, 1, p, hal::kMaxWorkingAreaM, kBeyondWorkingArea) ||
-          !withinAxes(r, 8, v, hal::kMaxSpeedMps, kBeyondSpeed)) {
+          !withinAxes(r, 1, p, hal::kMaxWorkingAreaM, beyondWorkingArea) ||
+          !withinAxes(r, 8, v, hal::kMaxSpeedMps, beyondSpeed)) {
         break;
       }
       t.p_n_m = p;
