@@ -1,4 +1,4 @@
-# The bare-metal Cortex-M4F board: startup, linker script, SysTick clock, a UART byte-stream stub (board/),
+# The bare-metal Cortex-M4F board: startup, linker script, SysTick clock, the UARTs' driver and byte stream (board/),
 # and its composition root (app/): the firmware image, the semihosting self-test image, and an image with
 # a planted malloc that proves the heap-symbol check can fail.
 set(IRBNAV_M4_LINKER_SCRIPT ${CMAKE_CURRENT_SOURCE_DIR}/mps2_an386.ld)
@@ -15,6 +15,7 @@ add_library(irbnav_plat_cortex_m4f OBJECT
   board/cxx_runtime.cpp
   board/systick_clock.cpp
   board/uart_byte_stream.cpp
+  board/cmsdk_uart.cpp
 )
 target_link_libraries(irbnav_plat_cortex_m4f PUBLIC irbnav_hal)
 irbnav_strict(irbnav_plat_cortex_m4f)
@@ -39,6 +40,7 @@ irbnav_m4_image(irbnav_firmware SPECS nosys.specs SOURCES app/firmware_main.cpp)
 irbnav_strict(irbnav_firmware)
 irbnav_m4_image(irbnav_selftest SPECS rdimon.specs SOURCES app/selftest_main.cpp)
 target_compile_definitions(irbnav_selftest PRIVATE IRBNAV_M4_STACK_RESERVE=${IRBNAV_M4_STACK_RESERVE}u)
+irbnav_m4_image(irbnav_uart_bench SPECS rdimon.specs SOURCES app/uart_bench_main.cpp)
 irbnav_m4_image(irbnav_planted_heap SPECS nosys.specs SOURCES app/firmware_main.cpp app/planted_heap.cpp)
 # Keep the planted allocation even though nothing calls it.
 target_link_options(irbnav_planted_heap PRIVATE -Wl,--undefined=irbnavPlantedAllocation)
@@ -60,6 +62,14 @@ if(IRBNAV_QEMU_SYSTEM_ARM)
                    -semihosting-config enable=on,target=native -kernel $<TARGET_FILE:irbnav_selftest>)
   set_tests_properties(firmware_selftest_qemu_mps2_an386 PROPERTIES TIMEOUT 300 RUN_SERIAL TRUE
                        PASS_REGULAR_EXPRESSION "9 passed, 0 failed")
+  # The receive path on the board: the real capture's bytes into UART0, through the RX interrupt and the
+  # GX3-35 driver (app/uart_bench_main.cpp). Its figures are the capture's (docs/mip-protocol.md §5.1).
+  add_test(NAME firmware_uart0_receives_the_real_capture_qemu
+           COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/uart_bench.sh ${IRBNAV_QEMU_SYSTEM_ARM} $<TARGET_FILE:irbnav_uart_bench>
+                   ${PROJECT_SOURCE_DIR}/../shared/data/microstrain/mip_data.bin)
+  set_tests_properties(firmware_uart0_receives_the_real_capture_qemu PROPERTIES TIMEOUT 300 RUN_SERIAL TRUE
+                       SKIP_RETURN_CODE 77
+                       PASS_REGULAR_EXPRESSION "uart0: 368940 bytes received, [1-9][0-9]* times held \\(ring full\\), 0 overruns, 0 ring overruns\nframing: 8384 packets, 0 checksum failures, 0 bytes skipped\ndecoder: 7157 AHRS packets, 4473 IMU samples, 4473 polled, 0 dropped.*uart bench: 0 failed")
 else()
   message(WARNING "qemu-system-arm not found: the firmware self-test will not run (scripts/install-deps.sh)")
 endif()

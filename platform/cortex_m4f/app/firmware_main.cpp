@@ -1,6 +1,7 @@
 // The Cortex-M4F firmware image: the board's composition root. Every object is a static instance built
 // before main (no heap anywhere: the image's symbol table is checked for malloc, free, _sbrk and
-// operator new after linking). The GX3-35's UART stream is decoded by the driver's receive path
+// operator new after linking). The GX3-35's UART stream, received on UART0 by interrupt (board/cmsdk_uart.hpp),
+// is decoded by the driver's receive path
 // (drivers/gx3/gx3_imu_source.hpp: framing, decode, tick unwrapping, host-time mapping) and its samples
 // feed both float navigators on one sample history (rig_navigators.hpp: the error-state filter, whose
 // output the rig shows, and the paper's navigator beside it), with fixes pushed into their queues by
@@ -12,6 +13,7 @@
 // self-test on the emulated Cortex-M4).
 #include <cstdint>
 
+#include "../board/cmsdk_uart.hpp"
 #include "../board/systick_clock.hpp"
 #include "../board/uart_byte_stream.hpp"
 #include "irbnav/drivers/gx3/gx3_imu_source.hpp"
@@ -25,6 +27,9 @@ using irbnav::hal::Status;
 
 irbnav::platform::cortex_m4f::UartRxRing g_uart_rx;  // .bss
 irbnav::platform::cortex_m4f::UartByteStream g_uart(g_uart_rx);
+// UART0 receives the GX3-35's stream by interrupt (board/cmsdk_uart.hpp), at 115200 baud.
+irbnav::platform::cortex_m4f::CmsdkUart g_uart0(irbnav::platform::cortex_m4f::kUart0Base,
+                                                irbnav::platform::cortex_m4f::kUart0RxIrq, g_uart);
 irbnav::drivers::gx3::Gx3ImuSource g_imu(g_uart, irbnav::hal::monotonicNow);
 // At ~1.5-4 µs per float step on a Cortex-M4F (docs/navigator.md), 1,000 replay steps per navigator per
 // 10 ms loop step leave room for the live step; longer replays are split across loop steps.
@@ -35,13 +40,17 @@ volatile std::uint32_t g_samples_in = 0;  // visible to a debugger
 
 }  // namespace
 
+extern "C" void Uart0Rx_Handler(void) { g_uart0.onRxInterrupt(); }
+
 int main() {
   irbnav::platform::cortex_m4f::startSysTick(25'000'000u);
+  g_uart0.start(25'000'000u / 115'200u);
   for (;;) {
     ImuSample sample;
     while (g_imu.poll(sample) == Status::kOk) {
       if (g_rig.onImu(sample) == Status::kOk) g_samples_in = g_samples_in + 1;
     }
+    g_uart0.service();
     const irbnav::hal::TimeUs t0 = irbnav::hal::monotonicNow();
     g_rig.step(t0);
     g_rig.recordStepDuration(irbnav::hal::monotonicNow() - t0);  // worst step and overruns, in wall time

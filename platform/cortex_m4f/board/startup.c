@@ -13,6 +13,14 @@ void Reset_Handler(void);
 void Default_Handler(void);
 void SysTick_Handler(void) __attribute__((weak, alias("Default_Handler")));
 void HardFault_Handler(void) __attribute__((weak, alias("Default_Handler")));
+/* The MPS2 AN386's UART interrupts (docs/firmware.md, "UARTs"): RX and TX of UART0-2 are external
+   interrupts 0-5, vectors 16-21. */
+void Uart0Rx_Handler(void) __attribute__((weak, alias("Default_Handler")));
+void Uart0Tx_Handler(void) __attribute__((weak, alias("Default_Handler")));
+void Uart1Rx_Handler(void) __attribute__((weak, alias("Default_Handler")));
+void Uart1Tx_Handler(void) __attribute__((weak, alias("Default_Handler")));
+void Uart2Rx_Handler(void) __attribute__((weak, alias("Default_Handler")));
+void Uart2Tx_Handler(void) __attribute__((weak, alias("Default_Handler")));
 
 /* Hooks an image may override: early init (the self-test opens semihosting there) and what happens when
    main returns (the firmware never returns; the self-test exits with main's code). */
@@ -27,11 +35,13 @@ __attribute__((weak)) void irbnavBoardExit(int code) {
 void _init(void) {}
 void _fini(void) {}
 
-/* ARMv7-M vector table: word 0 is the initial main stack pointer, words 1-15 the system handlers. */
+/* ARMv7-M vector table: word 0 is the initial main stack pointer, words 1-15 the system handlers, then
+   the external interrupts (the first 32 here; the others stay unused and disabled). */
 typedef void (*Handler)(void);
 struct VectorTable {
   uint32_t* initial_sp;
   Handler handlers[15];
+  Handler irqs[32];
 };
 
 __attribute__((section(".isr_vector"), used)) static const struct VectorTable kVectors = {
@@ -49,6 +59,14 @@ __attribute__((section(".isr_vector"), used)) static const struct VectorTable kV
         0,
         Default_Handler,   /* PendSV */
         SysTick_Handler,
+    },
+    {
+        Uart0Rx_Handler, Uart0Tx_Handler, Uart1Rx_Handler, Uart1Tx_Handler, Uart2Rx_Handler, Uart2Tx_Handler,
+        Default_Handler, Default_Handler, Default_Handler, Default_Handler, Default_Handler, Default_Handler,
+        Default_Handler, Default_Handler, Default_Handler, Default_Handler, Default_Handler, Default_Handler,
+        Default_Handler, Default_Handler, Default_Handler, Default_Handler, Default_Handler, Default_Handler,
+        Default_Handler, Default_Handler, Default_Handler, Default_Handler, Default_Handler, Default_Handler,
+        Default_Handler, Default_Handler,
     },
 };
 

@@ -1,8 +1,8 @@
 #pragma once
 /// @file
-/// UartByteStream: hal::ByteStream for the board's UART. No UART interrupt is wired to it yet (docs/firmware.md):
-/// the receive side is a fixed 256-byte ring (UartRxRing) filled by onRxByte() (what the UART's RX interrupt is to call,
-/// with the arrival time of each byte); the transmit side counts bytes and drops them. Never blocks
+/// UartByteStream: hal::ByteStream for the board's UART (cmsdk_uart.hpp drives the hardware, docs/firmware.md):
+/// the receive side is a fixed 256-byte ring (UartRxRing) filled by onRxByte(), which the UART's RX interrupt calls
+/// with the arrival time of each byte; the transmit side counts bytes and drops them. Never blocks
 /// (timeouts are ignored: read returns what is buffered), never allocates. Single producer (ISR), single
 /// consumer (main loop); bytes arriving into a full ring are counted in rxOverruns(), never silently lost.
 
@@ -36,6 +36,8 @@ class UartByteStream final : public hal::ByteStream {
 
   /// Receive-interrupt side: queues one byte with its arrival time.
   void onRxByte(std::uint8_t byte, hal::TimeUs t_rx_us);
+  /// The ring can take another byte (either side may ask).
+  bool rxHasRoom() const { return (ring_.head + 1) % UartRxRing::kCapacity != ring_.tail; }
 
   std::uint32_t rxOverruns() const { return ring_.overruns; }
   std::uint32_t txBytesDropped() const { return tx_dropped_; }

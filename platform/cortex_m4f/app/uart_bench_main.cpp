@@ -1,0 +1,85 @@
+// The UART bench image: the firmware's receive path on the emulated board, fed a GX3-35 byte stream on UART0
+// (qemu-system-arm -serial, the host's file or pipe behind it). The RX interrupt moves each byte into the
+// ring with its arrival time (board/cmsdk_uart.hpp), the GX3-35 driver frames, decodes and time-maps them
+// into samples (drivers/gx3/gx3_imu_source.hpp), exactly as in the firmware image. Once the stream has been
+// quiet for 0.5 s (or nothing came for 20 s), it reports through semihosting what the UART, the framing and
+// the decoder counted, and exits with the number of failed checks: bytes received, no byte lost in the
+// UART or the ring, packets framed, and the ring's flow control exercised by the loop's stalls.
+#include <cstdint>
+#include <cstdio>
+#include <cstdlib>
+
+#include "../board/cmsdk_uart.hpp"
+#include "../board/systick_clock.hpp"
+#include "../board/uart_byte_stream.hpp"
+#include "irbnav/drivers/gx3/gx3_imu_source.hpp"
+#include "irbnav/hal/clock.hpp"
+
+extern "C" void initialise_monitor_handles(void);
+extern "C" void irbnavBoardEarlyInit(void) { initialise_monitor_handles(); }
+extern "C" void irbnavBoardExit(int code) { std::exit(code); }
+
+namespace {
+
+namespace m4 = irbnav::platform::cortex_m4f;
+
+m4::UartRxRing g_rx;  // .bss
+m4::UartByteStream g_stream(g_rx);
+m4::CmsdkUart g_uart0(m4::kUart0Base, m4::kUart0RxIrq, g_stream);
+irbnav::drivers::gx3::Gx3ImuSource g_imu(g_stream, irbnav::hal::monotonicNow);
+
+constexpr irbnav::hal::DurationUs kQuietUs = 500'000;
+constexpr irbnav::hal::DurationUs kNothingUs = 20'000'000;
+constexpr std::uint32_t kCoreHz = 25'000'000u;
+constexpr std::uint32_t kBaud = 115'200u;
+
+}  // namespace
+
+extern "C" void Uart0Rx_Handler(void) { g_uart0.onRxInterrupt(); }
+
+int main() {
+  m4::startSysTick(kCoreHz);
+  g_uart0.start(kCoreHz / kBaud);
+  const irbnav::hal::TimeUs t_start = irbnav::hal::monotonicNow();
+  irbnav::hal::TimeUs t_last = t_start;
+  std::uint32_t last_bytes = 0, samples = 0;
+  for (;;) {
+    irbnav::hal::ImuSample s;
+    while (g_imu.poll(s) == irbnav::hal::Status::kOk) {
+      // Every 1,000th sample the loop stalls 30 ms, as a long replay step would: the ring (256 B) fills, the
+      // handler holds the UART's byte and masks itself, and service() resumes it; no byte may be lost.
+      if (++samples % 1000 == 0) {
+        const irbnav::hal::TimeUs until = irbnav::hal::monotonicNow() + 30'000;
+        while (irbnav::hal::monotonicNow() < until) {
+        }
+      }
+    }
+    g_uart0.service();
+    const irbnav::hal::TimeUs now = irbnav::hal::monotonicNow();
+    const std::uint32_t bytes = g_uart0.counters().rx_bytes;
+    if (bytes != last_bytes) {
+      last_bytes = bytes;
+      t_last = now;
+    }
+    if ((bytes > 0 && now - t_last > kQuietUs) || (bytes == 0 && now - t_start > kNothingUs)) break;
+  }
+  const m4::CmsdkUartCounters& u = g_uart0.counters();
+  const irbnav::drivers::gx3::MipParserCounters& f = g_imu.decoder().framing();
+  std::printf("uart0: %lu bytes received, %lu times held (ring full), %lu overruns, %lu ring overruns\n",
+              static_cast<unsigned long>(u.rx_bytes), static_cast<unsigned long>(u.rx_held),
+              static_cast<unsigned long>(u.rx_overruns), static_cast<unsigned long>(g_stream.rxOverruns()));
+  std::printf("framing: %lu packets, %lu checksum failures, %lu bytes skipped\n",
+              static_cast<unsigned long>(f.packets), static_cast<unsigned long>(f.checksum_failures),
+              static_cast<unsigned long>(f.bytes_skipped));
+  const irbnav::drivers::gx3::Gx3DecodeCounters& d = g_imu.decoder().counters();
+  std::printf("decoder: %lu AHRS packets, %lu IMU samples, %lu polled, %lu dropped (source ring full)\n",
+              static_cast<unsigned long>(d.ahrs_packets), static_cast<unsigned long>(d.imu_samples),
+              static_cast<unsigned long>(samples), static_cast<unsigned long>(g_imu.dropped()));
+  int failed = 0;
+  failed += u.rx_bytes == 0 ? 1 : 0;
+  failed += u.rx_overruns != 0 || g_stream.rxOverruns() != 0 ? 1 : 0;
+  failed += f.packets == 0 ? 1 : 0;
+  failed += u.rx_held == 0 ? 1 : 0;  // the stalls must have filled the ring: the flow control was exercised
+  std::printf("uart bench: %d failed\n", failed);
+  return failed;
+}
