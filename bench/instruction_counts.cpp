@@ -19,6 +19,7 @@
 #include "irbnav/core/strapdown.hpp"
 #include "irbnav/core/synthetic_motion.hpp"
 #include "irbnav/drivers/gx3/gx3_stream_decoder.hpp"
+#include "shared_capture.hpp"
 
 namespace {
 
@@ -28,16 +29,6 @@ using irbnav::core::SyntheticMotion;
 
 constexpr std::size_t kChunkBytes = 256;
 constexpr std::int64_t kSamples = 10'000;
-
-std::vector<std::uint8_t> readCapture() {
-  std::vector<std::uint8_t> out;
-  std::FILE* f = std::fopen(IRBNAV_SHARED_DATA_DIR "/microstrain/mip_data.bin", "rb");
-  if (f == nullptr) return out;
-  std::uint8_t buf[4096];
-  for (std::size_t n; (n = std::fread(buf, 1, sizeof buf, f)) > 0;) out.insert(out.end(), buf, buf + n);
-  std::fclose(f);
-  return out;
-}
 
 std::vector<irbnav::hal::ImuSample> walkSamples() {
   const SyntheticImu imu(SyntheticMotion::handheldWalk(), 10'000, irbnav::hal::ImuKind::kRate,
@@ -117,7 +108,7 @@ int predictCase(const char* name, bool pedestrian) {
 int main(int argc, char** argv) {
   const char* c = argc == 2 ? argv[1] : "";
   if (std::strcmp(c, "mip") == 0 || std::strcmp(c, "framing") == 0) {
-    const std::vector<std::uint8_t> data = readCapture();
+    const std::vector<std::uint8_t> data = irbnav::bench::readMipCapture();
     if (data.empty()) {
       std::fprintf(stderr, "irbnav_instruction_counts: ../shared/data/microstrain/mip_data.bin not found\n");
       return 1;

@@ -8,21 +8,14 @@
 #include <benchmark/benchmark.h>
 
 #include "irbnav/drivers/gx3/gx3_stream_decoder.hpp"
+#include "shared_capture.hpp"
 
 namespace {
 
 namespace gx3 = irbnav::drivers::gx3;
 
 const std::vector<std::uint8_t>& capture() {
-  static const std::vector<std::uint8_t> data = [] {
-    std::vector<std::uint8_t> out;
-    std::FILE* f = std::fopen(IRBNAV_SHARED_DATA_DIR "/microstrain/mip_data.bin", "rb");
-    if (f == nullptr) return out;
-    std::uint8_t buf[4096];
-    for (std::size_t n; (n = std::fread(buf, 1, sizeof buf, f)) > 0;) out.insert(out.end(), buf, buf + n);
-    std::fclose(f);
-    return out;
-  }();
+  static const std::vector<std::uint8_t> data = irbnav::bench::readMipCapture();
   return data;
 }
 
