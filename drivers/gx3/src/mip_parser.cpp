@@ -42,16 +42,6 @@ std::uint16_t mipChecksum(std::span<const std::uint8_t> bytes) {
   return static_cast<std::uint16_t>(((a & 0xFFu) << 8) | (b & 0xFFu));
 }
 
-bool MipFieldIterator::next(MipField& out) {
-  if (pos_ + 2 > payload_.size()) return false;
-  const std::size_t len = payload_[pos_];
-  if (len < 2 || pos_ + len > payload_.size()) return false;
-  out.descriptor = payload_[pos_ + 1];
-  out.data = payload_.subspan(pos_ + 2, len - 2);
-  pos_ += len;
-  return true;
-}
-
 bool mipFieldLengthsValid(std::span<const std::uint8_t> payload) {
   std::size_t pos = 0;
   while (pos < payload.size()) {

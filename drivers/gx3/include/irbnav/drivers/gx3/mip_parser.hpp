@@ -50,8 +50,16 @@ struct MipField {
 class MipFieldIterator {
  public:
   explicit MipFieldIterator(std::span<const std::uint8_t> payload) : payload_(payload) {}
-  /// The next field; false at the end.
-  bool next(MipField& out);
+  /// The next field; false at the end. Inline: the decoders walk every field of every packet.
+  bool next(MipField& out) {
+    if (pos_ + 2 > payload_.size()) return false;
+    const std::size_t len = payload_[pos_];
+    if (len < 2 || pos_ + len > payload_.size()) return false;
+    out.descriptor = payload_[pos_ + 1];
+    out.data = payload_.subspan(pos_ + 2, len - 2);
+    pos_ += len;
+    return true;
+  }
 
  private:
   std::span<const std::uint8_t> payload_;

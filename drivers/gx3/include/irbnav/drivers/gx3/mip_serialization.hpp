@@ -19,9 +19,9 @@ class BeReader {
   explicit BeReader(std::span<const std::uint8_t> bytes) : bytes_(bytes) {}
 
   std::uint8_t u8() { return take(1) ? bytes_[pos_ - 1] : 0; }
-  std::uint16_t u16() { return static_cast<std::uint16_t>(uint(2)); }
+  std::uint16_t u16() { return big<std::uint16_t>(); }
   std::int16_t s16() { return static_cast<std::int16_t>(u16()); }  // two's complement (C++20)
-  std::uint32_t u32() { return static_cast<std::uint32_t>(uint(4)); }
+  std::uint32_t u32() { return big<std::uint32_t>(); }
   float f32() {
     const std::uint32_t bits = u32();
     float f;
@@ -29,7 +29,7 @@ class BeReader {
     return f;
   }
   double f64() {
-    const std::uint64_t bits = uint(8);
+    const std::uint64_t bits = big<std::uint64_t>();
     double d;
     std::memcpy(&d, &bits, sizeof d);
     return d;
@@ -55,10 +55,18 @@ class BeReader {
     pos_ += n;
     return true;
   }
-  std::uint64_t uint(std::size_t n) {
-    if (!take(n)) return 0;
-    std::uint64_t v = 0;
-    for (std::size_t i = pos_ - n; i < pos_; ++i) v = (v << 8) | bytes_[i];
+  // The next sizeof(T) bytes as a big-endian unsigned integer (0 past the end): one load and, on a
+  // little-endian target, one byte swap (GCC's and Clang's builtins; the board and the hosts are little-endian).
+  template <typename T>
+  T big() {
+    if (!take(sizeof(T))) return 0;
+    T v;
+    std::memcpy(&v, bytes_.data() + pos_ - sizeof(T), sizeof(T));
+    if constexpr (__BYTE_ORDER__ == __ORDER_LITTLE_ENDIAN__) {
+      if constexpr (sizeof(T) == 2) v = __builtin_bswap16(v);
+      if constexpr (sizeof(T) == 4) v = __builtin_bswap32(v);
+      if constexpr (sizeof(T) == 8) v = __builtin_bswap64(v);
+    }
     return v;
   }
 
