@@ -7,6 +7,7 @@
 #include <nlohmann/json.hpp>
 
 #include "finite_range.hpp"
+#include "trajectory_format_option.hpp"
 #include "commands.hpp"
 #include "irbnav/tools/svg_plot.hpp"
 #include "irbnav/tools/tum_trajectory.hpp"
@@ -94,14 +95,11 @@ CommandAction addEvalCommand(CLI::App& app) {
   CLI::App* cmd = app.add_subcommand("eval", "Measure a trajectory against a reference (mean, 67 %, 95 % of |E|, |N|, 2D)");
   cmd->add_option("--truth", o->truth, "Reference trajectory (irbnav's CSV or TUM)")->required();
   cmd->add_option("--traj", o->traj, "Trajectory written by irbnav replay, or any tool's in the TUM form")->required();
-  cmd->add_option("--truth-format", o->truth_format,
-                  "The reference's form: irbnav (t_s,e_m,n_m,u_m,qw,qx,qy,qz), tum (t x y z qx qy qz qw), auto (tum "
-                  "when the name ends in .tum)")
-      ->check(CLI::IsMember({"auto", "irbnav", "tum"}))
-      ->capture_default_str();
-  cmd->add_option("--traj-format", o->traj_format, "The trajectory's form: irbnav, tum, auto (as --truth-format)")
-      ->check(CLI::IsMember({"auto", "irbnav", "tum"}))
-      ->capture_default_str();
+  addTrajectoryFormatOption(cmd, "--truth-format", o->truth_format,
+                            "The reference's form: irbnav (t_s,e_m,n_m,u_m,qw,qx,qy,qz), tum (t x y z qx qy qz qw), "
+                            "auto (tum when the name ends in .tum)");
+  addTrajectoryFormatOption(cmd, "--traj-format", o->traj_format,
+                            "The trajectory's form: irbnav, tum, auto (as --truth-format)");
   cmd->add_option("--after", o->after_s, "Ignore rows in the first S seconds of the reference")
       ->check(finiteRange(0.0, 1e6))
       ->capture_default_str();

@@ -7,6 +7,7 @@
 
 #include <fmt/format.h>
 
+#include "trajectory_format_option.hpp"
 #include "finite_range.hpp"
 #include "commands.hpp"
 #include "stream_lag_options.hpp"
@@ -202,11 +203,9 @@ CommandAction addReplayCommand(CLI::App& app) {
       ->check(CLI::IsMember({"double", "float"}))
       ->capture_default_str();
   cmd->add_option("--out", o->out, "Trajectory to write (- for standard output: the summary then goes to standard error)");
-  cmd->add_option("--out-format", o->out_format,
-                  "The trajectory's form: irbnav (CSV, every row, docs/formats.md), tum (t x y z qx qy qz qw, the rows "
-                  "with a position), auto (tum when --out ends in .tum)")
-      ->check(CLI::IsMember({"auto", "irbnav", "tum"}))
-      ->capture_default_str();
+  addTrajectoryFormatOption(cmd, "--out-format", o->out_format,
+                            "The trajectory's form: irbnav (CSV, every row, docs/formats.md), tum (t x y z qx qy qz "
+                            "qw, the rows with a position), auto (tum when --out ends in .tum)");
   cmd->add_option("--horizon-s", o->horizon_s, "Longest fix latency accepted, s")
       ->check(finiteRange(0.1, 600.0))
       ->capture_default_str();

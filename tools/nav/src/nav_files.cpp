@@ -76,6 +76,9 @@ bool withinAxes(CsvReader& r, std::size_t first, const Eigen::Vector3d& v, doubl
 
 }  // namespace
 
+namespace {
+
+// One pose from the current row, checked against the poses before it.
 bool readPose(CsvReader& r, bool scalar_last, const std::vector<ReferencePose>& before, ReferencePose& p) {
   Eigen::Vector3d v;
   if (!r.seconds(0, p.t_us) || !numbers<3>(r, 1, v) || !quaternion(r, 4, p.q_nb, scalar_last)) return false;
@@ -83,6 +86,22 @@ bool readPose(CsvReader& r, bool scalar_last, const std::vector<ReferencePose>& 
   if (!withinAxes(r, 1, v, hal::kMaxWorkingAreaM, beyondWorkingArea)) return false;
   if (!before.empty() && p.t_us <= before.back().t_us) {
     return r.fail(0, fmt::format("time does not increase ({} after {})", seconds(p.t_us), seconds(before.back().t_us)));
+  }
+  return true;
+}
+
+}  // namespace
+
+bool readPoseRows(CsvReader& r, bool scalar_last, std::vector<ReferencePose>& out, std::string& error) {
+  out.clear();
+  while (r.next()) {
+    ReferencePose p;
+    if (!readPose(r, scalar_last, out, p)) break;
+    out.push_back(p);
+  }
+  if (!r.error().empty()) {
+    error = r.error();
+    return false;
   }
   return true;
 }
@@ -229,15 +248,7 @@ bool readReference(const std::string& path, std::vector<ReferencePose>& out, std
     error = r.error();
     return false;
   }
-  while (r.next()) {
-    ReferencePose p;
-    if (!readPose(r, false, out, p)) break;
-    out.push_back(p);
-  }
-  if (!r.error().empty()) {
-    error = r.error();
-    return false;
-  }
+  if (!readPoseRows(r, false, out, error)) return false;
   if (out.size() < 2) {
     error = fmt::format("{}: {} reference rows, need at least 2", path, out.size());
     return false;

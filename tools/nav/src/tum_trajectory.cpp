@@ -32,13 +32,7 @@ bool readTumPoses(const std::string& path, std::vector<ReferencePose>& out, std:
     error = r.error();
     return false;
   }
-  while (r.next()) {
-    ReferencePose p;
-    if (!readPose(r, true, out, p)) break;
-    out.push_back(p);
-  }
-  if (!r.error().empty()) {
-    error = r.error();
+  if (!readPoseRows(r, true, out, error)) {
     if (r.text(0).find(',') != std::string_view::npos) error += " (a comma-separated line: irbnav's CSV form?)";
     return false;
   }

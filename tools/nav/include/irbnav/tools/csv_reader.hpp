@@ -1,9 +1,10 @@
 #pragma once
 /// @file
 /// CsvReader: irbnav's own comma-separated files (docs/formats.md: reference trajectories, fixes,
-/// trajectories) and blank-separated ones without a header (TUM trajectories), read line by line with errors that name the file, the line, the column and what was
-/// expected. Lines starting with '#' are comments (anywhere); blank lines are skipped and counted; the first
-/// other line is the header, which must hold the expected column names in order. Numbers are read with the
+/// trajectories) and blank-separated ones without a header (TUM trajectories), read line by line with errors
+/// that name the file, the line, the column and what was expected. Lines starting with '#' are comments
+/// (anywhere); blank lines are skipped and counted; the first other line is the header (open()), which must
+/// hold the expected column names in order, unless the file has none (openWithoutHeader()). Numbers are read with the
 /// phone readers' strict parser (drivers/phone_mems/text_fields.hpp): finite, the whole field, nothing after.
 /// Times are seconds in the file, read to integer microseconds without passing through a binary double.
 /// The file is read once (platform/posix/input_file.hpp: a pipe works); LF, CR LF and lone CR end a line; a

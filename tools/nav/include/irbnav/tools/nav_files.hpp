@@ -33,10 +33,10 @@ bool readReference(const std::string& path, std::vector<ReferencePose>& out, std
 bool writeReference(const std::string& path, const std::vector<ReferencePose>& poses, const std::string& comment,
                     std::string& error);
 class CsvReader;
-/// One pose from the current row of `r`: time (column 0), E, N, U (1-3), a quaternion (4-7: w, x, y, z, or
-/// x, y, z, w when `scalar_last`), checked as readReference says against the poses `before` it. False with
-/// r.error() naming the column.
-bool readPose(CsvReader& r, bool scalar_last, const std::vector<ReferencePose>& before, ReferencePose& p);
+/// Every remaining row of the opened `r` as a pose: time (column 0), E, N, U (1-3), a quaternion (4-7: w, x,
+/// y, z, or x, y, z, w when `scalar_last`), each checked as readReference says. False with `error` (r's,
+/// naming the line and column) at the first row refused.
+bool readPoseRows(CsvReader& r, bool scalar_last, std::vector<ReferencePose>& out, std::string& error);
 /// Seconds with six decimals, exact for integer µs (never through a double).
 std::string secondsText(hal::TimeUs t_us);
 /// The reference at t: position linear, attitude slerp between the two rows around t. False outside the

@@ -21,7 +21,6 @@ enum class TrajectoryFormat : std::uint8_t { kIrbnav, kTum };
 
 /// "irbnav", "tum", or "auto": TUM when `path` ends in ".tum", else irbnav's CSV. False for another name.
 bool trajectoryFormatFromName(std::string_view name, std::string_view path, TrajectoryFormat& out);
-inline constexpr const char* kTrajectoryFormatNames = "auto, irbnav, tum";
 
 /// A TUM file as poses, checked as readReference checks its rows (times increasing, each axis within
 /// ±hal::kMaxWorkingAreaM, unit quaternions, normalised). Errors name the file, line, column and field.
