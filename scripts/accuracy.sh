@@ -11,15 +11,21 @@
 # third, then each carrying mode's constraints and the 95 % radius's two parameters; the quick grid, the default,
 # takes about 40 min on two cores, full
 # about an hour) and rewrites the part of docs/accuracy.md between its "cv" markers.
+#
+# With --by-fix-age it prints how eskf-ped's error grows between exact fixes every 5 s, on time, on the 24 walks
+# (irbnav eval --by-fix-age 1 on each walk; the median over the walks of each second's 67 %: docs/accuracy.md,
+# "What limits"; about a minute).
 set -euo pipefail
 cd "$(dirname "$0")/.."
 update=0
 cv=""
+by_age=0
 case "${1:-}" in
   --update-doc) update=1 ;;
   --cv) cv="${2:-quick}" ;;
+  --by-fix-age) by_age=1 ;;
   "") ;;
-  *) echo "usage: bash scripts/accuracy.sh [--update-doc | --cv [quick|full]]" >&2; exit 2 ;;
+  *) echo "usage: bash scripts/accuracy.sh [--update-doc | --cv [quick|full] | --by-fix-age]" >&2; exit 2 ;;
 esac
 data=../shared/data/tyrex
 [ -d "$data" ] || { echo "accuracy.sh: $data not found (the shared recordings are beside the checkout)" >&2; exit 1; }
@@ -28,12 +34,40 @@ cmake --build --preset host-release --target irbnav > /dev/null
 irbnav=build/host-release/tools/irbnav/irbnav
 out=build/accuracy
 mkdir -p "$out"
-if [ -n "$cv" ]; then
+import_all() {
   for d in "$data"/ios/* "$data"/android/*; do
     n=$(basename "$d")
     [ -f "$data/qualisys/$n.mat" ] || continue
     [ -f "$out/walks/$n/truth.csv" ] || "$irbnav" import-tyrex "$d" "$data/qualisys/$n.mat" --out "$out/walks/$n" > /dev/null
   done
+}
+if [ "$by_age" = 1 ]; then
+  import_all
+  mkdir -p "$out/by-age"
+  for w in "$out"/walks/*/; do
+    n=$(basename "$w")
+    "$irbnav" fixes --truth "$w/truth.csv" --interval 5 --latency 0 --out "$out/by-age/$n-fixes.csv" > /dev/null
+    "$irbnav" replay --imu "$w/imu.csv" --fixes "$out/by-age/$n-fixes.csv" --method eskf-ped \
+      --out "$out/by-age/$n.csv" --quiet > /dev/null
+    # Measured after the third fix, as the tables are (--after-fixes 3): the first capture is at 0 s.
+    "$irbnav" eval --truth "$w/truth.csv" --traj "$out/by-age/$n.csv" --after 10 --by-fix-age 1 --json \
+      > "$out/by-age/$n.json"
+  done
+  /usr/bin/python3 - "$out"/by-age/*.json <<'PY'
+import json, statistics, sys
+bins = {}
+for path in sys.argv[1:]:
+    for b in json.load(open(path))["by_fix_age"]:
+        bins.setdefault(b["from_s"], []).append(b["horizontal"]["p67_m"])
+print(f"eskf-ped, exact fixes every 5 s on time, {len(sys.argv) - 1} walks: 2D 67 % by fix age, median over the walks")
+print("| fix age | " + " | ".join(f"{a:g}-{a + 1:g} s" for a in sorted(bins)) + " |")
+print("|---|" + "---:|" * len(bins))
+print("| 2D 67 % | " + " | ".join(f"{statistics.median(bins[a]):.3f} m" for a in sorted(bins)) + " |")
+PY
+  exit 0
+fi
+if [ -n "$cv" ]; then
+  import_all
   # The runs are cached by command line: a changed binary must not reuse the last one's.
   rm -rf "$out/cv/runs"
   /usr/bin/python3 scripts/accuracy_cv.py "$irbnav" "$out/walks" "$out/cv" --grid "$cv" > "$out/cv.md"

@@ -35,6 +35,10 @@ expect 0 "^2D +[0-9.]+ +[0-9.]+ +[0-9.]+" "${irbnav[@]}" eval --truth "$dir/w/tr
   --after 5 --plot "$dir/p.svg" --fixes "$dir/f2.csv"
 grep -q "<svg" "$dir/p.svg" || fail "eval --plot wrote no SVG"
 expect 0 '"horizontal": \{' "${irbnav[@]}" eval --truth "$dir/w/truth.csv" --traj "$dir/t.csv" --json
+# The error by fix age: fixes every 2 s give two 1 s bins; a TUM trajectory has no fix age to bin.
+expect 0 "^1 - 2 +[0-9]+ +[0-9.]+ +[0-9.]+" "${irbnav[@]}" eval --truth "$dir/w/truth.csv" --traj "$dir/t.csv" \
+  --after 5 --by-fix-age 1
+expect 0 '"by_fix_age": \[' "${irbnav[@]}" eval --truth "$dir/w/truth.csv" --traj "$dir/t.csv" --json --by-fix-age 1
 # The TUM form (t x y z qx qy qz qw) that evo and the SLAM tools read: eval gives the same figures on both
 # forms of one trajectory, and of the reference too; the plot's title names the walk's folder.
 expect 0 "trajectory: $dir/t.tum" "${irbnav[@]}" replay --imu "$dir/w/imu.bin" --fixes "$dir/f2.csv" \
@@ -47,6 +51,8 @@ csv_2d=$("${irbnav[@]}" eval --truth "$dir/w/truth.csv" --traj "$dir/t.csv" --af
 tum_2d=$("${irbnav[@]}" eval --truth "$dir/truth.tum" --traj "$dir/t.tum" --after 5 --plot "$dir/pt.svg" | grep "^2D ")
 [ -n "$csv_2d" ] && [ "$csv_2d" = "$tum_2d" ] || fail "eval on the TUM forms: '$tum_2d', on the CSV: '$csv_2d'"
 grep -q ">w: t.csv against the reference<" "$dir/p.svg" || fail "the plot's title does not name the walk"
+expect 0 "by fix age: no used row has a fix age" "${irbnav[@]}" eval --truth "$dir/truth.tum" --traj "$dir/t.tum" \
+  --by-fix-age 1
 expect 0 "^# t x y z" "${irbnav[@]}" replay --imu "$dir/w/imu.bin" --fixes "$dir/f2.csv" --out - --out-format tum --quiet
 expect 1 "t.csv:[0-9]+: 1 fields, expected 8 .*comma-separated line" "${irbnav[@]}" eval --truth "$dir/w/truth.csv" --traj "$dir/t.csv" \
   --traj-format tum

@@ -2,6 +2,7 @@
 #include "irbnav/tools/error_stats.hpp"
 
 #include <algorithm>
+#include <cmath>
 
 #include "CppUTest/TestHarness.h"
 
@@ -82,4 +83,43 @@ TEST(ErrorStats, TheShareWithinTheRadiusCountsOnlyTheMeasuredRowsThatHaveOne) {
   traj[0].r95_m = -1.0;
   CHECK_TRUE(tools::evaluate(ref, traj, 0, none, err));
   CHECK(none.withinRadius() < 0.0);  // no radius at all: not 0 %
+}
+
+TEST(ErrorStats, TheErrorByFixAgeBinsTheUsedRowsByTheTimeSinceTheirFixAndPoolsTheOldestInTheLastBin) {
+  std::vector<tools::ReferencePose> ref(2);
+  ref[1].t_us = 100'000'000;
+  std::vector<tools::TrajectoryRow> traj;
+  tools::TrajectoryRow r;
+  r.position_valid = true;
+  // Row k is k·0.5 s after its fix, 0.1·k m east of the truth; row 0 has no fix yet (age −1).
+  for (int k = 0; k <= 12; ++k) {
+    r.t_us = k * 1'000'000;
+    r.fix_age_s = k == 0 ? -1.0 : 0.5 * k;
+    r.p_n_m = {0.1 * k, 0, 0};
+    traj.push_back(r);
+  }
+  tools::EvalResult e;
+  std::string err;
+  CHECK_TRUE(tools::evaluate(ref, traj, 0, e, err));
+  // Bins of 2 s, at most 3: [0, 2) holds ages 0.5, 1, 1.5; [2, 4) 2 .. 3.5; the last every age from 4 s on.
+  const std::vector<tools::FixAgeBin> bins = tools::errorByFixAge(e, 2.0, 3);
+  LONGS_EQUAL(3, bins.size());
+  DOUBLES_EQUAL(0.0, bins[0].from_s, 0.0);
+  DOUBLES_EQUAL(2.0, bins[0].to_s, 0.0);
+  LONGS_EQUAL(3, bins[0].rows);
+  DOUBLES_EQUAL(0.2, bins[0].horizontal.mean_m, 1e-12);
+  LONGS_EQUAL(4, bins[1].rows);
+  DOUBLES_EQUAL(0.7, bins[1].horizontal.max_m, 1e-12);
+  DOUBLES_EQUAL(4.0, bins[2].from_s, 0.0);
+  CHECK_TRUE(std::isinf(bins[2].to_s));
+  LONGS_EQUAL(5, bins[2].rows);  // ages 4 .. 6
+  DOUBLES_EQUAL(1.2, bins[2].horizontal.max_m, 1e-12);
+  // An empty bin is left out: bins of 0.25 s see only ages on the half second.
+  const std::vector<tools::FixAgeBin> fine = tools::errorByFixAge(e, 0.25, 100);
+  LONGS_EQUAL(12, fine.size());
+  DOUBLES_EQUAL(0.5, fine[0].from_s, 0.0);
+  // Without fix ages (a TUM trajectory) there is no bin.
+  for (tools::TrajectoryRow& t : traj) t.fix_age_s = -1.0;
+  CHECK_TRUE(tools::evaluate(ref, traj, 0, e, err));
+  LONGS_EQUAL(0, tools::errorByFixAge(e, 1.0, 20).size());
 }

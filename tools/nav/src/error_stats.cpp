@@ -49,7 +49,7 @@ bool evaluate(const std::vector<ReferencePose>& reference, const std::vector<Tra
     }
     const double de = r.p_n_m.x() - ref.p_n_m.x();
     const double dn = r.p_n_m.y() - ref.p_n_m.y();
-    out.series.push_back({r.t_us, de, dn});
+    out.series.push_back({r.t_us, de, dn, r.fix_age_s});
     e.push_back(std::abs(de));
     n.push_back(std::abs(dn));
     h.push_back(std::hypot(de, dn));
@@ -70,6 +70,28 @@ bool evaluate(const std::vector<ReferencePose>& reference, const std::vector<Tra
   out.north = errorStats(n);
   out.horizontal = errorStats(h);
   return true;
+}
+
+std::vector<FixAgeBin> errorByFixAge(const EvalResult& r, double width_s, std::size_t max_bins) {
+  std::vector<std::vector<double>> errors;
+  for (const ErrorSample& x : r.series) {
+    if (!(x.fix_age_s >= 0.0)) continue;
+    const double k = std::floor(x.fix_age_s / width_s);
+    const std::size_t bin = k >= static_cast<double>(max_bins - 1) ? max_bins - 1 : static_cast<std::size_t>(k);
+    if (errors.size() <= bin) errors.resize(bin + 1);
+    errors[bin].push_back(std::hypot(x.e_m, x.n_m));
+  }
+  std::vector<FixAgeBin> out;
+  for (std::size_t i = 0; i < errors.size(); ++i) {
+    if (errors[i].empty()) continue;
+    FixAgeBin b;
+    b.from_s = static_cast<double>(i) * width_s;
+    b.to_s = i + 1 == max_bins ? HUGE_VAL : b.from_s + width_s;
+    b.rows = errors[i].size();
+    b.horizontal = errorStats(errors[i]);
+    out.push_back(b);
+  }
+  return out;
 }
 
 }  // namespace irbnav::tools

@@ -27,6 +27,14 @@ double quantileSorted(const std::vector<double>& sorted, double p);
 struct ErrorSample {
   hal::TimeUs t_us = 0;
   double e_m = 0.0, n_m = 0.0;  ///< Signed: estimate − reference.
+  double fix_age_s = -1.0;      ///< The row's fix age; negative when it has none (before any fix, TUM rows).
+};
+
+/// The 2D error of the rows whose fix age lies in [from_s, to_s): how the error grows between fixes.
+struct FixAgeBin {
+  double from_s = 0.0, to_s = 0.0;
+  std::size_t rows = 0;
+  ErrorStats horizontal;
 };
 
 struct EvalResult {
@@ -45,6 +53,10 @@ struct EvalResult {
   }
   std::vector<ErrorSample> series;     ///< Every used row (for plots).
 };
+
+/// The used rows with a fix age in bins of width_s (> 0) from 0: one bin per width up to the largest age seen, the
+/// last bin holding every age from (max_bins − 1) × width_s on (to_s infinite). Empty bins are left out.
+std::vector<FixAgeBin> errorByFixAge(const EvalResult& r, double width_s, std::size_t max_bins);
 
 /// False with error when no row can be used.
 bool evaluate(const std::vector<ReferencePose>& reference, const std::vector<TrajectoryRow>& trajectory,
