@@ -64,7 +64,8 @@ target_compile_definitions(irbnav_drivers_tests PRIVATE
   IRBNAV_SHARED_DATA_DIR="${PROJECT_SOURCE_DIR}/../shared/data")
 irbnav_add_test_binary(irbnav_fixlink_tests
   SOURCES unit/drivers/fixlink/fix_datagram_test.cpp unit/drivers/fixlink/fix_ingest_test.cpp
-          unit/drivers/fixlink/clock_offset_estimator_test.cpp
+          unit/drivers/fixlink/clock_offset_estimator_test.cpp unit/drivers/fixlink/hmac_sha256_test.cpp
+          unit/drivers/fixlink/cobs_frame_decoder_test.cpp
   LIBS irbnav_drv_fixlink irbnav_plat_posix)
 irbnav_add_test_binary(irbnav_platform_tests
   SOURCES unit/platform/posix_clock_test.cpp unit/platform/capture_test.cpp unit/platform/phone_recording_test.cpp

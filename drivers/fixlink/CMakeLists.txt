@@ -1,10 +1,14 @@
 # irbnav_drv_fixlink: the IRB fix link's protocol (docs/formats.md, "Fix datagrams"): the authenticated fix datagram's codec and
 # the admission policy (replay window, capture-time bound, rate limit), over irbnav_hal only. The MAC is a
-# hal::MessageAuthenticator implemented in platform/ (HMAC-SHA256 over nettle on the rig).
+# hal::MessageAuthenticator: HMAC-SHA256 over nettle on the host (platform/posix), the portable one here
+# (hmac_sha256.hpp, sha256.hpp) on the firmware.
 add_library(irbnav_drv_fixlink STATIC
   src/clock_offset_estimator.cpp
+  src/cobs_frame_decoder.cpp
   src/fix_datagram.cpp
   src/fix_ingest.cpp
+  src/hmac_sha256.cpp
+  src/sha256.cpp
 )
 add_library(irbnav::drv_fixlink ALIAS irbnav_drv_fixlink)
 target_include_directories(irbnav_drv_fixlink PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
