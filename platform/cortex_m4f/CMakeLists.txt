@@ -38,7 +38,8 @@ find_program(IRBNAV_QEMU_SYSTEM_ARM qemu-system-arm)
 
 irbnav_m4_image(irbnav_firmware SPECS nosys.specs SOURCES app/firmware_main.cpp)
 irbnav_strict(irbnav_firmware)
-irbnav_m4_image(irbnav_selftest SPECS rdimon.specs SOURCES app/selftest_main.cpp)
+irbnav_m4_image(irbnav_selftest SPECS rdimon.specs SOURCES app/selftest_main.cpp app/fix_link_check.cpp)
+target_link_libraries(irbnav_selftest PRIVATE irbnav_drv_fixlink)
 target_compile_definitions(irbnav_selftest PRIVATE IRBNAV_M4_STACK_RESERVE=${IRBNAV_M4_STACK_RESERVE}u)
 irbnav_m4_image(irbnav_uart_bench SPECS rdimon.specs SOURCES app/uart_bench_main.cpp)
 irbnav_m4_image(irbnav_planted_heap SPECS nosys.specs SOURCES app/firmware_main.cpp app/planted_heap.cpp)
@@ -61,7 +62,7 @@ if(IRBNAV_QEMU_SYSTEM_ARM)
            COMMAND ${IRBNAV_QEMU_SYSTEM_ARM} -M mps2-an386 -cpu cortex-m4 -nographic -monitor none -serial none
                    -semihosting-config enable=on,target=native -kernel $<TARGET_FILE:irbnav_selftest>)
   set_tests_properties(firmware_selftest_qemu_mps2_an386 PROPERTIES TIMEOUT 300 RUN_SERIAL TRUE
-                       PASS_REGULAR_EXPRESSION "9 passed, 0 failed")
+                       PASS_REGULAR_EXPRESSION "10 passed, 0 failed")
   # The receive path on the board: the real capture's bytes into UART0, through the RX interrupt and the
   # GX3-35 driver (app/uart_bench_main.cpp). Its figures are the capture's (docs/mip-protocol.md §5.1).
   add_test(NAME firmware_uart0_receives_the_real_capture_qemu

@@ -1,6 +1,7 @@
 // The Cortex-M4F self-test image: runs the float strapdown on closed-form synthetic motion, the paper's
-// navigator, and the firmware's own composition (rig_navigators.hpp: the error-state filter beside the
-// paper's navigator on one sample history, sized for a 7 s horizon) on the target's own FPU, and reports
+// navigator, the fix link's HMAC and framing (fix_link_check.hpp), and the firmware's own composition
+// (rig_navigators.hpp: the error-state filter beside the paper's navigator on one sample history, sized for
+// a 7 s horizon) on the target's own FPU, and reports
 // through semihosting. It also measures the stack's peak (painted before the checks) against the
 // firmware's stack reserve. qemu-system-arm's exit code is main's return value: the number of failed
 // checks. The strapdown bounds are those of the host tests (test/unit/core/strapdown_test.cpp), float.
@@ -17,6 +18,7 @@
 #include "irbnav/core/sensor_error_model.hpp"
 #include "irbnav/core/so3.hpp"
 #include "irbnav/core/strapdown_check.hpp"
+#include "fix_link_check.hpp"
 #include "rig_navigators.hpp"
 
 extern "C" void initialise_monitor_handles(void);
@@ -337,6 +339,7 @@ int main() {
     check("walk 60 s increments", SyntheticMotion::handheldWalk(), ImuKind::kIncrement, 60.0, 0.06, 3e-5);
   });
   measured("navigator", [] { checkNavigator(); });
+  measured("fix link", [] { (irbnav::platform::cortex_m4f::checkFixLinkOnTarget() ? g_passed : g_failed) += 1; });
   const std::uint32_t before_rig = g_stack_peak;
   const char* const before_rig_check = g_stack_peak_check;
   g_stack_peak = 0;
