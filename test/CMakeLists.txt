@@ -39,7 +39,7 @@ irbnav_add_test_binary(irbnav_support_tests
           unit/support/scripted_byte_stream_test.cpp unit/support/emulated_gx3_port_test.cpp
   LIBS irbnav_core irbnav_drv_gx3)
 irbnav_add_test_binary(irbnav_core_tests
-  SOURCES unit/hal/plausibility_test.cpp unit/core/so3_test.cpp unit/core/gravity_test.cpp unit/core/synthetic_motion_test.cpp
+  SOURCES unit/hal/plausibility_test.cpp unit/hal/time_test.cpp unit/core/so3_test.cpp unit/core/gravity_test.cpp unit/core/synthetic_motion_test.cpp
           unit/core/strapdown_test.cpp unit/core/strapdown_outputs_test.cpp unit/core/error_state_filter_test.cpp unit/core/fix_lever_arm_test.cpp unit/core/measurement_update_test.cpp unit/core/aid_sources_test.cpp unit/core/horizontal_radius_test.cpp unit/core/fix_noise_test.cpp unit/core/carrying_mode_test.cpp unit/core/step_detector_test.cpp unit/core/filter_navigator_test.cpp unit/core/shared_sample_feed_test.cpp
           unit/core/strapdown_status_test.cpp unit/core/strapdown_heap_test.cpp
           unit/core/navigator_test.cpp unit/core/navigator_heap_test.cpp unit/core/drift_estimator_test.cpp

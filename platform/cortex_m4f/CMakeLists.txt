@@ -36,6 +36,10 @@ find_program(CMAKE_SIZE arm-none-eabi-size REQUIRED)
 find_program(IRBNAV_M4_NM arm-none-eabi-nm REQUIRED)
 find_program(IRBNAV_QEMU_SYSTEM_ARM qemu-system-arm)
 
+# The fix link's pre-shared key, compiled into the images that take fixes on UART1 (docs/firmware.md, "The fix
+# link on UART1"). The default is the bench's key, published in this file: give a rig its own.
+set(IRBNAV_M4_FIX_KEY_HEX "8f1c2a7d4e5b6c3d9a0b1c2d3e4f5a6b7c8d9e0f1a2b3c4d5e6f708192a3b4c5" CACHE STRING
+    "The fix link's key for the firmware, 32-128 hex digits")
 irbnav_m4_image(irbnav_firmware SPECS nosys.specs SOURCES app/firmware_main.cpp)
 irbnav_strict(irbnav_firmware)
 irbnav_m4_image(irbnav_selftest SPECS rdimon.specs SOURCES app/selftest_main.cpp app/fix_link_check.cpp)
@@ -43,6 +47,10 @@ target_link_libraries(irbnav_selftest PRIVATE irbnav_drv_fixlink)
 target_compile_definitions(irbnav_selftest PRIVATE IRBNAV_M4_STACK_RESERVE=${IRBNAV_M4_STACK_RESERVE}u)
 irbnav_m4_image(irbnav_uart_bench SPECS rdimon.specs SOURCES app/uart_bench_main.cpp)
 irbnav_m4_image(irbnav_planted_heap SPECS nosys.specs SOURCES app/firmware_main.cpp app/planted_heap.cpp)
+foreach(image irbnav_firmware irbnav_planted_heap irbnav_uart_bench)
+  target_link_libraries(${image} PRIVATE irbnav_drv_fixlink)
+  target_compile_definitions(${image} PRIVATE IRBNAV_M4_FIX_KEY_HEX="${IRBNAV_M4_FIX_KEY_HEX}")
+endforeach()
 # Keep the planted allocation even though nothing calls it.
 target_link_options(irbnav_planted_heap PRIVATE -Wl,--undefined=irbnavPlantedAllocation)
 
@@ -64,13 +72,15 @@ if(IRBNAV_QEMU_SYSTEM_ARM)
   set_tests_properties(firmware_selftest_qemu_mps2_an386 PROPERTIES TIMEOUT 300 RUN_SERIAL TRUE
                        PASS_REGULAR_EXPRESSION "10 passed, 0 failed")
   # The receive path on the board: the real capture's bytes into UART0, through the RX interrupt and the
-  # GX3-35 driver (app/uart_bench_main.cpp). Its figures are the capture's (docs/mip-protocol.md §5.1).
-  add_test(NAME firmware_uart0_receives_the_real_capture_qemu
+  # GX3-35 driver (app/uart_bench_main.cpp), its figures the capture's (docs/mip-protocol.md §5.1); and the fix
+  # link's frames into UART1, each verdict counted as fix_frames.py, which wrote them, says it must be.
+  add_test(NAME firmware_uarts_receive_the_capture_and_the_fixes_qemu
            COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/uart_bench.sh ${IRBNAV_QEMU_SYSTEM_ARM} $<TARGET_FILE:irbnav_uart_bench>
-                   ${PROJECT_SOURCE_DIR}/../shared/data/microstrain/mip_data.bin)
-  set_tests_properties(firmware_uart0_receives_the_real_capture_qemu PROPERTIES TIMEOUT 300 RUN_SERIAL TRUE
+                   ${PROJECT_SOURCE_DIR}/../shared/data/microstrain/mip_data.bin ${IRBNAV_M4_FIX_KEY_HEX})
+  set_tests_properties(firmware_uarts_receive_the_capture_and_the_fixes_qemu PROPERTIES TIMEOUT 300 RUN_SERIAL TRUE
                        SKIP_RETURN_CODE 77
-                       PASS_REGULAR_EXPRESSION "uart0: 368940 bytes received, [1-9][0-9]* times held \\(ring full\\), 0 overruns, 0 ring overruns\nframing: 8384 packets, 0 checksum failures, 0 bytes skipped\ndecoder: 7157 AHRS packets, 4473 IMU samples, 4473 polled, 0 dropped.*uart bench: 0 failed")
+                       PASS_REGULAR_EXPRESSION "uart0: 368940 bytes received, [1-9][0-9]* times held \\(ring full\\), 0 overruns, 0 ring overruns\nframing: 8384 packets, 0 checksum failures, 0 bytes skipped\ndecoder: 7157 AHRS packets, 4473 IMU samples, 4473 polled, 0 dropped \\(source ring full\\), 0 arrival times out of order.*uart bench: 0 failed
+expected fix link")
 else()
   message(WARNING "qemu-system-arm not found: the firmware self-test will not run (scripts/install-deps.sh)")
 endif()

@@ -1,12 +1,29 @@
 #!/usr/bin/env bash
-# uart_bench.sh QEMU IMAGE CAPTURE: runs the UART bench image on the emulated MPS2 AN386 with CAPTURE (a GX3-35
-# MIP byte stream) behind UART0, and prints what the image reports. Exit 77 (ctest: skipped) when the capture
-# is absent (../shared/data beside the checkout), else the image's exit code (its failed checks).
+# uart_bench.sh QEMU IMAGE CAPTURE KEY_HEX: runs the UART bench image on the emulated MPS2 AN386 with CAPTURE (a
+# GX3-35 MIP byte stream) behind UART0 and a fix-link line behind UART1 (fix_frames.py: signed frames and
+# hostile ones, under the image's compiled-in key KEY_HEX, through a FIFO: qemu's pipe chardev), and prints
+# what the image reports. Fails unless the image counts each fix-link verdict as fix_frames.py says it must.
+# Exit 77 (ctest: skipped) when the capture is absent (../shared/data beside the checkout), else the image's
+# exit code (its failed checks) or 1.
 set -u
-qemu=$1 image=$2 capture=$3
+qemu=$1 image=$2 capture=$3 key=$4
 if [ ! -r "$capture" ]; then
   echo "uart_bench.sh: SKIPPED: $capture not found (the shared recordings are beside the checkout)"
   exit 77
 fi
-exec timeout 240 "$qemu" -M mps2-an386 -cpu cortex-m4 -nographic -monitor none -chardev stdio,id=uart0 \
-  -serial chardev:uart0 -semihosting-config enable=on,target=native -kernel "$image" < "$capture"
+here=$(cd "$(dirname "$0")" && pwd)
+tmp=$(mktemp -d)
+trap 'rm -rf "$tmp"' EXIT
+expected=$(/usr/bin/python3 "$here/fix_frames.py" "$key" "$tmp/frames.bin") || exit 1
+# qemu's pipe chardev reads uart1.in and writes uart1.out. This shell holds both FIFOs open (read-write opens
+# do not block), so the frames wait in uart1.in until qemu reads them and the line never hangs up.
+mkfifo "$tmp/uart1.in" "$tmp/uart1.out"
+exec 3<>"$tmp/uart1.in" 4<>"$tmp/uart1.out"
+cat "$tmp/frames.bin" >&3
+timeout 240 "$qemu" -M mps2-an386 -cpu cortex-m4 -nographic -monitor none -chardev stdio,id=uart0 \
+  -chardev pipe,id=uart1,path="$tmp/uart1" -serial chardev:uart0 -serial chardev:uart1 \
+  -semihosting-config enable=on,target=native -kernel "$image" < "$capture" | tee "$tmp/out.txt"
+rc=${PIPESTATUS[0]}
+echo "expected $expected"
+grep -qxF "$expected" "$tmp/out.txt" || { echo "uart_bench.sh: the fix link's counts differ from the line's"; exit 1; }
+exit "$rc"

@@ -4,7 +4,9 @@
 // into samples (drivers/gx3/gx3_imu_source.hpp), exactly as in the firmware image. Once the stream has been
 // quiet for 0.5 s (or nothing came for 20 s), it reports through semihosting what the UART, the framing and
 // the decoder counted, and exits with the number of failed checks: bytes received, no byte lost in the
-// UART or the ring, packets framed, and the ring's flow control exercised by the loop's stalls.
+// UART or the ring, packets framed, and the ring's flow control exercised by the loop's stalls. UART1 takes
+// the fix link's frames at the same time (fix_uart_link.hpp, fed by fix_frames.py): it reports each verdict's
+// count, which uart_bench.sh compares with what the frames' writer says they must be.
 #include <cstdint>
 #include <cstdio>
 #include <cstdlib>
@@ -13,6 +15,7 @@
 #include "../board/systick_clock.hpp"
 #include "../board/uart_byte_stream.hpp"
 #include "irbnav/drivers/gx3/gx3_imu_source.hpp"
+#include "fix_uart_link.hpp"
 #include "irbnav/hal/clock.hpp"
 
 extern "C" void initialise_monitor_handles(void);
@@ -23,10 +26,28 @@ namespace {
 
 namespace m4 = irbnav::platform::cortex_m4f;
 
-m4::UartRxRing g_rx;  // .bss
+m4::UartRxRing<256> g_rx;  // .bss
 m4::UartByteStream g_stream(g_rx);
 m4::CmsdkUart g_uart0(m4::kUart0Base, m4::kUart0RxIrq, g_stream);
 irbnav::drivers::gx3::Gx3ImuSource g_imu(g_stream, irbnav::hal::monotonicNow);
+
+// UART1: the fix link as in the firmware, but admitting any capture time and rate: the bench's frames come
+// from a file at the line's full speed, stamped with the sender's own times (fix_frames.py).
+irbnav::drivers::fixlink::FixIngestConfig benchFixConfig() {
+  irbnav::drivers::fixlink::FixIngestConfig c;
+  c.clock = irbnav::drivers::fixlink::SenderClock::kFixed;
+  c.max_age_us = 3600 * irbnav::hal::kUsPerS;
+  c.max_ahead_us = 3600 * irbnav::hal::kUsPerS;
+  c.rate_hz = 100'000;
+  c.burst = 100'000;
+  return c;
+}
+m4::UartRxRing<128> g_fix_rx;  // .bss
+m4::FixUartLink g_fix_link(g_fix_rx, benchFixConfig());
+struct FixCounter {
+  std::uint32_t pushed = 0;
+  void pushFix(const irbnav::hal::AbsoluteFix&) { ++pushed; }
+} g_fix_sink;
 
 constexpr irbnav::hal::DurationUs kQuietUs = 500'000;
 constexpr irbnav::hal::DurationUs kNothingUs = 20'000'000;
@@ -36,16 +57,22 @@ constexpr std::uint32_t kBaud = 115'200u;
 }  // namespace
 
 extern "C" void Uart0Rx_Handler(void) { g_uart0.onRxInterrupt(); }
+extern "C" void Uart1Rx_Handler(void) { g_fix_link.onRxInterrupt(); }
 
 int main() {
   m4::startSysTick(kCoreHz);
+  const irbnav::hal::TimeUs t_start = irbnav::hal::monotonicNow();  // before the first byte can arrive
   g_uart0.start(kCoreHz / kBaud);
-  const irbnav::hal::TimeUs t_start = irbnav::hal::monotonicNow();
+  g_fix_link.start(kCoreHz / kBaud);
   irbnav::hal::TimeUs t_last = t_start;
-  std::uint32_t last_bytes = 0, samples = 0;
+  std::uint32_t last_bytes = 0, samples = 0, bad_times = 0;
+  irbnav::hal::TimeUs t_prev_rx = t_start;
   for (;;) {
     irbnav::hal::ImuSample s;
     while (g_imu.poll(s) == irbnav::hal::Status::kOk) {
+      // Each sample's arrival, widened from the ring's 32-bit times, lies between the previous one's and now.
+      if (s.t_rx_us < t_prev_rx || s.t_rx_us > irbnav::hal::monotonicNow()) ++bad_times;
+      t_prev_rx = s.t_rx_us;
       // Every 1,000th sample the loop stalls 30 ms, as a long replay step would: the ring (256 B) fills, the
       // handler holds the UART's byte and masks itself, and service() resumes it; no byte may be lost.
       if (++samples % 1000 == 0) {
@@ -55,6 +82,7 @@ int main() {
       }
     }
     g_uart0.service();
+    g_fix_link.poll(g_fix_sink);
     const irbnav::hal::TimeUs now = irbnav::hal::monotonicNow();
     const std::uint32_t bytes = g_uart0.counters().rx_bytes;
     if (bytes != last_bytes) {
@@ -72,13 +100,33 @@ int main() {
               static_cast<unsigned long>(f.packets), static_cast<unsigned long>(f.checksum_failures),
               static_cast<unsigned long>(f.bytes_skipped));
   const irbnav::drivers::gx3::Gx3DecodeCounters& d = g_imu.decoder().counters();
-  std::printf("decoder: %lu AHRS packets, %lu IMU samples, %lu polled, %lu dropped (source ring full)\n",
+  std::printf("decoder: %lu AHRS packets, %lu IMU samples, %lu polled, %lu dropped (source ring full), %lu arrival "
+              "times out of order or ahead of the clock\n",
               static_cast<unsigned long>(d.ahrs_packets), static_cast<unsigned long>(d.imu_samples),
-              static_cast<unsigned long>(samples), static_cast<unsigned long>(g_imu.dropped()));
+              static_cast<unsigned long>(samples), static_cast<unsigned long>(g_imu.dropped()),
+              static_cast<unsigned long>(bad_times));
+  namespace fl = irbnav::drivers::fixlink;
+  const fl::FixIngest& in = g_fix_link.link().ingest();
+  const auto count = [&](fl::IngestVerdict v) { return static_cast<unsigned long>(in.count(v)); };
+  std::printf("fix link: %lu bytes, %lu accepted, %lu bad tag, %lu replayed, %lu bad length, %lu bad version, "
+              "%lu implausible, %lu malformed, %lu oversize\n",
+              static_cast<unsigned long>(g_fix_link.link().frames().bytes), count(fl::IngestVerdict::kAccepted),
+              count(fl::IngestVerdict::kBadTag), count(fl::IngestVerdict::kReplayed),
+              count(fl::IngestVerdict::kBadLength), count(fl::IngestVerdict::kBadVersion),
+              count(fl::IngestVerdict::kImplausible),
+              static_cast<unsigned long>(g_fix_link.link().frames().malformed),
+              static_cast<unsigned long>(g_fix_link.link().frames().oversize));
+  std::printf("uart1: %lu bytes received, %lu times held, %lu overruns, %lu ring overruns; %lu fixes pushed\n",
+              static_cast<unsigned long>(g_fix_link.uart().rx_bytes), static_cast<unsigned long>(g_fix_link.uart().rx_held),
+              static_cast<unsigned long>(g_fix_link.uart().rx_overruns),
+              static_cast<unsigned long>(g_fix_link.ringOverruns()), static_cast<unsigned long>(g_fix_sink.pushed));
   int failed = 0;
+  failed += g_fix_sink.pushed != in.count(fl::IngestVerdict::kAccepted) ? 1 : 0;
+  failed += g_fix_link.uart().rx_overruns != 0 || g_fix_link.ringOverruns() != 0 ? 1 : 0;
   failed += u.rx_bytes == 0 ? 1 : 0;
   failed += u.rx_overruns != 0 || g_stream.rxOverruns() != 0 ? 1 : 0;
   failed += f.packets == 0 ? 1 : 0;
+  failed += bad_times != 0 ? 1 : 0;
   failed += u.rx_held == 0 ? 1 : 0;  // the stalls must have filled the ring: the flow control was exercised
   std::printf("uart bench: %d failed\n", failed);
   return failed;

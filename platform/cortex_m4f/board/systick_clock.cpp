@@ -6,6 +6,8 @@ namespace {
 volatile std::uint32_t* const kSystCsr = reinterpret_cast<volatile std::uint32_t*>(0xE000E010u);
 volatile std::uint32_t* const kSystRvr = reinterpret_cast<volatile std::uint32_t*>(0xE000E014u);
 volatile std::uint32_t* const kSystCvr = reinterpret_cast<volatile std::uint32_t*>(0xE000E018u);
+volatile std::uint32_t* const kScbIcsr = reinterpret_cast<volatile std::uint32_t*>(0xE000ED04u);
+constexpr std::uint32_t kPendStSet = 1u << 26;
 volatile std::uint64_t g_ms = 0;
 std::uint32_t g_ticks_per_ms = 25'000;
 }  // namespace
@@ -26,15 +28,24 @@ void startSysTick(std::uint32_t core_hz) {
 namespace irbnav::hal {
 
 TimeUs monotonicNow() {
-  // Read the millisecond count on both sides of the down-counter to get a consistent pair.
-  std::uint64_t ms;
-  std::uint32_t cvr;
-  do {
-    ms = g_ms;
-    cvr = *kSystCvr;
-  } while (ms != g_ms);
-  const std::uint32_t elapsed = (g_ticks_per_ms - 1u) - cvr;
-  return static_cast<TimeUs>(ms) * 1000 + static_cast<TimeUs>(elapsed * 1000u / g_ticks_per_ms);
+  // The millisecond count and the down-counter, read as a consistent pair. Inside an interrupt handler that
+  // SysTick cannot preempt, the counter may have wrapped with its interrupt still pending (g_ms not yet
+  // counted): ICSR's PENDSTSET says so (ARMv7-M ARM B3.2.4), and the counter read after seeing it is past
+  // the wrap, so the pair is (g_ms + 1, that reading). At thread level a pending SysTick runs at once and
+  // changes g_ms, and the loop reads again.
+  for (;;) {
+    const std::uint64_t ms = g_ms;
+    std::uint32_t cvr = *kSystCvr;
+    std::uint64_t count = ms;
+    if ((*kScbIcsr & kPendStSet) != 0u) {
+      cvr = *kSystCvr;
+      count = ms + 1;
+    }
+    if (g_ms == ms) {
+      const std::uint32_t elapsed = (g_ticks_per_ms - 1u) - cvr;
+      return static_cast<TimeUs>(count) * 1000 + static_cast<TimeUs>(elapsed * 1000u / g_ticks_per_ms);
+    }
+  }
 }
 
 }  // namespace irbnav::hal

@@ -1,32 +1,42 @@
 #include "uart_byte_stream.hpp"
 
+#include <atomic>
+
+#include "irbnav/hal/clock.hpp"
+
 namespace irbnav::platform::cortex_m4f {
 
 void UartByteStream::onRxByte(std::uint8_t byte, hal::TimeUs t_rx_us) {
-  const std::size_t head = ring_.head;
-  const std::size_t next = (head + 1) % UartRxRing::kCapacity;
-  if (next == ring_.tail) {
-    ++ring_.overruns;
+  const std::size_t head = state_.head;
+  const std::size_t n = next(head);
+  if (n == state_.tail) {
+    ++state_.overruns;
     return;
   }
-  ring_.bytes[head] = byte;
-  ring_.t_rx_us[head] = t_rx_us;
-  ring_.head = next;
+  bytes_[head] = byte;
+  t_rx_low_us_[head] = hal::timeLow32Us(t_rx_us);
+  // The slot is written before the index that hands it over (a compiler barrier: one core, the ISR and the
+  // loop on it, so the hardware keeps the order; volatile alone does not order the plain stores around it).
+  std::atomic_signal_fence(std::memory_order_release);
+  state_.head = n;
 }
 
 hal::ReadResult UartByteStream::read(std::span<std::uint8_t> dst, hal::DurationUs /*timeout_us*/) {
   hal::ReadResult r;
-  std::size_t tail = ring_.tail;
-  if (tail == ring_.head) {
+  std::size_t tail = state_.tail;
+  const std::size_t head = state_.head;
+  std::atomic_signal_fence(std::memory_order_acquire);  // the slots up to head are read after head
+  if (tail == head) {
     r.status = hal::Status::kTimeout;
     return r;
   }
-  r.t_rx_us = ring_.t_rx_us[tail];
-  while (r.count < dst.size() && tail != ring_.head) {
-    dst[r.count++] = ring_.bytes[tail];
-    tail = (tail + 1) % UartRxRing::kCapacity;
+  r.t_rx_us = hal::widenTimeLow32Us(t_rx_low_us_[tail], hal::monotonicNow());
+  while (r.count < dst.size() && tail != head) {
+    dst[r.count++] = bytes_[tail];
+    tail = next(tail);
   }
-  ring_.tail = tail;
+  std::atomic_signal_fence(std::memory_order_release);  // the slots are read before they are given back
+  state_.tail = tail;
   return r;
 }
 

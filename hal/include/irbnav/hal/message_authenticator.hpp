@@ -5,6 +5,9 @@
 /// Debian-packaged library, in platform/posix (hmac_sha256_authenticator.hpp); nothing above the platform
 /// sees the library or the key.
 /// Tags are the first kTagBytes of the MAC. verify() compares in constant time. Never allocates.
+/// The destructor is protected and non-virtual, as for ByteStream (hal/byte_stream.hpp): nothing deletes an
+/// authenticator through this interface, and a virtual one would link the heap's operator delete into the
+/// firmware.
 
 #include <cstddef>
 #include <cstdint>
@@ -16,13 +19,13 @@ class MessageAuthenticator {
  public:
   static constexpr std::size_t kTagBytes = 16;  ///< 128 bits of HMAC-SHA256 (RFC 2104 §5 truncation).
 
-  virtual ~MessageAuthenticator() = default;
   /// Writes the tag of `message`.
   virtual void sign(std::span<const std::uint8_t> message, std::span<std::uint8_t, kTagBytes> tag) const = 0;
   /// True when `tag` is the tag of `message` (constant time in the tag's bytes).
   virtual bool verify(std::span<const std::uint8_t> message, std::span<const std::uint8_t, kTagBytes> tag) const = 0;
 
  protected:
+  ~MessageAuthenticator() = default;
   MessageAuthenticator() = default;
   MessageAuthenticator(const MessageAuthenticator&) = default;
   MessageAuthenticator& operator=(const MessageAuthenticator&) = default;

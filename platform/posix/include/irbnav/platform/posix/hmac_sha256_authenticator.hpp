@@ -34,7 +34,7 @@ class HmacSha256Authenticator final : public hal::MessageAuthenticator {
  public:
   /// Precondition: key.size in [kFixKeyMinBytes, kFixKeyMaxBytes].
   explicit HmacSha256Authenticator(const FixKey& key);
-  ~HmacSha256Authenticator() override;
+  ~HmacSha256Authenticator();
   HmacSha256Authenticator(const HmacSha256Authenticator&) = delete;
   HmacSha256Authenticator& operator=(const HmacSha256Authenticator&) = delete;
 
