@@ -12,26 +12,15 @@
 #include <string>
 
 #include "CppUTest/TestHarness.h"
+#include "test_bytes.hpp"
 
 using irbnav::platform::posix::FixKey;
 using irbnav::platform::posix::HmacSha256Authenticator;
 using irbnav::platform::posix::loadFixKeyFile;
+using irbnav::test::bytesOf;
+using irbnav::test::hex;
 
 namespace {
-
-std::string hex(std::span<const std::uint8_t> b) {
-  std::string s;
-  char buf[3];
-  for (std::uint8_t x : b) {
-    std::snprintf(buf, sizeof buf, "%02x", x);
-    s += buf;
-  }
-  return s;
-}
-
-std::span<const std::uint8_t> bytesOf(const char* text) {
-  return {reinterpret_cast<const std::uint8_t*>(text), std::strlen(text)};
-}
 
 struct TempKeyFile {
   std::string path;

@@ -10,25 +10,14 @@
 
 #include "CppUTest/TestHarness.h"
 #include "irbnav/platform/posix/hmac_sha256_authenticator.hpp"
+#include "test_bytes.hpp"
 
 using irbnav::drivers::fixlink::HmacSha256;
 using irbnav::drivers::fixlink::Sha256;
+using irbnav::test::bytesOf;
+using irbnav::test::hex;
 
 namespace {
-
-std::string hex(std::span<const std::uint8_t> b) {
-  std::string s;
-  char buf[3];
-  for (std::uint8_t x : b) {
-    std::snprintf(buf, sizeof buf, "%02x", x);
-    s += buf;
-  }
-  return s;
-}
-
-std::span<const std::uint8_t> bytesOf(const char* text) {
-  return {reinterpret_cast<const std::uint8_t*>(text), std::strlen(text)};
-}
 
 std::string sha256Hex(std::span<const std::uint8_t> data) {
   Sha256 h;
