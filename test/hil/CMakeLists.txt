@@ -41,6 +41,14 @@ if(IRBNAV_BUILD_TOOLS)
            COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/rig_emulated.sh $<TARGET_FILE:irbnav> $<TARGET_FILE:irbnav_pty_modem_shim>)
   set_tests_properties(irbnav_hil_rig_emulated PROPERTIES TIMEOUT 180 LABELS hil-emulated RUN_SERIAL TRUE
                        ENVIRONMENT "ASAN_OPTIONS=verify_asan_link_order=0")
+  # send-fix on a serial line (the firmware's UART1): its COBS frames read back at a pty's master and judged by
+  # an implementation of their own.
+  add_test(NAME irbnav_hil_send_fix_serial
+           COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/send_fix_serial.py
+                   $<TARGET_FILE:irbnav_pty_modem_shim> $<TARGET_FILE:irbnav> ${CMAKE_CROSSCOMPILING_EMULATOR})
+  set_tests_properties(irbnav_hil_send_fix_serial PROPERTIES TIMEOUT 60 LABELS hil-emulated RUN_SERIAL TRUE
+                       PASS_REGULAR_EXPRESSION "send_fix_serial: ok"
+                       ENVIRONMENT "ASAN_OPTIONS=verify_asan_link_order=0")
   add_test(NAME irbnav_hil_device COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/hil_device.sh $<TARGET_FILE:irbnav>)
   set_tests_properties(irbnav_hil_device PROPERTIES TIMEOUT 300 LABELS hil-device SKIP_RETURN_CODE 77)
 endif()

@@ -1,6 +1,7 @@
 // `irbnav send-fix`: fixes from a CSV as signed fix datagrams (docs/formats.md), each sent at its arrival
-// time in real time, stamped by a sender clock that may be offset and drift (to test the rig's estimate),
-// with forged, replayed, implausible and malformed datagrams on request (the bench test's attacks).
+// time in real time, by UDP, a Unix socket or a serial line (COBS frames), stamped by a sender clock that may
+// be offset and drift (to test the rig's estimate), with forged, replayed, implausible and malformed datagrams
+// on request (the bench test's attacks).
 #include <chrono>
 #include <cmath>
 #include <limits>
@@ -12,11 +13,13 @@
 #include <fmt/format.h>
 
 #include "commands.hpp"
+#include "irbnav/drivers/fixlink/cobs_frame_decoder.hpp"
 #include "irbnav/drivers/fixlink/fix_datagram.hpp"
 #include "irbnav/hal/clock.hpp"
 #include "irbnav/platform/posix/datagram_socket.hpp"
 #include "irbnav/platform/posix/hmac_sha256_authenticator.hpp"
 #include "irbnav/platform/posix/pseudo_terminal.hpp"
+#include "irbnav/platform/posix/serial_port.hpp"
 #include "irbnav/tools/nav_files.hpp"
 
 namespace irbnav::tools {
@@ -30,6 +33,7 @@ struct SendFixOptions {
   std::string fixes;
   std::string key;
   std::string to = "127.0.0.1:5600";
+  std::uint32_t baud = 115'200;
   std::int64_t t0_mono_us = INT64_MIN;
   double start_at_s = std::numeric_limits<double>::quiet_NaN();
   double clock_offset_s = 0.0;
@@ -56,9 +60,19 @@ int runSendFix(const SendFixOptions& o) {
   px::FixKey wrong = key;
   wrong.bytes[0] ^= 0x5A;  // the forger's key: one byte off
   const px::HmacSha256Authenticator forger(wrong);
+  // A serial line (the firmware's UART1) takes each datagram as a COBS frame (docs/formats.md, "Fix frames on
+  // a serial line"); a socket takes it as one datagram.
+  const std::string serial_prefix = "serial:";
+  const bool serial = o.to.rfind(serial_prefix, 0) == 0;
+  px::SerialPort port;
   px::DatagramEndpoint to;
   px::DatagramSocket sock;
-  if (!px::parseDatagramEndpoint(o.to, to, err) || !sock.connect(to, err)) {
+  if (serial) {
+    if (!port.open(o.to.substr(serial_prefix.size()), o.baud)) {
+      fmt::print(stderr, "irbnav send-fix: {}\n", port.error());
+      return 1;
+    }
+  } else if (!px::parseDatagramEndpoint(o.to, to, err) || !sock.connect(to, err)) {
     fmt::print(stderr, "irbnav send-fix: {}\n", err);
     return 1;
   }
@@ -82,7 +96,13 @@ int runSendFix(const SendFixOptions& o) {
   bool have_previous = false;
   hal::DurationUs worst_late_us = 0;
   auto transmit = [&](std::span<const std::uint8_t> d) {
-    if (!sock.send(d)) ++failed;
+    if (!serial) {
+      if (!sock.send(d)) ++failed;
+      return;
+    }
+    std::array<std::uint8_t, fl::kFixFrameBytes> frame{};
+    const std::size_t n = fl::encodeCobsFrame(d, frame);
+    if (port.write(std::span<const std::uint8_t>(frame.data(), n)) != hal::Status::kOk) ++failed;
   };
   for (std::size_t i = 0; i < fixes.size() && !px::interruptRequested(); ++i) {
     const hal::AbsoluteFix& f = fixes[i];
@@ -160,7 +180,13 @@ CommandAction addSendFixCommand(CLI::App& app) {
   CLI::App* cmd = app.add_subcommand("send-fix", "Send fixes from a CSV as signed fix datagrams, each at its arrival time");
   cmd->add_option("--fixes", o->fixes, "Fixes CSV (docs/formats.md): each is sent at its t_arrival_s")->required();
   cmd->add_option("--key", o->key, "The pre-shared key file (hex digits, mode 0600)")->required();
-  cmd->add_option("--to", o->to, "Where to send: HOST:PORT or unix:PATH")->capture_default_str();
+  cmd->add_option("--to", o->to,
+                  "Where to send: HOST:PORT or unix:PATH (datagrams), or serial:PATH (a serial port, each datagram a "
+                  "COBS frame: the firmware's UART1)")
+      ->capture_default_str();
+  cmd->add_option("--baud", o->baud, "serial: the line's rate, baud")
+      ->check(CLI::Range(1'200u, 4'000'000u))
+      ->capture_default_str();
   cmd->add_option("--t0-mono-us", o->t0_mono_us,
                   "This machine's CLOCK_MONOTONIC, µs, at the CSV's t = 0 (default: the first fix goes at once)");
   cmd->add_option("--start-at-s", o->start_at_s, "The CSV's time that is now, s (e.g. 0: its t = 0 is when send-fix starts)")
