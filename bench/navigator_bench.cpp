@@ -67,16 +67,7 @@ void fixArrival(benchmark::State& state, int rate_hz, irbnav::hal::DurationUs la
   auto feedUntil = [&](irbnav::hal::TimeUs t) {
     while (imu.timeOf(k) <= t) rig->nav.onImu(imu.sample(k++));
   };
-  auto fixAt = [&](irbnav::hal::TimeUs tc) {
-    const irbnav::core::MotionTruth tr = motion.at(irbnav::hal::durationToSeconds(tc), irbnav::core::kStandardGravityMps2);
-    irbnav::hal::AbsoluteFix f;
-    f.t_meas_us = tc;
-    f.t_rx_us = tc + latency_us;
-    f.p_n_m = {tr.p_n_m.x(), tr.p_n_m.y(), tr.p_n_m.z()};
-    f.q_nb = {tr.q_nb.w(), tr.q_nb.x(), tr.q_nb.y(), tr.q_nb.z()};
-    f.has_attitude = true;
-    return f;
-  };
+  auto fixAt = [&](irbnav::hal::TimeUs tc) { return irbnav::core::exactFixOf(motion, tc, latency_us); };
   // Warm up: three fixes so that every later arrival solves the full 6×6 system.
   for (int i = 0; i < 3; ++i) {
     feedUntil(next_capture + latency_us);

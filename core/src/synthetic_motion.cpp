@@ -2,6 +2,8 @@
 
 #include <cmath>
 
+#include "irbnav/core/gravity.hpp"
+
 namespace irbnav::core {
 
 double Harmonic::value(double t) const {
@@ -158,6 +160,17 @@ hal::ImuSample SyntheticImu::sample(std::int64_t k) const {
   }
   s.dt_us = period_us_;
   return s;
+}
+
+hal::AbsoluteFix exactFixOf(const SyntheticMotion& motion, hal::TimeUs t_capture_us, hal::DurationUs latency_us) {
+  const MotionTruth tr = motion.at(hal::durationToSeconds(t_capture_us), kStandardGravityMps2);
+  hal::AbsoluteFix f;
+  f.t_meas_us = t_capture_us;
+  f.t_rx_us = t_capture_us + latency_us;
+  f.p_n_m = {tr.p_n_m.x(), tr.p_n_m.y(), tr.p_n_m.z()};
+  f.q_nb = {tr.q_nb.w(), tr.q_nb.x(), tr.q_nb.y(), tr.q_nb.z()};
+  f.has_attitude = true;
+  return f;
 }
 
 }  // namespace irbnav::core

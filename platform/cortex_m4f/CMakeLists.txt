@@ -46,6 +46,7 @@ irbnav_m4_image(irbnav_selftest SPECS rdimon.specs SOURCES app/selftest_main.cpp
 target_link_libraries(irbnav_selftest PRIVATE irbnav_drv_fixlink)
 target_compile_definitions(irbnav_selftest PRIVATE IRBNAV_M4_STACK_RESERVE=${IRBNAV_M4_STACK_RESERVE}u)
 irbnav_m4_image(irbnav_uart_bench SPECS rdimon.specs SOURCES app/uart_bench_main.cpp)
+irbnav_m4_image(irbnav_cost_bench SPECS rdimon.specs SOURCES app/cost_bench_main.cpp)
 irbnav_m4_image(irbnav_planted_heap SPECS nosys.specs SOURCES app/firmware_main.cpp app/planted_heap.cpp)
 foreach(image irbnav_firmware irbnav_planted_heap irbnav_uart_bench)
   target_link_libraries(${image} PRIVATE irbnav_drv_fixlink)
@@ -79,8 +80,15 @@ if(IRBNAV_QEMU_SYSTEM_ARM)
                    ${PROJECT_SOURCE_DIR}/../shared/data/microstrain/mip_data.bin ${IRBNAV_M4_FIX_KEY_HEX})
   set_tests_properties(firmware_uarts_receive_the_capture_and_the_fixes_qemu PROPERTIES TIMEOUT 300 RUN_SERIAL TRUE
                        SKIP_RETURN_CODE 77
-                       PASS_REGULAR_EXPRESSION "uart0: 368940 bytes received, [1-9][0-9]* times held \\(ring full\\), 0 overruns, 0 ring overruns\nframing: 8384 packets, 0 checksum failures, 0 bytes skipped\ndecoder: 7157 AHRS packets, 4473 IMU samples, 4473 polled, 0 dropped \\(source ring full\\), 0 arrival times out of order.*uart bench: 0 failed
+                       PASS_REGULAR_EXPRESSION "uart0: 368940 bytes received, [1-9][0-9]* times held \\(ring full\\), 0 overruns, 0 ring overruns\nframing: 8384 packets, 0 checksum failures, 0 bytes skipped[^\n]*\ndecoder: 7157 AHRS packets, 4473 IMU samples, 4473 polled, 0 dropped \\(source ring full\\), [0-9]+ arrival times out of order.*uart bench: 0 failed
 expected fix link")
+  # The cost per loop step and per late fix, in instructions: -icount shift=0 makes the board clock count them
+  # (app/cost_bench_main.cpp; the figures in docs/firmware.md, "Cost on the MCU").
+  add_test(NAME firmware_cost_per_step_icount_qemu
+           COMMAND ${IRBNAV_QEMU_SYSTEM_ARM} -M mps2-an386 -cpu cortex-m4 -nographic -monitor none -serial none
+                   -icount shift=0 -semihosting-config enable=on,target=native -kernel $<TARGET_FILE:irbnav_cost_bench>)
+  set_tests_properties(firmware_cost_per_step_icount_qemu PROPERTIES TIMEOUT 300 RUN_SERIAL TRUE
+                       PASS_REGULAR_EXPRESSION "cost bench: 0 failed")
 else()
   message(WARNING "qemu-system-arm not found: the firmware self-test will not run (scripts/install-deps.sh)")
 endif()

@@ -34,9 +34,10 @@ irbnav::platform::cortex_m4f::UartByteStream g_uart(g_uart_rx);
 irbnav::platform::cortex_m4f::CmsdkUart g_uart0(irbnav::platform::cortex_m4f::kUart0Base,
                                                 irbnav::platform::cortex_m4f::kUart0RxIrq, g_uart);
 irbnav::drivers::gx3::Gx3ImuSource g_imu(g_uart, irbnav::hal::monotonicNow);
-// At ~1.5-4 µs per float step on a Cortex-M4F (docs/navigator.md), 1,000 replay steps per navigator per
-// 10 ms loop step leave room for the live step; longer replays are split across loop steps.
-constexpr irbnav::core::NavLoopConfig kLoopConfig{10'000, 10'000, 1'000, 4};
+// A late fix's replay is split across loop steps, kReplayStepsPerLoopStep strapdown steps per navigator in
+// each (rig_navigators.hpp; its cost measured under qemu -icount: docs/firmware.md, "Cost on the MCU").
+constexpr irbnav::core::NavLoopConfig kLoopConfig{10'000, 10'000,
+                                                  irbnav::platform::cortex_m4f::kReplayStepsPerLoopStep, 4};
 irbnav::platform::cortex_m4f::RigNavigators g_rig(irbnav::core::NavigatorConfig{},
                                                   irbnav::core::FilterNavigatorConfig{}, kLoopConfig);
 // UART1 takes the fix link's frames (fix_uart_link.hpp): its fixes go into both navigators' queues.

@@ -13,6 +13,7 @@
 // Producer side: pushFix() from the fix link (an ISR or a second core; one producer). Consumer side:
 // onImu() and step() from the loop. Neither reads a clock: the loop passes its time.
 #include <cstddef>
+#include <cstdint>
 
 #include "irbnav/core/filter_navigator.hpp"
 #include "irbnav/core/fix_history.hpp"
@@ -35,6 +36,12 @@ struct RigSizing {
   static constexpr std::size_t kQueue = 8;
   static_assert(kSamples >= core::historyCapacityFor(kRateHz, kFixIntervalS, kMaxLatencyS, 0.2));
 };
+
+/// Strapdown steps a late fix's replay may take per navigator in one 10 ms loop step (NavLoopConfig's
+/// budget_replay_steps). Measured on the emulated M4 (docs/firmware.md, "Cost on the MCU"): a replayed step
+/// costs about 8,000 instructions, so 10 keep every loop step under 1 ms at 168 MHz, and a 5 s late fix's
+/// replay catches up within about half a second.
+inline constexpr std::uint64_t kReplayStepsPerLoopStep = 10;
 
 class RigNavigators {
  public:

@@ -7,8 +7,9 @@
 /// consumer (main loop); bytes arriving into a full ring are counted in rxOverruns(), never silently lost.
 ///
 /// The ring keeps each arrival time's low 32 bits (µs), 4 bytes a byte instead of 8: read() widens the first
-/// byte's back to the full time against hal::monotonicNow(), exact while the byte is read within 2^32 µs
-/// (71 minutes) of its arrival, which a loop polling every few milliseconds always is.
+/// byte's back to the full time nearest hal::monotonicNow(), exact while the byte is read within 2^31 µs
+/// (35 minutes) of its arrival, which a loop polling every few milliseconds always is; a stamp taken in the
+/// interrupt may be a little ahead of the loop's reading, and widens correctly too.
 #include <array>
 #include <cstddef>
 #include <cstdint>

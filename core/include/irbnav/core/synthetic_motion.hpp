@@ -15,6 +15,7 @@
 #include <cstdint>
 
 #include "irbnav/core/types.hpp"
+#include "irbnav/hal/absolute_fix.hpp"
 #include "irbnav/hal/imu_sample.hpp"
 #include "irbnav/hal/time.hpp"
 
@@ -106,5 +107,9 @@ class SyntheticImu {
   double g_mps2_;
   hal::TimeUs t0_us_;
 };
+
+/// An exact fix of `motion` (position and attitude, no σ given) captured at t_capture_us and arriving
+/// latency_us later; standard gravity. For benchmarks and the target's self-tests.
+hal::AbsoluteFix exactFixOf(const SyntheticMotion& motion, hal::TimeUs t_capture_us, hal::DurationUs latency_us);
 
 }  // namespace irbnav::core

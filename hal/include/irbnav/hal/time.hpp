@@ -32,11 +32,12 @@ constexpr DurationUs secondsToDuration(double t_s) {
 /// The low 32 bits of a time (what a byte ring keeps to halve its times' memory).
 constexpr std::uint32_t timeLow32Us(TimeUs t_us) { return static_cast<std::uint32_t>(static_cast<std::uint64_t>(t_us)); }
 
-/// The full time whose low 32 bits are `low_us`, the latest not after `now_us`: exact when that time lies
-/// within 2^32 µs (71.6 minutes) before now_us.
+/// The full time whose low 32 bits are `low_us`, the nearest to `now_us`: exact when that time lies within
+/// 2^31 µs (35.8 minutes) of now_us, before or after it (a time stamped by another clock read, in an interrupt,
+/// may be a little ahead of the reader's now).
 constexpr TimeUs widenTimeLow32Us(std::uint32_t low_us, TimeUs now_us) {
-  const std::uint32_t age_us = timeLow32Us(now_us) - low_us;  // modulo 2^32
-  return now_us - static_cast<DurationUs>(age_us);
+  const auto delta_us = static_cast<std::int32_t>(low_us - timeLow32Us(now_us));  // modulo 2^32, signed
+  return now_us + static_cast<DurationUs>(delta_us);
 }
 
 }  // namespace irbnav::hal
