@@ -1,9 +1,9 @@
 #pragma once
 /// @file
 /// MessageAuthenticator: signs and verifies a message's authentication tag under a pre-shared key (the fix
-/// link's datagrams, drivers/fixlink). The contract only: the rig's implementation is HMAC-SHA256 over a
-/// Debian-packaged library, in platform/posix (hmac_sha256_authenticator.hpp); nothing above the platform
-/// sees the library or the key.
+/// link's datagrams, drivers/fixlink). The contract only: HMAC-SHA256, on the host over a Debian-packaged
+/// library in platform/posix (hmac_sha256_authenticator.hpp), on the firmware the portable one in
+/// drivers/fixlink (hmac_sha256.hpp, its key compiled in); the two give the same MAC (tested).
 /// Tags are the first kTagBytes of the MAC. verify() compares in constant time. Never allocates.
 /// The destructor is protected and non-virtual, as for ByteStream (hal/byte_stream.hpp): nothing deletes an
 /// authenticator through this interface, and a virtual one would link the heap's operator delete into the
