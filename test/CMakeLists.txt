@@ -43,7 +43,7 @@ irbnav_add_test_binary(irbnav_core_tests
           unit/core/strapdown_test.cpp unit/core/strapdown_outputs_test.cpp unit/core/error_state_filter_test.cpp unit/core/fix_lever_arm_test.cpp unit/core/measurement_update_test.cpp unit/core/aid_sources_test.cpp unit/core/horizontal_radius_test.cpp unit/core/fix_noise_test.cpp unit/core/carrying_mode_test.cpp unit/core/step_detector_test.cpp unit/core/filter_navigator_test.cpp unit/core/shared_sample_feed_test.cpp
           unit/core/strapdown_status_test.cpp unit/core/strapdown_heap_test.cpp
           unit/core/navigator_test.cpp unit/core/navigator_heap_test.cpp unit/core/drift_estimator_test.cpp
-          unit/core/fix_queue_test.cpp unit/core/integrity_test.cpp unit/core/sample_history_test.cpp unit/core/nav_loop_test.cpp
+          unit/core/fix_queue_test.cpp unit/core/integrity_test.cpp unit/core/sample_history_test.cpp unit/core/nav_loop_test.cpp unit/core/loop_schedule_test.cpp
           unit/core/sensor_error_model_test.cpp unit/core/dsp/wavelet_test.cpp
           unit/core/dsp/block_denoiser_test.cpp unit/core/dsp/allan_deviation_test.cpp
   LIBS irbnav_core)

@@ -20,6 +20,7 @@
 #include "gx3_streaming.hpp"
 #include "live_sources.hpp"
 #include "irbnav/tools/duration_histogram.hpp"
+#include "irbnav/core/loop_schedule.hpp"
 #include "irbnav/hal/clock.hpp"
 #include "irbnav/platform/posix/datagram_socket.hpp"
 #include "irbnav/platform/posix/hmac_sha256_authenticator.hpp"
@@ -253,8 +254,10 @@ int runLive(const RunOptions& o) {
   const hal::TimeUs t0 = hal::monotonicNow();
   const hal::TimeUs end = o.duration_s > 0 ? t0 + hal::secondsToDuration(o.duration_s) : INT64_MAX;
   DurationHistogram lateness, work, fix_latency;
-  std::uint64_t overruns = 0, skipped_ticks = 0, seq = 0;
-  hal::TimeUs next_tick = t0, next_solution = t0, next_status = t0;
+  std::uint64_t seq = 0;
+  core::LoopSchedule schedule(period);  // the ticks' grid, lateness, overruns, skipped ticks
+  schedule.start(t0);
+  hal::TimeUs next_solution = t0, next_status = t0;
   bool source_ended = false;
   std::uint64_t applied_seen = 0, resolved_seen = 0;
   std::vector<hal::TimeUs> pending_arrivals;  // rig-clock arrivals of delivered fixes not applied yet
@@ -273,7 +276,8 @@ int runLive(const RunOptions& o) {
         "{:7.1f} s  imu {:.1f} Hz  {}{}  fixes {} applied, {} rejected  last fix {}  late max {} µs  overruns {}  "
         "worst replay {} steps{}",
         span, span > 0 ? static_cast<double>(s.samples) / span : 0.0, live.latest().status, r95, s.applied,
-        fixes_rejected() + fc.before_imu + fc.refused_as_read, age, lateness.maxUs(), overruns, s.replay_steps_max,
+        fixes_rejected() + fc.before_imu + fc.refused_as_read, age, lateness.maxUs(),
+        schedule.diagnostics().overruns, s.replay_steps_max,
         source->reconnects() ? fmt::format("  {} reconnects", source->reconnects()) : std::string());
     if (tty && !final_line) {
       fmt::print(stderr, "\r{}\033[K", line);
@@ -285,9 +289,9 @@ int runLive(const RunOptions& o) {
     // Until the tick: fix datagrams, stamped as they arrive.
     for (;;) {
       const hal::TimeUs now = hal::monotonicNow();
-      if (now >= next_tick || px::interruptRequested()) break;
-      const int ready = fds.empty() ? -1 : px::waitReadable(fds, next_tick - now);
-      if (fds.empty()) std::this_thread::sleep_for(std::chrono::microseconds(next_tick - now));
+      if (schedule.due(now) || px::interruptRequested()) break;
+      const int ready = fds.empty() ? -1 : px::waitReadable(fds, schedule.untilNextUs(now));
+      if (fds.empty()) std::this_thread::sleep_for(std::chrono::microseconds(schedule.untilNextUs(now)));
       if (ready < 0) continue;
       for (int k = 0; k < 64; ++k) {  // drain, bounded: a flood cannot stall the loop
         const px::DatagramReceive r = inputs[static_cast<std::size_t>(ready)]->receive(buf);
@@ -300,7 +304,7 @@ int runLive(const RunOptions& o) {
       }
     }
     const hal::TimeUs tick_start = hal::monotonicNow();
-    lateness.add(tick_start - next_tick);
+    lateness.add(schedule.beginTick(tick_start));
     // The samples: everything that arrived (or is due) since the last tick.
     source_ended = !source->poll(live, tick_start);
     // A fix applied: the corrected solution leaves at once. Fixes leave the pipeline in arrival order (the
@@ -336,16 +340,7 @@ int runLive(const RunOptions& o) {
       status_line(false);
       next_status = tick_start + (tty ? 250'000 : 5'000'000);
     }
-    const hal::DurationUs used = hal::monotonicNow() - tick_start;
-    work.add(used);
-    if (used > period) ++overruns;
-    next_tick += period;
-    const hal::TimeUs now = hal::monotonicNow();
-    if (next_tick < now) {  // behind by more than a tick: count the ticks skipped, never burst to catch up
-      const hal::DurationUs behind = now - next_tick;
-      skipped_ticks += static_cast<std::uint64_t>(behind / period) + 1;
-      next_tick += (behind / period + 1) * period;
-    }
+    work.add(schedule.endTick(hal::monotonicNow()));  // behind by over a tick: skipped, never burst
   }
   // The stop: everything read is navigated, every file closed, the summary printed.
   bool ok = true;
@@ -391,7 +386,7 @@ int runLive(const RunOptions& o) {
                static_cast<double>(ce.offset()) * 1e-6, ce.skewPpm(), ce.steps());
   }
   fmt::print("  loop at {:.0f} Hz: lateness {}; work {}; {} overruns, {} ticks skipped\n", o.loop_hz, lateness.text(),
-             work.text(), overruns, skipped_ticks);
+             work.text(), schedule.diagnostics().overruns, schedule.diagnostics().skipped_ticks);
   if (fix_latency.count() != 0) fmt::print("  fix arrival to corrected solution: {}\n", fix_latency.text());
   if (out.streaming) fmt::print("  solution stream: {} messages to {} ({} not delivered)\n", out.sent, o.solution_to, out.send_errors);
   fmt::print("  CPU {:.3f} s ({:.1f} % of one core), peak memory {:.1f} MiB\n", px::cpuSeconds(),
