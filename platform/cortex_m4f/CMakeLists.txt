@@ -16,6 +16,7 @@ add_library(irbnav_plat_cortex_m4f OBJECT
   board/systick_clock.cpp
   board/uart_byte_stream.cpp
   board/cmsdk_uart.cpp
+  board/cmsdk_uart_tx.cpp
 )
 target_link_libraries(irbnav_plat_cortex_m4f PUBLIC irbnav_hal)
 irbnav_strict(irbnav_plat_cortex_m4f)

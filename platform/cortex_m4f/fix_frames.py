@@ -4,6 +4,11 @@ UART1"): signed fix datagrams (docs/formats.md, "Fix datagrams") as COBS frames 
 with forged, replayed, cut, wrongly versioned, bit-flipped and implausible ones and line noise among them, and
 prints the verdicts the firmware must count. An implementation of its own (Python's hmac and hashlib, not the
 firmware's SHA-256 nor nettle): the image accepting these frames shows the three agree. Standard library only.
+
+fix_frames.py --check-solutions UART2_BYTES: reads what the bench image sent on UART2 (docs/firmware.md, "The
+solution stream on UART2"): COBS frames of 100-byte solution records (docs/formats.md, "Solution stream",
+binary), decoded here from the documented layout, one for each fix accepted, carrying that fix's position,
+attitude and σ. Prints what it found; exits 1 unless every record is there, in order, as sent.
 """
 import hashlib
 import hmac
@@ -35,7 +40,50 @@ def cobs_frame(payload):
     return bytes(out + bytes([len(block) + 1]) + block + b"\x00")
 
 
+def cobs_decode(frame):
+    out, i = bytearray(), 0
+    while i < len(frame):
+        code = frame[i]
+        if code == 0 or i + code > len(frame):  # a code promising more bytes than the frame holds
+            return None
+        out += frame[i + 1:i + code]
+        i += code
+        if code < 255 and i < len(frame):
+            out.append(0)
+    return bytes(out)
+
+
+SOLUTION = struct.Struct("<4sBBBBQqq3d3f4ffIIf")  # docs/formats.md, "Solution stream", binary, version 2
+
+
+def check_solutions(path):
+    frames = [f for f in open(path, "rb").read().split(b"\x00") if f]
+    problems = []
+    records = [cobs_decode(f) for f in frames]
+    for k, rec in enumerate(records):
+        if rec is None or len(rec) != SOLUTION.size:
+            problems.append(f"frame {k}: not a {SOLUTION.size}-byte record")
+            continue
+        (magic, version, status, flags, reserved, seq, _t_mono, _t_us, e, n, u, _ve, _vn, _vu, qw, qx, qy, qz,
+         age, applied, _rejected, r95) = SOLUTION.unpack(rec)
+        want_e = 1.0 + 0.01 * (k + 1)  # the k-th accepted fix (main: n = k + 1)
+        if (magic, version, status, flags, reserved) != (b"IRBS", 2, 1, 0x0F, 0) or seq != k or applied != k + 1:
+            problems.append(f"record {k}: header {magic!r} v{version} status {status} flags {flags:#x} seq {seq} "
+                            f"applied {applied}")
+        elif (e, n, u) != (want_e, 2.0, 0.0) or (qw, qx, qy, qz) != (1.0, 0.0, 0.0, 0.0) or age != 0.0 or \
+                abs(r95 - 0.3) > 1e-7:
+            problems.append(f"record {k}: position {e}, {n}, {u} (sent {want_e}, 2, 0), q {qw} {qx} {qy} {qz}, "
+                            f"r95 {r95}")
+    print(f"solution stream: {len(frames)} frames, {len(records) - len(problems)} records as sent "
+          f"(expected {GOOD})")
+    for p in problems[:5]:
+        print(f"  {p}")
+    return 0 if len(records) == GOOD and not problems else 1
+
+
 def main():
+    if sys.argv[1] == "--check-solutions":
+        sys.exit(check_solutions(sys.argv[2]))
     key = bytes.fromhex(sys.argv[1])
     forger = bytes([key[0] ^ 0x5A]) + key[1:]
     line = bytearray(b"\x00")

@@ -1,8 +1,10 @@
 #!/usr/bin/env bash
 # uart_bench.sh QEMU IMAGE CAPTURE KEY_HEX: runs the UART bench image on the emulated MPS2 AN386 with CAPTURE (a
 # GX3-35 MIP byte stream) behind UART0 and a fix-link line behind UART1 (fix_frames.py: signed frames and
-# hostile ones, under the image's compiled-in key KEY_HEX, through a FIFO: qemu's pipe chardev), and prints
-# what the image reports. Fails unless the image counts each fix-link verdict as fix_frames.py says it must.
+# hostile ones, under the image's compiled-in key KEY_HEX, through a FIFO: qemu's pipe chardev) and UART2's
+# solution records into a file, and prints what the image reports. Fails unless the image counts each fix-link
+# verdict as fix_frames.py says it must and UART2 carried one record for each accepted fix, as sent
+# (fix_frames.py --check-solutions).
 # Exit 77 (ctest: skipped) when the capture is absent (../shared/data beside the checkout), else the image's
 # exit code (its failed checks) or 1.
 set -u
@@ -21,9 +23,12 @@ mkfifo "$tmp/uart1.in" "$tmp/uart1.out"
 exec 3<>"$tmp/uart1.in" 4<>"$tmp/uart1.out"
 cat "$tmp/frames.bin" >&3
 timeout 240 "$qemu" -M mps2-an386 -cpu cortex-m4 -nographic -monitor none -chardev stdio,id=uart0 \
-  -chardev pipe,id=uart1,path="$tmp/uart1" -serial chardev:uart0 -serial chardev:uart1 \
+  -chardev pipe,id=uart1,path="$tmp/uart1" -chardev file,id=uart2,path="$tmp/uart2.bin" \
+  -serial chardev:uart0 -serial chardev:uart1 -serial chardev:uart2 \
   -semihosting-config enable=on,target=native -kernel "$image" < "$capture" | tee "$tmp/out.txt"
 rc=${PIPESTATUS[0]}
 echo "expected $expected"
 grep -qxF "$expected" "$tmp/out.txt" || { echo "uart_bench.sh: the fix link's counts differ from the line's"; exit 1; }
+/usr/bin/python3 "$here/fix_frames.py" --check-solutions "$tmp/uart2.bin" ||
+  { echo "uart_bench.sh: UART2's solution records differ from the fixes accepted"; exit 1; }
 exit "$rc"

@@ -1,6 +1,8 @@
 // The fix datagram's codec (fix_datagram.hpp has the layout).
 #include "irbnav/drivers/fixlink/fix_datagram.hpp"
 
+#include "irbnav/drivers/fixlink/little_endian.hpp"
+
 #include <cmath>
 #include <cstring>
 
@@ -9,45 +11,6 @@ namespace irbnav::drivers::fixlink {
 namespace {
 
 constexpr std::uint8_t kMagic[4] = {'I', 'R', 'B', 'F'};
-
-void putU64(std::uint8_t* p, std::uint64_t v) {
-  for (int i = 0; i < 8; ++i) p[i] = static_cast<std::uint8_t>(v >> (8 * i));
-}
-void putU32(std::uint8_t* p, std::uint32_t v) {
-  for (int i = 0; i < 4; ++i) p[i] = static_cast<std::uint8_t>(v >> (8 * i));
-}
-std::uint64_t getU64(const std::uint8_t* p) {
-  std::uint64_t v = 0;
-  for (int i = 0; i < 8; ++i) v |= static_cast<std::uint64_t>(p[i]) << (8 * i);
-  return v;
-}
-std::uint32_t getU32(const std::uint8_t* p) {
-  std::uint32_t v = 0;
-  for (int i = 0; i < 4; ++i) v |= static_cast<std::uint32_t>(p[i]) << (8 * i);
-  return v;
-}
-void putF64(std::uint8_t* p, double x) {
-  std::uint64_t v = 0;
-  std::memcpy(&v, &x, sizeof v);
-  putU64(p, v);
-}
-void putF32(std::uint8_t* p, float x) {
-  std::uint32_t v = 0;
-  std::memcpy(&v, &x, sizeof v);
-  putU32(p, v);
-}
-double getF64(const std::uint8_t* p) {
-  const std::uint64_t v = getU64(p);
-  double x = 0.0;
-  std::memcpy(&x, &v, sizeof x);
-  return x;
-}
-float getF32(const std::uint8_t* p) {
-  const std::uint32_t v = getU32(p);
-  float x = 0.0f;
-  std::memcpy(&x, &v, sizeof x);
-  return x;
-}
 
 }  // namespace
 

@@ -5,9 +5,16 @@
 // (drivers/gx3/gx3_imu_source.hpp: framing, decode, tick unwrapping, host-time mapping) and its samples
 // feed both float navigators on one sample history (rig_navigators.hpp: the error-state filter, whose
 // output the rig shows, and the paper's navigator beside it), with the fixes that UART1's fix link accepts
-// (fix_uart_link.hpp: COBS frames, HMAC-SHA256, the admission policy) pushed into their queues. The device
+// (fix_uart_link.hpp: COBS frames, HMAC-SHA256, the admission policy) pushed into their queues. The filter's
+// solution leaves on UART2 as COBS-framed solution records (solution_uart_link.hpp). The device
 // is expected configured and streaming (bring-up
 // from the host, `irbnav capture --rate`, saved with --save); the firmware only listens.
+//
+// The loop is paced by the board clock (docs/firmware.md, "The timed loop"): a tick every 10 ms on
+// core::LoopSchedule's grid, the core asleep (WFI) between SysTick's 1 kHz interrupts and the UARTs' while
+// it waits; waiting, it passes the fix link's accepted fixes to the queues as they come; at each tick it
+// navigates the samples that arrived and steps both navigators' loops (their replays split within the
+// budget). The schedule counts each tick's lateness and work, overruns and skipped ticks.
 //
 // Sizing (docs/firmware.md): 100 Hz, a 7 s horizon (fixes every 1 s up to 5 s late), RAM for data, bss
 // and the stack reserve within 64 KiB (checked on the linked image; the stack's peak is measured by the
@@ -17,10 +24,13 @@
 #include "../board/cmsdk_uart.hpp"
 #include "../board/systick_clock.hpp"
 #include "../board/uart_byte_stream.hpp"
+#include "loop_pacing.hpp"
 #include "fix_uart_link.hpp"
+#include "irbnav/core/loop_schedule.hpp"
 #include "irbnav/drivers/gx3/gx3_imu_source.hpp"
 #include "irbnav/hal/clock.hpp"
 #include "rig_navigators.hpp"
+#include "solution_uart_link.hpp"
 
 namespace {
 
@@ -43,6 +53,13 @@ irbnav::platform::cortex_m4f::RigNavigators g_rig(irbnav::core::NavigatorConfig{
 // UART1 takes the fix link's frames (fix_uart_link.hpp): its fixes go into both navigators' queues.
 irbnav::platform::cortex_m4f::UartRxRing<128> g_fix_rx;  // .bss
 irbnav::platform::cortex_m4f::FixUartLink g_fix_link(g_fix_rx, irbnav::drivers::fixlink::FixIngestConfig{});
+// UART2 sends the filter's solution (solution_uart_link.hpp): 10 a second, and at once when a fix's replay
+// has caught up (the corrected solution).
+irbnav::platform::cortex_m4f::SolutionUartLink g_solution;
+constexpr std::uint32_t kTicksPerSolution = 10;
+std::uint32_t g_ticks_since_solution = 0;
+std::uint32_t g_applied_sent = 0;
+irbnav::core::LoopSchedule g_schedule(kLoopConfig.period_us);  // the ticks' account, for a debugger
 volatile std::uint32_t g_samples_in = 0;  // visible to a debugger
 volatile std::uint32_t g_fixes_in = 0;
 
@@ -50,20 +67,46 @@ volatile std::uint32_t g_fixes_in = 0;
 
 extern "C" void Uart0Rx_Handler(void) { g_uart0.onRxInterrupt(); }
 extern "C" void Uart1Rx_Handler(void) { g_fix_link.onRxInterrupt(); }
+extern "C" void Uart2Tx_Handler(void) { g_solution.onTxInterrupt(); }
+
+namespace {
+
+void publishSolution() {
+  const irbnav::core::NavOutput<float>& out = g_rig.filter().output();
+  const std::uint32_t applied = g_rig.filter().diagnostics().fixes_applied;
+  const bool corrected = applied != g_applied_sent && !out.replay_pending;
+  if (!corrected && ++g_ticks_since_solution < kTicksPerSolution) return;
+  g_ticks_since_solution = 0;
+  if (corrected) g_applied_sent = applied;
+  // The samples are on the board clock (the driver's time mapping): the state's time is the rig's.
+  const auto rejected = static_cast<std::uint32_t>(g_fix_link.link().ingest().rejected());
+  g_solution.send(irbnav::platform::cortex_m4f::solutionRecordOf(out, out.state.t_us, applied, rejected, corrected));
+}
+
+}  // namespace
 
 int main() {
   irbnav::platform::cortex_m4f::startSysTick(25'000'000u);
   g_uart0.start(25'000'000u / 115'200u);
   g_fix_link.start(25'000'000u / 115'200u);
+  g_solution.start(25'000'000u / 115'200u);
+  g_schedule.start(irbnav::hal::monotonicNow());
   for (;;) {
+    // Until the tick: the fix link's frames, each accepted fix queued as it comes.
+    const irbnav::hal::TimeUs t0 = irbnav::platform::cortex_m4f::waitForTick(g_schedule, [] {
+      g_fixes_in = g_fixes_in + g_fix_link.poll(g_rig);
+      g_uart0.service();
+    });
+    g_schedule.beginTick(t0);
     ImuSample sample;
     while (g_imu.poll(sample) == Status::kOk) {
       if (g_rig.onImu(sample) == Status::kOk) g_samples_in = g_samples_in + 1;
     }
     g_uart0.service();
-    g_fixes_in = g_fixes_in + g_fix_link.poll(g_rig);
-    const irbnav::hal::TimeUs t0 = irbnav::hal::monotonicNow();
     g_rig.step(t0);
-    g_rig.recordStepDuration(irbnav::hal::monotonicNow() - t0);  // worst step and overruns, in wall time
+    const irbnav::hal::TimeUs t1 = irbnav::hal::monotonicNow();
+    g_rig.recordStepDuration(t1 - t0);  // worst step and overruns, in wall time
+    publishSolution();
+    g_schedule.endTick(t1);
   }
 }

@@ -14,8 +14,10 @@
 #include "../board/cmsdk_uart.hpp"
 #include "../board/systick_clock.hpp"
 #include "../board/uart_byte_stream.hpp"
+#include "loop_pacing.hpp"
 #include "irbnav/drivers/gx3/gx3_imu_source.hpp"
 #include "fix_uart_link.hpp"
+#include "solution_uart_link.hpp"
 #include "irbnav/hal/clock.hpp"
 
 extern "C" void initialise_monitor_handles(void);
@@ -44,11 +46,30 @@ irbnav::drivers::fixlink::FixIngestConfig benchFixConfig() {
 }
 m4::UartRxRing<128> g_fix_rx;  // .bss
 m4::FixUartLink g_fix_link(g_fix_rx, benchFixConfig());
-struct FixCounter {
+// UART2: the solution stream's link as in the firmware (solution_uart_link.hpp). The bench sends one record
+// for each accepted fix, its position and attitude, which uart_bench.sh decodes on the host and compares
+// with the fixes sent.
+m4::SolutionUartLink g_solution;
+struct FixEcho {
   std::uint32_t pushed = 0;
-  void pushFix(const irbnav::hal::AbsoluteFix&) { ++pushed; }
+  void pushFix(const irbnav::hal::AbsoluteFix& fix) {
+    ++pushed;
+    irbnav::drivers::fixlink::SolutionRecord r;
+    r.t_mono_us = fix.t_rx_us;
+    r.t_us = fix.t_meas_us;
+    r.status = irbnav::drivers::fixlink::SolutionStatus::kTracking;
+    r.valid = true;
+    r.corrected = true;
+    for (int i = 0; i < 3; ++i) r.p_n_m[i] = fix.p_n_m[static_cast<std::size_t>(i)];
+    for (int i = 0; i < 4; ++i) r.q_nb[i] = static_cast<float>(fix.q_nb[static_cast<std::size_t>(i)]);
+    r.fix_age_s = 0.0f;
+    r.fixes_applied = pushed;
+    r.r95_m = static_cast<float>(fix.sigma_pos_m);
+    g_solution.send(r);
+  }
 } g_fix_sink;
 
+constexpr irbnav::hal::DurationUs kTickUs = 10'000;  // the firmware's loop period
 constexpr irbnav::hal::DurationUs kQuietUs = 500'000;
 constexpr irbnav::hal::DurationUs kNothingUs = 20'000'000;
 constexpr std::uint32_t kCoreHz = 25'000'000u;
@@ -58,32 +79,45 @@ constexpr std::uint32_t kBaud = 115'200u;
 
 extern "C" void Uart0Rx_Handler(void) { g_uart0.onRxInterrupt(); }
 extern "C" void Uart1Rx_Handler(void) { g_fix_link.onRxInterrupt(); }
+extern "C" void Uart2Tx_Handler(void) { g_solution.onTxInterrupt(); }
 
 int main() {
   m4::startSysTick(kCoreHz);
   const irbnav::hal::TimeUs t_start = irbnav::hal::monotonicNow();  // before the first byte can arrive
   g_uart0.start(kCoreHz / kBaud);
   g_fix_link.start(kCoreHz / kBaud);
+  g_solution.start(kCoreHz / kBaud);
   irbnav::hal::TimeUs t_last = t_start;
-  std::uint32_t last_bytes = 0, samples = 0, bad_times = 0;
+  std::uint32_t last_bytes = 0, samples = 0, bad_times = 0, stalls = 0;
   irbnav::hal::TimeUs t_prev_rx = t_start;
+  // Paced as the firmware's loop is (board/loop_pacing.hpp): a tick every 10 ms, asleep between, the fix
+  // link served at every wake-up.
+  irbnav::core::LoopSchedule schedule(kTickUs);
+  schedule.start(t_start);
   for (;;) {
+    const irbnav::hal::TimeUs t_tick = m4::waitForTick(schedule, [] {
+      g_uart0.service();
+      g_fix_link.poll(g_fix_sink);
+    });
+    schedule.beginTick(t_tick);
     irbnav::hal::ImuSample s;
     while (g_imu.poll(s) == irbnav::hal::Status::kOk) {
       // Each sample's arrival, widened from the ring's 32-bit times, should lie between the previous one's and now.
       if (s.t_rx_us < t_prev_rx || s.t_rx_us > irbnav::hal::monotonicNow()) ++bad_times;
       t_prev_rx = s.t_rx_us;
       // Every 1,000th sample the loop stalls 30 ms, as a long replay step would: the ring (256 B) fills, the
-      // handler holds the UART's byte and masks itself, and service() resumes it; no byte may be lost.
+      // handler holds the UART's byte and masks itself, and service() resumes it; no byte may be lost. The
+      // tick is an overrun and the three ticks due meanwhile are skipped.
       if (++samples % 1000 == 0) {
+        ++stalls;
         const irbnav::hal::TimeUs until = irbnav::hal::monotonicNow() + 30'000;
         while (irbnav::hal::monotonicNow() < until) {
         }
       }
     }
     g_uart0.service();
-    g_fix_link.poll(g_fix_sink);
     const irbnav::hal::TimeUs now = irbnav::hal::monotonicNow();
+    schedule.endTick(now);
     const std::uint32_t bytes = g_uart0.counters().rx_bytes;
     if (bytes != last_bytes) {
       last_bytes = bytes;
@@ -122,7 +156,31 @@ int main() {
               static_cast<unsigned long>(g_fix_link.uart().rx_bytes), static_cast<unsigned long>(g_fix_link.uart().rx_held),
               static_cast<unsigned long>(g_fix_link.uart().rx_overruns),
               static_cast<unsigned long>(g_fix_link.ringOverruns()), static_cast<unsigned long>(g_fix_sink.pushed));
+  // The solution records still queued leave before the report (the handler runs on; bounded wait).
+  for (const irbnav::hal::TimeUs until = irbnav::hal::monotonicNow() + 100'000;
+       g_solution.uart().bytes_sent < g_solution.uart().messages_queued * m4::kSolutionFrameBytes &&
+       irbnav::hal::monotonicNow() < until;) {
+    m4::waitForInterrupt();
+  }
+  const m4::CmsdkUartTxCounters& tx = g_solution.uart();
+  std::printf("uart2: %lu solution records queued, %lu dropped, %lu bytes sent\n",
+              static_cast<unsigned long>(tx.messages_queued), static_cast<unsigned long>(tx.messages_dropped),
+              static_cast<unsigned long>(tx.bytes_sent));
+  const irbnav::core::LoopScheduleDiagnostics& ld = schedule.diagnostics();
+  std::printf("loop: %lu ticks of 10 ms, %lu stalls of 30 ms, %lu overruns, %lu ticks skipped, worst lateness %lu us, "
+              "worst work %lu us\n",
+              static_cast<unsigned long>(ld.ticks), static_cast<unsigned long>(stalls),
+              static_cast<unsigned long>(ld.overruns), static_cast<unsigned long>(ld.skipped_ticks),
+              static_cast<unsigned long>(ld.worst_lateness_us), static_cast<unsigned long>(ld.worst_work_us));
   int failed = 0;
+  // Every accepted fix's record queued and sent whole (the 256-byte queue holds two; the bench's fixes come
+  // at most one a tick's wake-up, far slower than the line drains them).
+  failed += tx.messages_queued != g_fix_sink.pushed || tx.messages_dropped != 0 ||
+                    tx.bytes_sent != tx.messages_queued * m4::kSolutionFrameBytes
+                ? 1
+                : 0;
+  // Every stall overran its tick and skipped the three due meanwhile (a loaded host may add more, never fewer).
+  failed += stalls == 0 || ld.overruns < stalls || ld.skipped_ticks < 3u * stalls ? 1 : 0;
   failed += g_fix_sink.pushed != in.count(fl::IngestVerdict::kAccepted) ? 1 : 0;
   failed += g_fix_link.uart().rx_overruns != 0 || g_fix_link.ringOverruns() != 0 ? 1 : 0;
   failed += u.rx_bytes == 0 ? 1 : 0;

@@ -14,38 +14,24 @@ namespace irbnav::tools {
 
 namespace {
 
-template <typename T>
-void put(std::uint8_t* p, T v) {
-  std::uint8_t raw[sizeof(T)];
-  std::memcpy(raw, &v, sizeof(T));
-  for (std::size_t i = 0; i < sizeof(T); ++i) p[i] = raw[i];  // this library's hosts are little-endian (the wire)
-}
-template <typename T>
-T get(const std::uint8_t* p) {
-  T v;
-  std::memcpy(&v, p, sizeof(T));
-  return v;
-}
-static_assert(std::endian::native == std::endian::little, "the solution record is little-endian");
+namespace fl = drivers::fixlink;
 
-std::uint8_t statusCode(const std::string& s) {
-  if (s == "initialising") return 0;
-  if (s == "tracking") return 1;
-  if (s == "coasting") return 2;
-  if (s == "lost") return 3;
-  return 255;
+fl::SolutionStatus statusCode(const std::string& s) {
+  if (s == "initialising") return fl::SolutionStatus::kInitialising;
+  if (s == "tracking") return fl::SolutionStatus::kTracking;
+  if (s == "coasting") return fl::SolutionStatus::kCoasting;
+  if (s == "lost") return fl::SolutionStatus::kLost;
+  return fl::SolutionStatus::kOther;
 }
-const char* statusFromCode(std::uint8_t c) {
+const char* statusFromCode(fl::SolutionStatus c) {
   switch (c) {
-    case 0: return "initialising";
-    case 1: return "tracking";
-    case 2: return "coasting";
-    case 3: return "lost";
+    case fl::SolutionStatus::kInitialising: return "initialising";
+    case fl::SolutionStatus::kTracking: return "tracking";
+    case fl::SolutionStatus::kCoasting: return "coasting";
+    case fl::SolutionStatus::kLost: return "lost";
     default: return "other";
   }
 }
-
-constexpr std::uint8_t kMagic[4] = {'I', 'R', 'B', 'S'};
 
 }  // namespace
 
@@ -56,54 +42,43 @@ double headingDeg(const Eigen::Quaterniond& q_nb) {
   return h >= 360.0 ? h - 360.0 : h;
 }
 
+// The record's codec is the driver's (drivers/fixlink/solution_record.hpp), which the firmware shares.
 void encodeSolutionBinary(const SolutionMessage& m, std::span<std::uint8_t, kSolutionBinaryBytes> out) {
-  std::uint8_t* p = out.data();
-  std::memcpy(p, kMagic, 4);
-  const bool radius = m.row.position_valid && hal::isPlausibleRadius(m.row.r95_m);
-  p[4] = 2;
-  p[5] = statusCode(m.row.status);
-  p[6] = static_cast<std::uint8_t>((m.row.position_valid ? 1 : 0) | (m.corrected ? 2 : 0) |
-                                   (m.row.fix_age_s >= 0 ? 4 : 0) | (radius ? 8 : 0));
-  p[7] = 0;
-  put<std::uint64_t>(p + 8, m.seq);
-  put<std::int64_t>(p + 16, m.t_mono_us);
-  put<std::int64_t>(p + 24, m.row.t_us);
-  for (int i = 0; i < 3; ++i) put<double>(p + 32 + 8 * i, m.row.position_valid ? m.row.p_n_m(i) : 0.0);
-  for (int i = 0; i < 3; ++i) put<float>(p + 56 + 4 * i, m.row.position_valid ? static_cast<float>(m.row.v_n_mps(i)) : 0.0f);
-  const Eigen::Quaterniond q = m.row.position_valid ? m.row.q_nb : Eigen::Quaterniond::Identity();
-  const double qv[4] = {q.w(), q.x(), q.y(), q.z()};
-  for (int i = 0; i < 4; ++i) put<float>(p + 68 + 4 * i, static_cast<float>(qv[i]));
-  put<float>(p + 84, m.row.fix_age_s >= 0 ? static_cast<float>(m.row.fix_age_s) : -1.0f);
-  put<std::uint32_t>(p + 88, static_cast<std::uint32_t>(m.fixes_applied));
-  put<std::uint32_t>(p + 92, static_cast<std::uint32_t>(m.fixes_rejected));
-  put<float>(p + 96, radius ? static_cast<float>(m.row.r95_m) : -1.0f);
+  fl::SolutionRecord r;
+  r.seq = m.seq;
+  r.t_mono_us = m.t_mono_us;
+  r.t_us = m.row.t_us;
+  r.status = statusCode(m.row.status);
+  r.valid = m.row.position_valid;
+  r.corrected = m.corrected;
+  for (int i = 0; i < 3; ++i) r.p_n_m[i] = m.row.p_n_m(i);
+  for (int i = 0; i < 3; ++i) r.v_n_mps[i] = static_cast<float>(m.row.v_n_mps(i));
+  const double qv[4] = {m.row.q_nb.w(), m.row.q_nb.x(), m.row.q_nb.y(), m.row.q_nb.z()};
+  for (int i = 0; i < 4; ++i) r.q_nb[i] = static_cast<float>(qv[i]);
+  r.fix_age_s = m.row.fix_age_s >= 0 ? static_cast<float>(m.row.fix_age_s) : -1.0f;
+  r.fixes_applied = static_cast<std::uint32_t>(m.fixes_applied);
+  r.fixes_rejected = static_cast<std::uint32_t>(m.fixes_rejected);
+  r.r95_m = hal::isPlausibleRadius(m.row.r95_m) ? static_cast<float>(m.row.r95_m) : -1.0f;
+  fl::encodeSolutionRecord(r, out);
 }
 
 bool decodeSolutionBinary(std::span<const std::uint8_t> bytes, SolutionMessage& out) {
-  const bool v1 = bytes.size() == kSolutionBinaryV1Bytes;
-  if (bytes.size() != kSolutionBinaryBytes && !v1) return false;
-  const std::uint8_t* p = bytes.data();
-  if (std::memcmp(p, kMagic, 4) != 0 || p[4] != (v1 ? 1 : 2) || (p[6] & (v1 ? ~0x07u : ~0x0Fu)) != 0 || p[7] != 0) {
-    return false;
-  }
+  fl::SolutionRecord r;
+  if (!fl::decodeSolutionRecord(bytes, r)) return false;
   SolutionMessage m;
-  m.row.status = statusFromCode(p[5]);
-  m.row.position_valid = (p[6] & 1u) != 0;
-  m.corrected = (p[6] & 2u) != 0;
-  m.seq = get<std::uint64_t>(p + 8);
-  m.t_mono_us = get<std::int64_t>(p + 16);
-  m.row.t_us = get<std::int64_t>(p + 24);
-  for (int i = 0; i < 3; ++i) m.row.p_n_m(i) = get<double>(p + 32 + 8 * i);
-  for (int i = 0; i < 3; ++i) m.row.v_n_mps(i) = static_cast<double>(get<float>(p + 56 + 4 * i));
-  m.row.q_nb = Eigen::Quaterniond(get<float>(p + 68), get<float>(p + 72), get<float>(p + 76), get<float>(p + 80));
-  m.row.fix_age_s = (p[6] & 4u) != 0 ? static_cast<double>(get<float>(p + 84)) : -1.0;
-  m.fixes_applied = get<std::uint32_t>(p + 88);
-  m.fixes_rejected = get<std::uint32_t>(p + 92);
-  if ((p[6] & 8u) != 0) {
-    const float r = get<float>(p + 96);
-    if (!hal::isPlausibleRadius(static_cast<double>(r))) return false;
-    m.row.r95_m = static_cast<double>(r);
-  }
+  m.row.status = statusFromCode(r.status);
+  m.row.position_valid = r.valid;
+  m.corrected = r.corrected;
+  m.seq = r.seq;
+  m.t_mono_us = r.t_mono_us;
+  m.row.t_us = r.t_us;
+  for (int i = 0; i < 3; ++i) m.row.p_n_m(i) = r.p_n_m[i];
+  for (int i = 0; i < 3; ++i) m.row.v_n_mps(i) = static_cast<double>(r.v_n_mps[i]);
+  m.row.q_nb = Eigen::Quaterniond(r.q_nb[0], r.q_nb[1], r.q_nb[2], r.q_nb[3]);
+  m.row.fix_age_s = r.fix_age_s >= 0.0f ? static_cast<double>(r.fix_age_s) : -1.0;
+  m.fixes_applied = r.fixes_applied;
+  m.fixes_rejected = r.fixes_rejected;
+  if (r.r95_m >= 0.0f) m.row.r95_m = static_cast<double>(r.r95_m);
   out = m;
   return true;
 }

@@ -13,6 +13,7 @@
 #include <string>
 
 #include "irbnav/core/local_geodetic.hpp"
+#include "irbnav/drivers/fixlink/solution_record.hpp"
 
 #include "irbnav/tools/nav_files.hpp"
 
@@ -36,15 +37,10 @@ std::string formatSolutionJson(const SolutionMessage& m);
 /// The heading of the body x axis, degrees from north, clockwise, in [0, 360).
 double headingDeg(const Eigen::Quaterniond& q_nb);
 
-/// The binary form, little-endian:
-///   0 magic "IRBS" | 4 version u8 (2) | 5 status u8 (0 initialising, 1 tracking, 2 coasting, 3 lost, 255 other)
-///   6 flags u8: bit 0 valid, bit 1 corrected, bit 2 fix age known, bit 3 radius known | 7 reserved u8 (0)
-///   8 seq u64 | 16 t_mono_us i64 | 24 t_us i64 (IMU time base) | 32 position ENU f64 × 3, m
-///   56 velocity ENU f32 × 3, m/s | 68 q_nb f32 × 4 (w, x, y, z) | 84 fix age f32, s
-///   88 fixes applied u32 | 92 fixes rejected u32 | 96 horizontal 95 % radius f32, m (−1 unknown)
-///   | 100 bytes in all. Version 1 was the first 96 bytes (no radius, flag bit 3 zero).
-inline constexpr std::size_t kSolutionBinaryBytes = 100;
-inline constexpr std::size_t kSolutionBinaryV1Bytes = 96;
+/// The binary form: the driver's solution record (drivers/fixlink/solution_record.hpp has the layout),
+/// 100 bytes, version 2; the decoder also reads version 1's 96 bytes (no radius).
+inline constexpr std::size_t kSolutionBinaryBytes = drivers::fixlink::kSolutionRecordBytes;
+inline constexpr std::size_t kSolutionBinaryV1Bytes = drivers::fixlink::kSolutionRecordV1Bytes;
 void encodeSolutionBinary(const SolutionMessage& m, std::span<std::uint8_t, kSolutionBinaryBytes> out);
 /// False when the bytes are not a version-2 record, or a version-1 one (of 96 bytes: read without a radius)
 /// (length, magic, version, reserved bits, a radius flagged known outside 0 to 1e6 m: hal/plausibility.hpp).

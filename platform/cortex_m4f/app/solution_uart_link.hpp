@@ -1,0 +1,75 @@
+#pragma once
+// SolutionUartLink: the firmware's solution stream on UART2 (docs/firmware.md, "The solution stream on
+// UART2"): each solution as the 100-byte record `irbnav run --solution-format binary` sends
+// (drivers/fixlink/solution_record.hpp; docs/formats.md, "Solution stream"), COBS-framed as the fix link's
+// datagrams are (docs/formats.md, "Fix frames on a serial line"): 102 bytes on the line, a receiver in step
+// again at the next 0x00. Sent by interrupt through a 256-byte queue (board/cmsdk_uart_tx.hpp): two records
+// fit, a record that does not is dropped whole and counted. At 115200 baud a record takes 8.9 ms on the line,
+// so 10 a second use 8.9 % of it. Never allocates; send() never blocks.
+#include <array>
+#include <cstdint>
+
+#include "../board/cmsdk_uart.hpp"
+#include "../board/cmsdk_uart_tx.hpp"
+#include "irbnav/core/navigator.hpp"
+#include "irbnav/drivers/fixlink/cobs_frame_decoder.hpp"
+#include "irbnav/drivers/fixlink/solution_record.hpp"
+
+namespace irbnav::platform::cortex_m4f {
+
+inline constexpr std::size_t kSolutionFrameBytes = drivers::fixlink::cobsFrameBytes(drivers::fixlink::kSolutionRecordBytes);
+
+/// The record of a navigator's output at the rig's time `t_mono_us` (the record's seq is the link's).
+inline drivers::fixlink::SolutionRecord solutionRecordOf(const core::NavOutput<float>& out, hal::TimeUs t_mono_us,
+                                                         std::uint32_t fixes_applied, std::uint32_t fixes_rejected,
+                                                         bool corrected) {
+  namespace fl = drivers::fixlink;
+  fl::SolutionRecord r;
+  r.t_mono_us = t_mono_us;
+  r.t_us = out.state.t_us;
+  r.status = static_cast<fl::SolutionStatus>(out.status);  // the same codes: 0 initialising ... 3 lost
+  r.valid = out.position_valid;
+  r.corrected = corrected;
+  for (int i = 0; i < 3; ++i) {
+    r.p_n_m[i] = static_cast<double>(out.state.p_n_m(i));
+    r.v_n_mps[i] = out.state.v_n_mps(i);
+  }
+  r.q_nb[0] = out.state.q_nb.w();
+  r.q_nb[1] = out.state.q_nb.x();
+  r.q_nb[2] = out.state.q_nb.y();
+  r.q_nb[3] = out.state.q_nb.z();
+  r.fix_age_s = out.fix_age_us >= 0 ? static_cast<float>(out.fix_age_us) * 1e-6f : -1.0f;
+  r.fixes_applied = fixes_applied;
+  r.fixes_rejected = fixes_rejected;
+  r.r95_m = out.r95_m;
+  return r;
+}
+static_assert(static_cast<int>(core::NavStatus::kLost) == static_cast<int>(drivers::fixlink::SolutionStatus::kLost));
+
+class SolutionUartLink {
+ public:
+  SolutionUartLink() : uart_(kUart2Base, kUart2TxIrq) {}
+
+  void start(std::uint32_t baud_div) { uart_.start(baud_div); }
+  void onTxInterrupt() { uart_.onTxInterrupt(); }
+
+  /// Sends `r` with the link's next sequence number; false when the queue had no room (counted, the
+  /// sequence number is spent: the listener sees the gap).
+  bool send(drivers::fixlink::SolutionRecord r) {
+    r.seq = seq_++;
+    std::array<std::uint8_t, drivers::fixlink::kSolutionRecordBytes> record{};
+    drivers::fixlink::encodeSolutionRecord(r, record);
+    std::array<std::uint8_t, kSolutionFrameBytes> frame{};
+    const std::size_t n = drivers::fixlink::encodeCobsFrame(record, frame);
+    return uart_.send({frame.data(), n});
+  }
+
+  const CmsdkUartTxCounters& uart() const { return uart_.counters(); }
+  std::uint64_t sent() const { return seq_; }
+
+ private:
+  CmsdkUartTx uart_;
+  std::uint64_t seq_ = 0;
+};
+
+}  // namespace irbnav::platform::cortex_m4f
