@@ -8,7 +8,7 @@
 #
 # With --cv [quick|full] it runs the leave-one-phone-out cross-validation of eskf-ped's tuning on all 24 walks
 # instead (scripts/accuracy_cv.py: imports every walk, runs the grid, chooses on two phones and scores on the
-# third, then each carrying mode's constraints and the 95 % radius's two parameters; the quick grid, the default,
+# third, then each carrying mode's constraints, the fixes' noise learning and the 95 % radius's two parameters; the quick grid, the default,
 # takes about 40 min on two cores, full
 # about an hour) and rewrites the part of docs/accuracy.md between its "cv" markers.
 #

@@ -4,7 +4,8 @@ Usage: accuracy_cv.py IRBNAV WALKS_DIR OUT_DIR [--jobs N] [--grid quick|full]   
 
 WALKS_DIR holds one imported walk per folder (imu.csv, truth.csv: `irbnav import-tyrex`), named
 Thibaud_<phone>_<Dist|NoDist>_<mode>. For every configuration of the grid, every walk and every setting
-(IRB-like fixes 2 s late, exact fixes on time, exact fixes 2 s late, IRB-like fixes with 5 % outliers) it runs `irbnav table` once (intervals
+(IRB-like fixes 2 s late, exact fixes on time, exact fixes 2 s late, IRB-like fixes with 5 % outliers, IRB-like
+fixes stating twice their noise) it runs `irbnav table` once (intervals
 1, 2 and 5 s, measured after the third fix has arrived) and keeps the 2D 67 % error. Then, for each phone
 in turn, it chooses the configuration with the best score on the other two phones' walks and reports that
 configuration's figures on the held-out phone's walks. The score of a configuration on a set of walks is
@@ -17,7 +18,8 @@ it chose, each mode's option (--ped-steady for the Texting and AR walks, --ped-a
 --ped-swinging for Swinging: MODE_GRID's values, "keep" first) is chosen by the same score on the training
 phones' walks of that mode, each mode alone (the others kept: a mode's option moves the other walks only
 where their mode is misdetected); the three choices together are the fold's configuration, scored on
-the held-out phone. Every run of a walk (unless --no-lever-arm) takes the fixes' lever arm calibrated on
+the held-out phone. Then the fixes' noise learnt online (LEARNING_GRID's fix counts, or off), chosen by the same
+score on the training walks, for the configuration so far. Every run of a walk (unless --no-lever-arm) takes the fixes' lever arm calibrated on
 its phone's other walks (calibrate_lever_arms). Results are cached in OUT_DIR/runs (a run is named by its command line), so a second
 call only runs what changed. Writes OUT_DIR/cv.json and prints
 the Markdown of docs/accuracy.md's cross-validation section.
@@ -43,6 +45,8 @@ SETTINGS = [
     ("irb-2-outliers", "IRB-like fixes 2 s late, 5 % of them 5 m and 20° off",
      ["--latency", "2", "--sigma-pos", "0.3", "--sigma-att-deg", "1", "--outliers", "0.05", "--outlier-m", "5",
       "--outlier-deg", "20"]),
+    ("irb-2-overstated", "IRB-like fixes 2 s late, stating twice their noise",
+     ["--latency", "2", "--sigma-pos", "0.3", "--sigma-att-deg", "1", "--stated-scale", "2"]),
 ]
 # The parameters tuned, each an `irbnav table` option, and the values tried. The method is a parameter too.
 GRIDS = {
@@ -118,6 +122,19 @@ def by_mode(a, table, config, train, walks):
     run_all(a, [((final, s, w), w, config_args(final) + sargs) for s, _, sargs in SETTINGS for w in walks], table,
             "by mode, chosen")
     return final
+
+
+# The fixes' noise learnt online (docs/eskf.md, "Fix noise learnt online"): "" keeps it off (the default).
+LEARNING_OPTION = "--fix-noise-learning"
+LEARNING_GRID = ["", "5", "10", "20"]
+
+
+def by_learning(a, table, config, train, walks):
+    """The configuration with the fixes' noise learning chosen by the score on the training walks."""
+    cands = [with_mode(config, LEARNING_OPTION, v) for v in LEARNING_GRID]
+    jobs = [((c, s, w), w, config_args(c) + sargs) for c in cands for s, _, sargs in SETTINGS for w in walks]
+    run_all(a, jobs, table, "fix noise learning")
+    return min(cands, key=lambda c: score(table, c, train))
 
 
 def phone_of(walk):
@@ -209,6 +226,10 @@ def score(table, config, walks):
     return sum(terms) / len(terms)
 
 
+def table_configs(table):
+    return {k[0] for k in table if k[0] != "hold"}
+
+
 def medians(table, config, walks):
     return {s: [statistics.median(table[(config, s, w)][t] for w in walks) for t in INTERVALS] for s, _, _ in SETTINGS}
 
@@ -255,25 +276,36 @@ def main():
                 "grid_held_out_medians": medians(table, best, test)}
         if not a.no_by_mode:
             best = by_mode(a, table, best, train, walks)
+        fold["modes_chosen"] = config_name(best)
+        fold["modes_held_out_medians"] = medians(table, best, test)
+        best = by_learning(a, table, best, train, walks)
         chosen[held] = best
         fold.update({"chosen": config_name(best), "train_score": score(table, best, train),
                      "held_out_medians": medians(table, best, test), "hold_medians": medians(table, "hold", test),
                      "in_sample_medians": medians(table, best, train), "test_walks": test})
         folds.append(fold)
     # The held-out figures of all 24 walks together: each walk scored with the configuration its fold chose.
-    pooled, grid_pooled = {}, {}
+    pooled, grid_pooled, modes_pooled = {}, {}, {}
+    by_name = {config_name(c): c for c in table_configs(table)}
     for s, _, _ in SETTINGS:
         pooled[s] = [statistics.median(table[(chosen[phone_of(w)], s, w)][t] for w in walks) for t in INTERVALS]
+        modes_pooled[s] = [statistics.median(table[(by_name[f["modes_chosen"]], s, w)][t]
+                                             for f in folds for w in f["test_walks"]) for t in INTERVALS]
         grid_pooled[s] = [statistics.median(table[(next(c for c in configs if config_name(c) == f["grid_chosen"]), s, w)][t]
                                             for f in folds for w in f["test_walks"]) for t in INTERVALS]
     hold_all = medians(table, "hold", walks)
     best_all = min(configs, key=lambda c: score(table, c, walks))
     if not a.no_by_mode:
         best_all = by_mode(a, table, best_all, walks, walks)
+    before_learning = best_all
+    best_all = by_learning(a, table, best_all, walks, walks)
+    learning_all = {v or "off": medians(table, with_mode(before_learning, LEARNING_OPTION, v), walks)
+                    for v in LEARNING_GRID}
     radius = radius_cv(a, chosen, folds, best_all, walks)
     per_walk = {w: {"best": table[(best_all, "irb-2", w)], "hold": table[("hold", "irb-2", w)]} for w in walks}
     result = {"grid": {k: v for k, v in grid.items()}, "folds": folds, "held_out_pooled": pooled,
               "by_mode": not a.no_by_mode, "grid_held_out_pooled": grid_pooled,
+              "modes_held_out_pooled": modes_pooled, "learning_grid": LEARNING_GRID, "learning_all": learning_all,
               "lever_arms": {w: {"own": v[0], "used": v[1]} for w, v in levers.items()},
               "per_walk_irb_2": per_walk,
               "hold_all": hold_all, "in_sample_best": config_name(best_all), "radius": radius,
@@ -322,6 +354,11 @@ def radius_cv(a, chosen_by_fold, folds, best_all, walks):
     return out
 
 
+def learning_of(name):
+    """The learning option in a configuration's name, or "off"."""
+    return f"{LEARNING_OPTION} {name.split(LEARNING_OPTION + ' ')[1].split()[0]}" if LEARNING_OPTION in name else "off"
+
+
 def pct3(v):
     return " / ".join(f"{100 * x:.1f}" for x in v)
 
@@ -364,16 +401,26 @@ def markdown(r):
         ho, h, ins = r["held_out_pooled"][s], r["hold_all"][s], r["in_sample_best_medians"][s]
         out.append(f'| {label} | {fmt3(ho)} | {fmt3(h)} | {" / ".join(f"{a / b:.2f}" for a, b in zip(ho, h))} | '
                    f'{fmt3(ins)} |')
-    if r["by_mode"]:
-        modes = "; ".join(f"`{o}` on the {'/'.join(l)} walks" for o, l in MODES)
-        cands = ", ".join(f"`{c}`" if c else "keep" for c in mode_candidates())
-        out += ["", f"Then the constraints by carrying mode, each mode's option chosen on the training phones' walks "
-                    f"of that mode ({modes}) among: {cands}. Held out, all 24 walks:", "",
-                "| setting | the grid's choice alone | with the constraints by carrying mode | hold the last fix |",
-                "|---|---|---|---|"]
-        for s, label, _ in SETTINGS:
-            out.append(f'| {label} | {fmt3(r["grid_held_out_pooled"][s])} | {fmt3(r["held_out_pooled"][s])} | '
-                       f'{fmt3(r["hold_all"][s])} |')
+    learnt = ", ".join(f"`{LEARNING_OPTION} {v}`" if v else "off" for v in r["learning_grid"])
+    modes = "; ".join(f"`{o}` on the {'/'.join(l)} walks" for o, l in MODES)
+    cands = ", ".join(f"`{c}`" if c else "keep" for c in mode_candidates())
+    picks = "; ".join(f'{f["held_out"]}: {learning_of(f["chosen"])}' for f in r["folds"])
+    stages = (f"Then the constraints by carrying mode, each mode's option chosen on the training phones' walks of that "
+              f"mode ({modes}) among: {cands}. " if r["by_mode"] else "")
+    out += ["", stages + f"Then the fixes' noise learnt online, chosen on the training phones among {learnt} "
+                f"(the folds chose {picks}). Held out, all 24 walks:", "",
+            "| setting | the grid's choice alone | with the constraints by carrying mode | with the noise learning "
+            "chosen (the folds' final) | hold the last fix |", "|---|---|---|---|---|"]
+    for s, label, _ in SETTINGS:
+        out.append(f'| {label} | {fmt3(r["grid_held_out_pooled"][s])} | {fmt3(r["modes_held_out_pooled"][s])} | '
+                   f'{fmt3(r["held_out_pooled"][s])} | {fmt3(r["hold_all"][s])} |')
+    cands = [v or "off" for v in r["learning_grid"]]
+    out += ["", "The fixes' noise learning on all 24 walks (in sample, with the in-sample best's other parameters): "
+                "2D 67 %, m, at 1 / 2 / 5 s:", "",
+            "| setting | " + " | ".join(f"`{LEARNING_OPTION} {c}`" if c != "off" else "off" for c in cands) + " |",
+            "|---|" + "---|" * len(cands)]
+    for s, label, _ in SETTINGS:
+        out.append(f"| {label} | " + " | ".join(fmt3(r["learning_all"][c][s]) for c in cands) + " |")
     out += ["", f'In sample, the best configuration on all 24 walks is `{r["in_sample_best"]}`. Its figures walk by '
                 "walk, IRB-like fixes 2 s late (2D 67 %, m, at 1 / 2 / 5 s):", "",
             "| walk | eskf-ped | hold the last fix |", "|---|---|---|"]
@@ -395,7 +442,8 @@ def markdown(r):
     for s, label, _ in SETTINGS:
         out.append(f'| {label} | {pct3(rad["held_out_pooled"][s])} | {pct3(rad["in_sample_coverage"][s])} |')
     out += ["", f'In sample, the best radius parameters on all 24 walks are `{rad["in_sample_best"]}`; every pair '
-                "tried, on all 24 walks (IRB-like fixes 2 s late · exact on time · exact 2 s late · with outliers):",
+                "tried, on all 24 walks (IRB-like fixes 2 s late · exact on time · exact 2 s late · with outliers · "
+                "stating twice their noise):",
             "", "| radius parameters | within the radius, % |", "|---|---|"]
     for name, cov in rad["per_radius_all"].items():
         out.append(f'| `{name}` | {" · ".join(pct3(cov[s]) for s, _, _ in SETTINGS)} |')
