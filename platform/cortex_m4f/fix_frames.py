@@ -8,7 +8,9 @@ firmware's SHA-256 nor nettle): the image accepting these frames shows the three
 fix_frames.py --check-solutions UART2_BYTES: reads what the bench image sent on UART2 (docs/firmware.md, "The
 solution stream on UART2"): COBS frames of 100-byte solution records (docs/formats.md, "Solution stream",
 binary), decoded here from the documented layout, one for each fix accepted, carrying that fix's position,
-attitude and σ. Prints what it found; exits 1 unless every record is there, in order, as sent.
+attitude and σ, and status records ("Status record"), one a second and a last one. Prints what it found and
+the last status record's counts (the line the image prints from it); exits 1 unless every solution record is
+there, in order, as sent, and a status record is.
 """
 import hashlib
 import hmac
@@ -56,10 +58,31 @@ def cobs_decode(frame):
 SOLUTION = struct.Struct("<4sBBBBQqq3d3f4ffIIf")  # docs/formats.md, "Solution stream", binary, version 2
 
 
+STATUS = struct.Struct("<4sBBBBq16I")  # docs/formats.md, "Status record", version 1
+STATUS_FIELDS = ["samples", "uart0 bytes", "lost", "fixes accepted", "refused", "applied", "ticks", "overruns",
+                 "skipped"]
+
+
+def status_line(rec):
+    """The last status record's counts, in the line the bench image prints from the record it sent last."""
+    v = STATUS.unpack(rec)
+    if v[:5] != (b"IRBT", 1, 0, 0, 0):
+        return None
+    counts = v[6:]
+    shown = [counts[i] for i in (0, 1, 2, 5, 6, 7, 8, 9, 10)]
+    return "status: " + ", ".join(f"{n} {name}" for n, name in zip(shown, STATUS_FIELDS))
+
+
 def check_solutions(path):
     frames = [f for f in open(path, "rb").read().split(b"\x00") if f]
     problems = []
-    records = [cobs_decode(f) for f in frames]
+    decoded = [cobs_decode(f) for f in frames]
+    statuses = [d for d in decoded if d is not None and len(d) == STATUS.size]
+    records = [d for d in decoded if d is None or len(d) != STATUS.size]
+    last = status_line(statuses[-1]) if statuses else None
+    print(f"status records: {len(statuses)}; the last: {last}")
+    if last is None:
+        problems.append("no status record, or the last one malformed")
     for k, rec in enumerate(records):
         if rec is None or len(rec) != SOLUTION.size:
             problems.append(f"frame {k}: not a {SOLUTION.size}-byte record")
@@ -74,7 +97,7 @@ def check_solutions(path):
                 abs(r95 - 0.3) > 1e-7:
             problems.append(f"record {k}: position {e}, {n}, {u} (sent {want_e}, 2, 0), q {qw} {qx} {qy} {qz}, "
                             f"r95 {r95}")
-    print(f"solution stream: {len(frames)} frames, {len(records) - len(problems)} records as sent "
+    print(f"solution stream: {len(frames)} frames, {len(records) - len(problems)} solution records as sent "
           f"(expected {GOOD})")
     for p in problems[:5]:
         print(f"  {p}")

@@ -3,8 +3,8 @@
 # GX3-35 MIP byte stream) behind UART0 and a fix-link line behind UART1 (fix_frames.py: signed frames and
 # hostile ones, under the image's compiled-in key KEY_HEX, through a FIFO: qemu's pipe chardev) and UART2's
 # solution records into a file, and prints what the image reports. Fails unless the image counts each fix-link
-# verdict as fix_frames.py says it must and UART2 carried one record for each accepted fix, as sent
-# (fix_frames.py --check-solutions).
+# verdict as fix_frames.py says it must, UART2 carried one solution record for each accepted fix, as sent
+# (fix_frames.py --check-solutions), and UART2's last status record says what the image printed from it.
 # Exit 77 (ctest: skipped) when the capture is absent (../shared/data beside the checkout), else the image's
 # exit code (its failed checks) or 1.
 set -u
@@ -29,6 +29,9 @@ timeout 240 "$qemu" -M mps2-an386 -cpu cortex-m4 -nographic -monitor none -chard
 rc=${PIPESTATUS[0]}
 echo "expected $expected"
 grep -qxF "$expected" "$tmp/out.txt" || { echo "uart_bench.sh: the fix link's counts differ from the line's"; exit 1; }
-/usr/bin/python3 "$here/fix_frames.py" --check-solutions "$tmp/uart2.bin" ||
-  { echo "uart_bench.sh: UART2's solution records differ from the fixes accepted"; exit 1; }
+/usr/bin/python3 "$here/fix_frames.py" --check-solutions "$tmp/uart2.bin" | tee "$tmp/uart2.txt"
+[ "${PIPESTATUS[0]}" = 0 ] || { echo "uart_bench.sh: UART2's solution records differ from the fixes accepted"; exit 1; }
+# The last status record UART2 carried, decoded on the host, must say what the image printed from it.
+status=$(sed -n 's/^status records: [0-9]*; the last: //p' "$tmp/uart2.txt")
+grep -qxF "$status" "$tmp/out.txt" || { echo "uart_bench.sh: UART2's last status record differs from the image's"; exit 1; }
 exit "$rc"

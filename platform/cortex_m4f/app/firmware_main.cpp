@@ -6,7 +6,8 @@
 // feed both float navigators on one sample history (rig_navigators.hpp: the error-state filter, whose
 // output the rig shows, and the paper's navigator beside it), with the fixes that UART1's fix link accepts
 // (fix_uart_link.hpp: COBS frames, HMAC-SHA256, the admission policy) pushed into their queues. The filter's
-// solution leaves on UART2 as COBS-framed solution records (solution_uart_link.hpp). The device
+// solution leaves on UART2 as COBS-framed solution records, with a status record once a second
+// (solution_uart_link.hpp, rig_status.hpp). The device
 // is expected configured and streaming (bring-up
 // from the host, `irbnav capture --rate`, saved with --save); the firmware only listens.
 //
@@ -30,6 +31,7 @@
 #include "irbnav/drivers/gx3/gx3_imu_source.hpp"
 #include "irbnav/hal/clock.hpp"
 #include "rig_navigators.hpp"
+#include "rig_status.hpp"
 #include "solution_uart_link.hpp"
 
 namespace {
@@ -57,6 +59,7 @@ irbnav::platform::cortex_m4f::FixUartLink g_fix_link(g_fix_rx, irbnav::drivers::
 // has caught up (the corrected solution).
 irbnav::platform::cortex_m4f::SolutionUartLink g_solution;
 constexpr std::uint32_t kTicksPerSolution = 10;
+constexpr std::uint32_t kTicksPerStatus = 100;  // the status record once a second
 std::uint32_t g_ticks_since_solution = 0;
 std::uint32_t g_applied_sent = 0;
 irbnav::core::LoopSchedule g_schedule(kLoopConfig.period_us);  // the ticks' account, for a debugger
@@ -81,6 +84,20 @@ void publishSolution() {
   // The samples are on the board clock (the driver's time mapping): the state's time is the rig's.
   const auto rejected = static_cast<std::uint32_t>(g_fix_link.link().ingest().rejected());
   g_solution.send(irbnav::platform::cortex_m4f::solutionRecordOf(out, out.state.t_us, applied, rejected, corrected));
+}
+
+void publishStatus(irbnav::hal::TimeUs now_us) {
+  if (g_schedule.diagnostics().ticks % kTicksPerStatus != 0) return;
+  irbnav::platform::cortex_m4f::RigStatusParts p;
+  p.samples = g_samples_in;
+  p.uart0 = &g_uart0.counters();
+  p.uart0_ring_overruns = g_uart.rxOverruns();
+  p.framing = &g_imu.decoder().framing();
+  p.fixes = &g_fix_link.link().ingest();
+  p.fixes_applied = g_rig.filter().diagnostics().fixes_applied;
+  p.loop = &g_schedule.diagnostics();
+  p.worst_replay_steps = g_rig.filterLoop().worst_step_replay_steps;
+  g_solution.sendStatus(irbnav::platform::cortex_m4f::rigStatusOf(now_us, p));
 }
 
 }  // namespace
@@ -108,5 +125,6 @@ int main() {
     g_rig.recordStepDuration(t1 - t0);  // worst step and overruns, in wall time
     publishSolution();
     g_schedule.endTick(t1);
+    publishStatus(t1);
   }
 }

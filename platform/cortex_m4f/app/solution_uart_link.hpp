@@ -5,7 +5,8 @@
 // datagrams are (docs/formats.md, "Fix frames on a serial line"): 102 bytes on the line, a receiver in step
 // again at the next 0x00. Sent by interrupt through a 256-byte queue (board/cmsdk_uart_tx.hpp): two records
 // fit, a record that does not is dropped whole and counted. At 115200 baud a record takes 8.9 ms on the line,
-// so 10 a second use 8.9 % of it. Never allocates; send() never blocks.
+// so 10 a second use 8.9 % of it. The rig's status record (drivers/fixlink/status_record.hpp: 80 bytes, 82 on
+// the line) goes the same way once a second. Never allocates; send() never blocks.
 #include <array>
 #include <cstdint>
 
@@ -14,10 +15,12 @@
 #include "irbnav/core/navigator.hpp"
 #include "irbnav/drivers/fixlink/cobs_frame_decoder.hpp"
 #include "irbnav/drivers/fixlink/solution_record.hpp"
+#include "irbnav/drivers/fixlink/status_record.hpp"
 
 namespace irbnav::platform::cortex_m4f {
 
 inline constexpr std::size_t kSolutionFrameBytes = drivers::fixlink::cobsFrameBytes(drivers::fixlink::kSolutionRecordBytes);
+inline constexpr std::size_t kStatusFrameBytes = drivers::fixlink::cobsFrameBytes(drivers::fixlink::kStatusRecordBytes);
 
 /// The record of a navigator's output at the rig's time `t_mono_us` (the record's seq is the link's).
 inline drivers::fixlink::SolutionRecord solutionRecordOf(const core::NavOutput<float>& out, hal::TimeUs t_mono_us,
@@ -61,15 +64,32 @@ class SolutionUartLink {
     drivers::fixlink::encodeSolutionRecord(r, record);
     std::array<std::uint8_t, kSolutionFrameBytes> frame{};
     const std::size_t n = drivers::fixlink::encodeCobsFrame(record, frame);
-    return uart_.send({frame.data(), n});
+    if (uart_.send({frame.data(), n})) return true;
+    ++solutions_dropped_;
+    return false;
+  }
+  /// Sends a status record (its two drop counts filled in here); false when the queue had no room (counted).
+  bool sendStatus(drivers::fixlink::StatusRecord r) {
+    r.solutions_dropped = solutions_dropped_;
+    r.statuses_dropped = statuses_dropped_;
+    std::array<std::uint8_t, drivers::fixlink::kStatusRecordBytes> record{};
+    drivers::fixlink::encodeStatusRecord(r, record);
+    std::array<std::uint8_t, kStatusFrameBytes> frame{};
+    const std::size_t n = drivers::fixlink::encodeCobsFrame(record, frame);
+    if (uart_.send({frame.data(), n})) return true;
+    ++statuses_dropped_;
+    return false;
   }
 
   const CmsdkUartTxCounters& uart() const { return uart_.counters(); }
-  std::uint64_t sent() const { return seq_; }
+  std::uint64_t sent() const { return seq_; }  ///< Solution records numbered (sent or dropped).
+  std::size_t pending() const { return uart_.pending(); }  ///< Bytes queued, not yet on the line.
 
  private:
   CmsdkUartTx uart_;
   std::uint64_t seq_ = 0;
+  std::uint32_t solutions_dropped_ = 0;
+  std::uint32_t statuses_dropped_ = 0;
 };
 
 }  // namespace irbnav::platform::cortex_m4f

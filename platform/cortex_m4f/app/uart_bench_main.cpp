@@ -17,6 +17,7 @@
 #include "loop_pacing.hpp"
 #include "irbnav/drivers/gx3/gx3_imu_source.hpp"
 #include "fix_uart_link.hpp"
+#include "rig_status.hpp"
 #include "solution_uart_link.hpp"
 #include "irbnav/hal/clock.hpp"
 
@@ -75,6 +76,18 @@ constexpr irbnav::hal::DurationUs kNothingUs = 20'000'000;
 constexpr std::uint32_t kCoreHz = 25'000'000u;
 constexpr std::uint32_t kBaud = 115'200u;
 
+m4::RigStatusParts statusParts(std::uint32_t samples, const irbnav::core::LoopSchedule& schedule) {
+  m4::RigStatusParts p;
+  p.samples = samples;
+  p.uart0 = &g_uart0.counters();
+  p.uart0_ring_overruns = g_stream.rxOverruns();
+  p.framing = &g_imu.decoder().framing();
+  p.fixes = &g_fix_link.link().ingest();
+  p.fixes_applied = g_fix_sink.pushed;
+  p.loop = &schedule.diagnostics();
+  return p;
+}
+
 }  // namespace
 
 extern "C" void Uart0Rx_Handler(void) { g_uart0.onRxInterrupt(); }
@@ -118,6 +131,7 @@ int main() {
     g_uart0.service();
     const irbnav::hal::TimeUs now = irbnav::hal::monotonicNow();
     schedule.endTick(now);
+    if (schedule.diagnostics().ticks % 100 == 0) g_solution.sendStatus(m4::rigStatusOf(now, statusParts(samples, schedule)));
     const std::uint32_t bytes = g_uart0.counters().rx_bytes;
     if (bytes != last_bytes) {
       last_bytes = bytes;
@@ -156,16 +170,27 @@ int main() {
               static_cast<unsigned long>(g_fix_link.uart().rx_bytes), static_cast<unsigned long>(g_fix_link.uart().rx_held),
               static_cast<unsigned long>(g_fix_link.uart().rx_overruns),
               static_cast<unsigned long>(g_fix_link.ringOverruns()), static_cast<unsigned long>(g_fix_sink.pushed));
-  // The solution records still queued leave before the report (the handler runs on; bounded wait).
+  // The last status record, then everything queued leaves before the report (the handler runs on; bounded).
+  const irbnav::drivers::fixlink::StatusRecord last =
+      m4::rigStatusOf(irbnav::hal::monotonicNow(), statusParts(samples, schedule));
+  const bool last_sent = g_solution.sendStatus(last);
   for (const irbnav::hal::TimeUs until = irbnav::hal::monotonicNow() + 100'000;
-       g_solution.uart().bytes_sent < g_solution.uart().messages_queued * m4::kSolutionFrameBytes &&
-       irbnav::hal::monotonicNow() < until;) {
+       g_solution.pending() != 0 && irbnav::hal::monotonicNow() < until;) {
     m4::waitForInterrupt();
   }
   const m4::CmsdkUartTxCounters& tx = g_solution.uart();
-  std::printf("uart2: %lu solution records queued, %lu dropped, %lu bytes sent\n",
-              static_cast<unsigned long>(tx.messages_queued), static_cast<unsigned long>(tx.messages_dropped),
-              static_cast<unsigned long>(tx.bytes_sent));
+  std::printf("uart2: %lu records queued (%lu solutions), %lu dropped, %lu bytes sent, %lu pending\n",
+              static_cast<unsigned long>(tx.messages_queued), static_cast<unsigned long>(g_solution.sent()),
+              static_cast<unsigned long>(tx.messages_dropped), static_cast<unsigned long>(tx.bytes_sent),
+              static_cast<unsigned long>(g_solution.pending()));
+  // The line fix_frames.py --check-solutions prints from the last status record it decodes, for uart_bench.sh.
+  std::printf("status: %lu samples, %lu uart0 bytes, %lu lost, %lu fixes accepted, %lu refused, %lu applied, "
+              "%lu ticks, %lu overruns, %lu skipped\n",
+              static_cast<unsigned long>(last.samples), static_cast<unsigned long>(last.uart_rx_bytes),
+              static_cast<unsigned long>(last.uart_rx_lost), static_cast<unsigned long>(last.fixes_accepted),
+              static_cast<unsigned long>(last.fixes_refused), static_cast<unsigned long>(last.fixes_applied),
+              static_cast<unsigned long>(last.ticks), static_cast<unsigned long>(last.overruns),
+              static_cast<unsigned long>(last.skipped_ticks));
   const irbnav::core::LoopScheduleDiagnostics& ld = schedule.diagnostics();
   std::printf("loop: %lu ticks of 10 ms, %lu stalls of 30 ms, %lu overruns, %lu ticks skipped, worst lateness %lu us, "
               "worst work %lu us\n",
@@ -175,8 +200,8 @@ int main() {
   int failed = 0;
   // Every accepted fix's record queued and sent whole (the 256-byte queue holds two; the bench's fixes come
   // at most one a tick's wake-up, far slower than the line drains them).
-  failed += tx.messages_queued != g_fix_sink.pushed || tx.messages_dropped != 0 ||
-                    tx.bytes_sent != tx.messages_queued * m4::kSolutionFrameBytes
+  failed += g_solution.sent() != g_fix_sink.pushed || tx.messages_dropped != 0 || !last_sent ||
+                    g_solution.pending() != 0
                 ? 1
                 : 0;
   // Every stall overran its tick and skipped the three due meanwhile (a loaded host may add more, never fewer).

@@ -1,0 +1,47 @@
+#pragma once
+/// @file
+/// The rig's status record: what the firmware counted so far, as 80 little-endian bytes ("IRBT", version 1;
+/// docs/formats.md, "Status record"), sent on the solution stream's line beside the solution records, once a
+/// second. Every count is since the start, saturated at 2³² − 1; times are µs. Never allocates, no Eigen.
+///
+///   0 magic "IRBT" | 4 version u8 (1) | 5..7 reserved u8 (0) | 8 t_mono_us i64 (when the record was made)
+///   16 samples navigated | 20 UART0 bytes received | 24 UART0 bytes lost (the UART's overruns and the ring's)
+///   28 MIP checksum failures | 32 MIP bytes skipped | 36 fixes accepted by the link | 40 fixes refused by it
+///   44 fixes applied by the filter | 48 loop ticks | 52 ticks over their period | 56 ticks skipped
+///   60 worst lateness of a tick, µs | 64 worst work of a tick, µs | 68 worst replay steps in one tick (the
+///   filter's) | 72 solution records dropped (the queue full) | 76 status records dropped     (u32 from 16 on)
+#include <cstddef>
+#include <cstdint>
+#include <span>
+
+#include "irbnav/hal/time.hpp"
+
+namespace irbnav::drivers::fixlink {
+
+inline constexpr std::size_t kStatusRecordBytes = 80;
+
+struct StatusRecord {
+  hal::TimeUs t_mono_us = 0;
+  std::uint64_t samples = 0;
+  std::uint64_t uart_rx_bytes = 0;
+  std::uint64_t uart_rx_lost = 0;
+  std::uint64_t mip_checksum_failures = 0;
+  std::uint64_t mip_bytes_skipped = 0;
+  std::uint64_t fixes_accepted = 0;
+  std::uint64_t fixes_refused = 0;
+  std::uint64_t fixes_applied = 0;
+  std::uint64_t ticks = 0;
+  std::uint64_t overruns = 0;
+  std::uint64_t skipped_ticks = 0;
+  std::uint64_t worst_lateness_us = 0;
+  std::uint64_t worst_work_us = 0;
+  std::uint64_t worst_replay_steps = 0;
+  std::uint64_t solutions_dropped = 0;
+  std::uint64_t statuses_dropped = 0;
+};
+
+void encodeStatusRecord(const StatusRecord& r, std::span<std::uint8_t, kStatusRecordBytes> out);
+/// False when the bytes are not a version-1 status record (length, magic, version, reserved bytes).
+bool decodeStatusRecord(std::span<const std::uint8_t> bytes, StatusRecord& out);
+
+}  // namespace irbnav::drivers::fixlink

@@ -1,0 +1,52 @@
+// The status record's codec (status_record.hpp has the layout).
+#include "irbnav/drivers/fixlink/status_record.hpp"
+
+#include <array>
+#include <cstring>
+
+#include "irbnav/drivers/fixlink/little_endian.hpp"
+
+namespace irbnav::drivers::fixlink {
+
+namespace {
+
+constexpr std::uint8_t kMagic[4] = {'I', 'R', 'B', 'T'};
+constexpr std::size_t kCounts = 16;  ///< The u32 counts from offset 16, in the layout's order.
+
+std::uint32_t saturated(std::uint64_t v) { return v > 0xFFFFFFFFu ? 0xFFFFFFFFu : static_cast<std::uint32_t>(v); }
+
+// The record's counts in the layout's order: one table for both directions.
+template <typename R>
+auto counts(R& r) {
+  return std::array<decltype(&r.samples), kCounts>{
+      &r.samples,        &r.uart_rx_bytes,     &r.uart_rx_lost,  &r.mip_checksum_failures, &r.mip_bytes_skipped,
+      &r.fixes_accepted, &r.fixes_refused,     &r.fixes_applied, &r.ticks,                 &r.overruns,
+      &r.skipped_ticks,  &r.worst_lateness_us, &r.worst_work_us, &r.worst_replay_steps,    &r.solutions_dropped,
+      &r.statuses_dropped};
+}
+
+}  // namespace
+
+void encodeStatusRecord(const StatusRecord& r, std::span<std::uint8_t, kStatusRecordBytes> out) {
+  std::uint8_t* p = out.data();
+  std::memcpy(p, kMagic, 4);
+  p[4] = 1;
+  p[5] = p[6] = p[7] = 0;
+  putU64(p + 8, static_cast<std::uint64_t>(r.t_mono_us));
+  const auto c = counts(r);
+  for (std::size_t i = 0; i < kCounts; ++i) putU32(p + 16 + 4 * i, saturated(*c[i]));
+}
+
+bool decodeStatusRecord(std::span<const std::uint8_t> bytes, StatusRecord& out) {
+  if (bytes.size() != kStatusRecordBytes) return false;
+  const std::uint8_t* p = bytes.data();
+  if (std::memcmp(p, kMagic, 4) != 0 || p[4] != 1 || p[5] != 0 || p[6] != 0 || p[7] != 0) return false;
+  StatusRecord r;
+  r.t_mono_us = static_cast<hal::TimeUs>(getU64(p + 8));
+  const auto c = counts(r);
+  for (std::size_t i = 0; i < kCounts; ++i) *c[i] = getU32(p + 16 + 4 * i);
+  out = r;
+  return true;
+}
+
+}  // namespace irbnav::drivers::fixlink

@@ -1,0 +1,60 @@
+// The status record's bytes (docs/formats.md, "Status record"): each count at its offset, little-endian,
+// saturated at 2^32 - 1; the round trip; malformed records refused with the output untouched.
+#include "irbnav/drivers/fixlink/status_record.hpp"
+
+#include <array>
+
+#include "CppUTest/TestHarness.h"
+
+namespace fl = irbnav::drivers::fixlink;
+
+TEST_GROUP(StatusRecord){};
+
+TEST(StatusRecord, EachCountSitsAtItsOffsetAndSaturates) {
+  fl::StatusRecord r;
+  r.t_mono_us = 0x0102030405060708;
+  r.samples = 4473;
+  r.fixes_refused = 21;
+  r.worst_work_us = 30'493;
+  r.statuses_dropped = 0x1'0000'0005ull;  // beyond 32 bits: saturated
+  std::array<std::uint8_t, fl::kStatusRecordBytes> b{};
+  fl::encodeStatusRecord(r, b);
+  MEMCMP_EQUAL("IRBT", b.data(), 4);
+  CHECK_EQUAL(1, b[4]);
+  CHECK_EQUAL(0x08, b[8]);
+  CHECK_EQUAL(0x01, b[15]);
+  CHECK_EQUAL(4473 & 0xFF, b[16]);
+  CHECK_EQUAL(4473 >> 8, b[17]);
+  CHECK_EQUAL(21, b[40]);
+  CHECK_EQUAL(30'493 & 0xFF, b[64]);
+  CHECK_EQUAL(30'493 >> 8, b[65]);
+  for (std::size_t i = 76; i < 80; ++i) CHECK_EQUAL(0xFF, b[i]);
+  fl::StatusRecord d;
+  CHECK_TRUE(fl::decodeStatusRecord(b, d));
+  CHECK_EQUAL(r.t_mono_us, d.t_mono_us);
+  CHECK_EQUAL(4473u, d.samples);
+  CHECK_EQUAL(21u, d.fixes_refused);
+  CHECK_EQUAL(30'493u, d.worst_work_us);
+  CHECK_EQUAL(0xFFFFFFFFu, d.statuses_dropped);
+  CHECK_EQUAL(0u, d.fixes_applied);
+}
+
+TEST(StatusRecord, MalformedRecordsAreRefusedUntouched) {
+  std::array<std::uint8_t, fl::kStatusRecordBytes> b{};
+  fl::encodeStatusRecord(fl::StatusRecord{}, b);
+  fl::StatusRecord untouched;
+  untouched.samples = 99;
+  auto refused = [&](std::span<const std::uint8_t> bytes) {
+    fl::StatusRecord out = untouched;
+    return !fl::decodeStatusRecord(bytes, out) && out.samples == 99;
+  };
+  CHECK_TRUE(refused(std::span<const std::uint8_t>(b.data(), 79)));
+  for (std::size_t at : {0u, 4u, 5u, 7u}) {
+    auto c = b;
+    c[at] ^= 0x40;
+    CHECK_TRUE(refused(c));
+  }
+  fl::StatusRecord ok = untouched;
+  CHECK_TRUE(fl::decodeStatusRecord(b, ok));
+  CHECK_EQUAL(0u, ok.samples);
+}
