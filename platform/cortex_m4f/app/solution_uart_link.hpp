@@ -60,25 +60,15 @@ class SolutionUartLink {
   /// sequence number is spent: the listener sees the gap).
   bool send(drivers::fixlink::SolutionRecord r) {
     r.seq = seq_++;
-    std::array<std::uint8_t, drivers::fixlink::kSolutionRecordBytes> record{};
-    drivers::fixlink::encodeSolutionRecord(r, record);
-    std::array<std::uint8_t, kSolutionFrameBytes> frame{};
-    const std::size_t n = drivers::fixlink::encodeCobsFrame(record, frame);
-    if (uart_.send({frame.data(), n})) return true;
-    ++solutions_dropped_;
-    return false;
+    return sendFramed<drivers::fixlink::kSolutionRecordBytes>(r, drivers::fixlink::encodeSolutionRecord,
+                                                              solutions_dropped_);
   }
   /// Sends a status record (its two drop counts filled in here); false when the queue had no room (counted).
   bool sendStatus(drivers::fixlink::StatusRecord r) {
     r.solutions_dropped = solutions_dropped_;
     r.statuses_dropped = statuses_dropped_;
-    std::array<std::uint8_t, drivers::fixlink::kStatusRecordBytes> record{};
-    drivers::fixlink::encodeStatusRecord(r, record);
-    std::array<std::uint8_t, kStatusFrameBytes> frame{};
-    const std::size_t n = drivers::fixlink::encodeCobsFrame(record, frame);
-    if (uart_.send({frame.data(), n})) return true;
-    ++statuses_dropped_;
-    return false;
+    return sendFramed<drivers::fixlink::kStatusRecordBytes>(r, drivers::fixlink::encodeStatusRecord,
+                                                            statuses_dropped_);
   }
 
   const CmsdkUartTxCounters& uart() const { return uart_.counters(); }
@@ -86,6 +76,18 @@ class SolutionUartLink {
   std::size_t pending() const { return uart_.pending(); }  ///< Bytes queued, not yet on the line.
 
  private:
+  /// The record encoded, COBS-framed and queued whole; a record that finds no room counts in `dropped`.
+  template <std::size_t kBytes, typename Record, typename Encode>
+  bool sendFramed(const Record& r, Encode encode, std::uint32_t& dropped) {
+    std::array<std::uint8_t, kBytes> record{};
+    encode(r, record);
+    std::array<std::uint8_t, drivers::fixlink::cobsFrameBytes(kBytes)> frame{};
+    const std::size_t n = drivers::fixlink::encodeCobsFrame(record, frame);
+    if (uart_.send({frame.data(), n})) return true;
+    ++dropped;
+    return false;
+  }
+
   CmsdkUartTx uart_;
   std::uint64_t seq_ = 0;
   std::uint32_t solutions_dropped_ = 0;
