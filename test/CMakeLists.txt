@@ -44,6 +44,7 @@ irbnav_add_test_binary(irbnav_core_tests
           unit/core/strapdown_status_test.cpp unit/core/strapdown_heap_test.cpp
           unit/core/navigator_test.cpp unit/core/navigator_heap_test.cpp unit/core/drift_estimator_test.cpp
           unit/core/fix_queue_test.cpp unit/core/integrity_test.cpp unit/core/sample_history_test.cpp unit/core/nav_loop_test.cpp unit/core/loop_schedule_test.cpp
+          unit/core/silence_monitor_test.cpp
           unit/core/sensor_error_model_test.cpp unit/core/dsp/wavelet_test.cpp
           unit/core/dsp/block_denoiser_test.cpp unit/core/dsp/allan_deviation_test.cpp
   LIBS irbnav_core)

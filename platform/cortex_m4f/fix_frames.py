@@ -58,9 +58,9 @@ def cobs_decode(frame):
 SOLUTION = struct.Struct("<4sBBBBQqq3d3f4ffIIf")  # docs/formats.md, "Solution stream", binary, version 2
 
 
-STATUS = struct.Struct("<4sBBBBq16I")  # docs/formats.md, "Status record", version 1
+STATUS = struct.Struct("<4sBBBBq18I")  # docs/formats.md, "Status record", version 1
 STATUS_FIELDS = ["samples", "uart0 bytes", "lost", "fixes accepted", "refused", "applied", "ticks", "overruns",
-                 "skipped"]
+                 "skipped", "imu silences", "ms the longest"]
 
 
 def status_line(rec):
@@ -69,7 +69,7 @@ def status_line(rec):
     if v[:5] != (b"IRBT", 1, 0, 0, 0):
         return None
     counts = v[6:]
-    shown = [counts[i] for i in (0, 1, 2, 5, 6, 7, 8, 9, 10)]
+    shown = [counts[i] for i in (0, 1, 2, 5, 6, 7, 8, 9, 10, 16, 17)]
     return "status: " + ", ".join(f"{n} {name}" for n, name in zip(shown, STATUS_FIELDS))
 
 

@@ -11,7 +11,7 @@ namespace irbnav::drivers::fixlink {
 namespace {
 
 constexpr std::uint8_t kMagic[4] = {'I', 'R', 'B', 'T'};
-constexpr std::size_t kCounts = 16;  ///< The u32 counts from offset 16, in the layout's order.
+constexpr std::size_t kCounts = 18;  ///< The u32 counts from offset 16, in the layout's order.
 
 std::uint32_t saturated(std::uint64_t v) { return v > 0xFFFFFFFFu ? 0xFFFFFFFFu : static_cast<std::uint32_t>(v); }
 
@@ -22,7 +22,7 @@ auto counts(R& r) {
       &r.samples,        &r.uart_rx_bytes,     &r.uart_rx_lost,  &r.mip_checksum_failures, &r.mip_bytes_skipped,
       &r.fixes_accepted, &r.fixes_refused,     &r.fixes_applied, &r.ticks,                 &r.overruns,
       &r.skipped_ticks,  &r.worst_lateness_us, &r.worst_work_us, &r.worst_replay_steps,    &r.solutions_dropped,
-      &r.statuses_dropped};
+      &r.statuses_dropped, &r.imu_silences,      &r.longest_silence_ms};
 }
 
 }  // namespace

@@ -28,6 +28,7 @@
 #include "loop_pacing.hpp"
 #include "fix_uart_link.hpp"
 #include "irbnav/core/loop_schedule.hpp"
+#include "irbnav/core/silence_monitor.hpp"
 #include "irbnav/drivers/gx3/gx3_imu_source.hpp"
 #include "irbnav/hal/clock.hpp"
 #include "rig_navigators.hpp"
@@ -62,7 +63,10 @@ constexpr std::uint32_t kTicksPerSolution = 10;
 constexpr std::uint32_t kTicksPerStatus = 100;  // the status record once a second
 std::uint32_t g_ticks_since_solution = 0;
 std::uint32_t g_applied_sent = 0;
-irbnav::core::LoopSchedule g_schedule(kLoopConfig.period_us);  // the ticks' account, for a debugger
+irbnav::core::LoopSchedule g_schedule(kLoopConfig.period_us);
+// UART0 without a sample for 0.5 s is a silence (an unplug), counted in the status record; the navigators
+// coast across the gap and go on when the samples return (docs/eskf.md, docs/firmware.md).
+irbnav::core::SilenceMonitor g_silence(500'000);  // the ticks' account, for a debugger
 volatile std::uint32_t g_samples_in = 0;  // visible to a debugger
 volatile std::uint32_t g_fixes_in = 0;
 
@@ -97,6 +101,7 @@ void publishStatus(irbnav::hal::TimeUs now_us) {
   p.fixes_applied = g_rig.filter().diagnostics().fixes_applied;
   p.loop = &g_schedule.diagnostics();
   p.worst_replay_steps = g_rig.filterLoop().worst_step_replay_steps;
+  p.silences = &g_silence.counters();
   g_solution.sendStatus(irbnav::platform::cortex_m4f::rigStatusOf(now_us, p));
 }
 
@@ -117,6 +122,7 @@ int main() {
     g_schedule.beginTick(t0);
     ImuSample sample;
     while (g_imu.poll(sample) == Status::kOk) {
+      g_silence.onSample(sample.t_rx_us);
       if (g_rig.onImu(sample) == Status::kOk) g_samples_in = g_samples_in + 1;
     }
     g_uart0.service();
@@ -125,6 +131,7 @@ int main() {
     g_rig.recordStepDuration(t1 - t0);  // worst step and overruns, in wall time
     publishSolution();
     g_schedule.endTick(t1);
+    g_silence.check(t1);
     publishStatus(t1);
   }
 }

@@ -1,13 +1,14 @@
 #pragma once
 // rigStatusOf(): the rig's status record (drivers/fixlink/status_record.hpp) from the counters its parts keep:
 // UART0's driver and ring, the GX3-35 driver's framing, the fix link's admission, the filter, the loop's
-// schedule and the filter's loop. Shared by the firmware and the UART bench, so the bench checks the record
+// schedule and the filter's loop, UART0's silences. Shared by the firmware and the UART bench, so the bench checks the record
 // the firmware sends. Never allocates.
 #include <cstdint>
 
 #include "../board/cmsdk_uart.hpp"
 #include "irbnav/core/loop_schedule.hpp"
 #include "irbnav/core/nav_loop.hpp"
+#include "irbnav/core/silence_monitor.hpp"
 #include "irbnav/drivers/fixlink/fix_ingest.hpp"
 #include "irbnav/drivers/fixlink/status_record.hpp"
 #include "irbnav/drivers/gx3/mip_parser.hpp"
@@ -23,6 +24,7 @@ struct RigStatusParts {
   std::uint64_t fixes_applied = 0;
   const core::LoopScheduleDiagnostics* loop = nullptr;
   std::uint64_t worst_replay_steps = 0;
+  const core::SilenceCounters* silences = nullptr;          ///< UART0's: an unplug is a silence.
 };
 
 inline drivers::fixlink::StatusRecord rigStatusOf(hal::TimeUs now_us, const RigStatusParts& p) {
@@ -42,6 +44,8 @@ inline drivers::fixlink::StatusRecord rigStatusOf(hal::TimeUs now_us, const RigS
   r.worst_lateness_us = p.loop->worst_lateness_us > 0 ? static_cast<std::uint64_t>(p.loop->worst_lateness_us) : 0;
   r.worst_work_us = p.loop->worst_work_us > 0 ? static_cast<std::uint64_t>(p.loop->worst_work_us) : 0;
   r.worst_replay_steps = p.worst_replay_steps;
+  r.imu_silences = p.silences->silences;
+  r.longest_silence_ms = static_cast<std::uint64_t>(p.silences->longest_us / 1000);
   return r;
 }
 

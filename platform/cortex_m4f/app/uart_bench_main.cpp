@@ -17,6 +17,7 @@
 #include "loop_pacing.hpp"
 #include "irbnav/drivers/gx3/gx3_imu_source.hpp"
 #include "fix_uart_link.hpp"
+#include "irbnav/core/silence_monitor.hpp"
 #include "rig_status.hpp"
 #include "solution_uart_link.hpp"
 #include "irbnav/hal/clock.hpp"
@@ -71,7 +72,8 @@ struct FixEcho {
 } g_fix_sink;
 
 constexpr irbnav::hal::DurationUs kTickUs = 10'000;  // the firmware's loop period
-constexpr irbnav::hal::DurationUs kQuietUs = 500'000;
+constexpr irbnav::hal::DurationUs kQuietUs = 3'000'000;  // longer than the unplug uart_bench.sh plays (2 s)
+irbnav::core::SilenceMonitor g_silence(500'000);          // as the firmware's: UART0 silent for 0.5 s
 constexpr irbnav::hal::DurationUs kNothingUs = 20'000'000;
 constexpr std::uint32_t kCoreHz = 25'000'000u;
 constexpr std::uint32_t kBaud = 115'200u;
@@ -85,6 +87,7 @@ m4::RigStatusParts statusParts(std::uint32_t samples, const irbnav::core::LoopSc
   p.fixes = &g_fix_link.link().ingest();
   p.fixes_applied = g_fix_sink.pushed;
   p.loop = &schedule.diagnostics();
+  p.silences = &g_silence.counters();
   return p;
 }
 
@@ -118,6 +121,7 @@ int main() {
       // Each sample's arrival, widened from the ring's 32-bit times, should lie between the previous one's and now.
       if (s.t_rx_us < t_prev_rx || s.t_rx_us > irbnav::hal::monotonicNow()) ++bad_times;
       t_prev_rx = s.t_rx_us;
+      g_silence.onSample(s.t_rx_us);
       // Every 1,000th sample the loop stalls 30 ms, as a long replay step would: the ring (256 B) fills, the
       // handler holds the UART's byte and masks itself, and service() resumes it; no byte may be lost. The
       // tick is an overrun and the three ticks due meanwhile are skipped.
@@ -131,6 +135,7 @@ int main() {
     g_uart0.service();
     const irbnav::hal::TimeUs now = irbnav::hal::monotonicNow();
     schedule.endTick(now);
+    g_silence.check(now);
     if (schedule.diagnostics().ticks % 100 == 0) g_solution.sendStatus(m4::rigStatusOf(now, statusParts(samples, schedule)));
     const std::uint32_t bytes = g_uart0.counters().rx_bytes;
     if (bytes != last_bytes) {
@@ -185,12 +190,13 @@ int main() {
               static_cast<unsigned long>(g_solution.pending()));
   // The line fix_frames.py --check-solutions prints from the last status record it decodes, for uart_bench.sh.
   std::printf("status: %lu samples, %lu uart0 bytes, %lu lost, %lu fixes accepted, %lu refused, %lu applied, "
-              "%lu ticks, %lu overruns, %lu skipped\n",
+              "%lu ticks, %lu overruns, %lu skipped, %lu imu silences, %lu ms the longest\n",
               static_cast<unsigned long>(last.samples), static_cast<unsigned long>(last.uart_rx_bytes),
               static_cast<unsigned long>(last.uart_rx_lost), static_cast<unsigned long>(last.fixes_accepted),
               static_cast<unsigned long>(last.fixes_refused), static_cast<unsigned long>(last.fixes_applied),
               static_cast<unsigned long>(last.ticks), static_cast<unsigned long>(last.overruns),
-              static_cast<unsigned long>(last.skipped_ticks));
+              static_cast<unsigned long>(last.skipped_ticks), static_cast<unsigned long>(last.imu_silences),
+              static_cast<unsigned long>(last.longest_silence_ms));
   const irbnav::core::LoopScheduleDiagnostics& ld = schedule.diagnostics();
   std::printf("loop: %lu ticks of 10 ms, %lu stalls of 30 ms, %lu overruns, %lu ticks skipped, worst lateness %lu us, "
               "worst work %lu us\n",
@@ -198,6 +204,10 @@ int main() {
               static_cast<unsigned long>(ld.overruns), static_cast<unsigned long>(ld.skipped_ticks),
               static_cast<unsigned long>(ld.worst_lateness_us), static_cast<unsigned long>(ld.worst_work_us));
   int failed = 0;
+  // uart_bench.sh unplugs UART0 for 2 s halfway: a silence detected and recovered from, about 2 s long (the
+  // pipe's backlog may shorten it a little); the stream's end is one more, not recovered.
+  const irbnav::core::SilenceCounters& sc = g_silence.counters();
+  failed += sc.recoveries < 1 || sc.silences != sc.recoveries + 1 || sc.longest_us < 1'500'000 ? 1 : 0;
   // Every accepted fix's record queued and sent whole (the 256-byte queue holds two; the bench's fixes come
   // at most one a tick's wake-up, far slower than the line drains them).
   failed += g_solution.sent() != g_fix_sink.pushed || tx.messages_dropped != 0 || !last_sent ||

@@ -17,6 +17,7 @@ TEST(StatusRecord, EachCountSitsAtItsOffsetAndSaturates) {
   r.fixes_refused = 21;
   r.worst_work_us = 30'493;
   r.statuses_dropped = 0x1'0000'0005ull;  // beyond 32 bits: saturated
+  r.longest_silence_ms = 2'004;
   std::array<std::uint8_t, fl::kStatusRecordBytes> b{};
   fl::encodeStatusRecord(r, b);
   MEMCMP_EQUAL("IRBT", b.data(), 4);
@@ -29,6 +30,8 @@ TEST(StatusRecord, EachCountSitsAtItsOffsetAndSaturates) {
   CHECK_EQUAL(30'493 & 0xFF, b[64]);
   CHECK_EQUAL(30'493 >> 8, b[65]);
   for (std::size_t i = 76; i < 80; ++i) CHECK_EQUAL(0xFF, b[i]);
+  CHECK_EQUAL(2'004 & 0xFF, b[84]);
+  CHECK_EQUAL(2'004 >> 8, b[85]);
   fl::StatusRecord d;
   CHECK_TRUE(fl::decodeStatusRecord(b, d));
   CHECK_EQUAL(r.t_mono_us, d.t_mono_us);
@@ -37,6 +40,7 @@ TEST(StatusRecord, EachCountSitsAtItsOffsetAndSaturates) {
   CHECK_EQUAL(30'493u, d.worst_work_us);
   CHECK_EQUAL(0xFFFFFFFFu, d.statuses_dropped);
   CHECK_EQUAL(0u, d.fixes_applied);
+  CHECK_EQUAL(2'004u, d.longest_silence_ms);
 }
 
 TEST(StatusRecord, MalformedRecordsAreRefusedUntouched) {
@@ -48,7 +52,7 @@ TEST(StatusRecord, MalformedRecordsAreRefusedUntouched) {
     fl::StatusRecord out = untouched;
     return !fl::decodeStatusRecord(bytes, out) && out.samples == 99;
   };
-  CHECK_TRUE(refused(std::span<const std::uint8_t>(b.data(), 79)));
+  CHECK_TRUE(refused(std::span<const std::uint8_t>(b.data(), 87)));
   for (std::size_t at : {0u, 4u, 5u, 7u}) {
     auto c = b;
     c[at] ^= 0x40;

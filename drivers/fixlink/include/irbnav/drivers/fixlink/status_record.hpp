@@ -1,6 +1,6 @@
 #pragma once
 /// @file
-/// The rig's status record: what the firmware counted so far, as 80 little-endian bytes ("IRBT", version 1;
+/// The rig's status record: what the firmware counted so far, as 88 little-endian bytes ("IRBT", version 1;
 /// docs/formats.md, "Status record"), sent on the solution stream's line beside the solution records, once a
 /// second. Every count is since the start, saturated at 2³² − 1; times are µs. Never allocates, no Eigen.
 ///
@@ -9,7 +9,8 @@
 ///   28 MIP checksum failures | 32 MIP bytes skipped | 36 fixes accepted by the link | 40 fixes refused by it
 ///   44 fixes applied by the filter | 48 loop ticks | 52 ticks over their period | 56 ticks skipped
 ///   60 worst lateness of a tick, µs | 64 worst work of a tick, µs | 68 worst replay steps in one tick (the
-///   filter's) | 72 solution records dropped (the queue full) | 76 status records dropped     (u32 from 16 on)
+///   filter's) | 72 solution records dropped (the queue full) | 76 status records dropped
+///   80 IMU silences (no sample for over 0.5 s: an unplug) | 84 the longest silence that ended, ms  (u32 from 16 on)
 #include <cstddef>
 #include <cstdint>
 #include <span>
@@ -18,7 +19,7 @@
 
 namespace irbnav::drivers::fixlink {
 
-inline constexpr std::size_t kStatusRecordBytes = 80;
+inline constexpr std::size_t kStatusRecordBytes = 88;
 
 struct StatusRecord {
   hal::TimeUs t_mono_us = 0;
@@ -38,6 +39,8 @@ struct StatusRecord {
   std::uint64_t worst_replay_steps = 0;
   std::uint64_t solutions_dropped = 0;
   std::uint64_t statuses_dropped = 0;
+  std::uint64_t imu_silences = 0;
+  std::uint64_t longest_silence_ms = 0;
 };
 
 void encodeStatusRecord(const StatusRecord& r, std::span<std::uint8_t, kStatusRecordBytes> out);
