@@ -152,6 +152,8 @@ if(IRBNAV_BUILD_TOOLS)
                     send-fix --fixes /no/such.csv --key /no/such.key)
   irbnav_cli_expect(irbnav_cli_listen_truth_needs_t0 2 "--truth needs --t0-mono-us"
                     listen --truth ${PROJECT_SOURCE_DIR}/README.md)
+  irbnav_cli_expect(irbnav_cli_listen_serial_port_missing 1 "irbnav listen: .*/no/such/uart2"
+                    listen --from serial:/no/such/uart2 --duration 1)
   # The live run with a recording as its IMU source, its record replayed bit for bit, SIGTERM (docs/live.md).
   add_test(NAME irbnav_cli_run_recording COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/run_recording.sh
                                               ${CMAKE_CROSSCOMPILING_EMULATOR} $<TARGET_FILE:irbnav>)

@@ -83,6 +83,18 @@ if(IRBNAV_QEMU_SYSTEM_ARM)
                        SKIP_RETURN_CODE 77
                        PASS_REGULAR_EXPRESSION "uart0: 368940 bytes received, [1-9][0-9]* times held \\(ring full\\), 0 overruns, 0 ring overruns\nframing: 8384 packets, 0 checksum failures, 0 bytes skipped[^\n]*\ndecoder: 7157 AHRS packets, 4473 IMU samples, 4473 polled, 0 dropped \\(source ring full\\), [0-9]+ arrival times out of order.*uart bench: 0 failed
 expected fix link")
+  # The whole rig (rig_bench.sh, docs/firmware.md "The whole-rig bench"): the firmware image with a GX3-35
+  # emulator on UART0, signed and hostile fixes on UART1 and `irbnav listen` measuring UART2 against the truth.
+  # The host tools come from a host build (test-all.sh builds host-release first); skipped without them.
+  set(IRBNAV_HOST_TOOLS_DIR "${PROJECT_SOURCE_DIR}/build/host-release" CACHE PATH
+      "A host build whose irbnav and pseudo-terminal shim the whole-rig bench runs")
+  add_test(NAME firmware_whole_rig_emulate_send_fix_listen_qemu
+           COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/rig_bench.sh ${IRBNAV_QEMU_SYSTEM_ARM} $<TARGET_FILE:irbnav_firmware>
+                   ${IRBNAV_HOST_TOOLS_DIR}/tools/irbnav/irbnav ${IRBNAV_HOST_TOOLS_DIR}/test/hil/irbnav_pty_modem_shim.so
+                   ${IRBNAV_M4_FIX_KEY_HEX} 40)
+  set_tests_properties(firmware_whole_rig_emulate_send_fix_listen_qemu PROPERTIES TIMEOUT 300 RUN_SERIAL TRUE
+                       SKIP_RETURN_CODE 77 LABELS hil-emulated
+                       PASS_REGULAR_EXPRESSION "rig_bench.sh: the rig navigated [0-9]+ samples")
   # The cost per loop step and per late fix, in instructions: -icount shift=0 makes the board clock count them
   # (app/cost_bench_main.cpp; the figures in docs/firmware.md, "Cost on the MCU").
   add_test(NAME firmware_cost_per_step_icount_qemu

@@ -1,6 +1,7 @@
-// `irbnav listen`: a listener of the solution stream (docs/formats.md, "Solution stream"): counts what
-// arrives and what was lost, writes it to a CSV, and with a truth measures the live error (the whole-rig
-// bench test's check, docs/live.md).
+// `irbnav listen`: a listener of the solution stream (docs/formats.md, "Solution stream"), from `irbnav run`'s
+// datagrams or the firmware's UART2 (COBS-framed solution and status records): counts what arrives and what
+// was lost, writes it to a CSV, and with a truth measures the live error (the whole-rig bench tests' check,
+// docs/live.md and docs/firmware.md).
 #include <algorithm>
 #include <array>
 #include <cmath>
@@ -17,6 +18,9 @@
 #include "irbnav/hal/clock.hpp"
 #include "irbnav/platform/posix/datagram_socket.hpp"
 #include "irbnav/platform/posix/pseudo_terminal.hpp"
+#include "irbnav/platform/posix/serial_port.hpp"
+#include "irbnav/drivers/fixlink/cobs_frame_decoder.hpp"
+#include "irbnav/drivers/fixlink/status_record.hpp"
 #include "irbnav/tools/nav_files.hpp"
 #include "irbnav/tools/solution_stream.hpp"
 
@@ -37,6 +41,7 @@ struct ListenOptions {
   double max_p95_m = 0.0;
   std::string out;
   bool print = false;
+  std::uint32_t baud = 115200;
 };
 
 // One message's numbers, or false (counted as malformed) when a field is missing or not a number.
@@ -60,6 +65,222 @@ bool readMessage(const nlohmann::json& j, std::uint64_t& seq, std::int64_t& t_mo
   return true;
 }
 
+// What a listener has received: every message judged once (onMessage), the counts, the 2D errors against a
+// truth. A solution's t_mono_us is on the sender's clock: the rig's CLOCK_MONOTONIC for `irbnav run`'s
+// datagrams (the same as this machine's), the board's clock for the firmware's serial line, which the status
+// records map onto this machine's (each record's making time against its arrival: the smallest difference,
+// the line's delay at its shortest; docs/live.md, "The firmware's solution stream").
+class ListenSession {
+ public:
+  ListenSession(const ListenOptions& o, const std::vector<ReferencePose>& truth, TextWriter& out, bool board_clock)
+      : o_(o), truth_(truth), out_(out), board_clock_(board_clock) {}
+
+  // One message (a datagram, or a serial frame) that arrived at t_rx_us (this machine's monotonic clock).
+  // False when writing failed (said on standard error).
+  bool onMessage(std::span<const std::uint8_t> bytes, hal::TimeUs t_rx_us) {
+    ++received_;
+    drivers::fixlink::StatusRecord status;
+    if (drivers::fixlink::decodeStatusRecord(bytes, status)) {
+      ++statuses_;
+      last_status_ = status;
+      const hal::DurationUs offset = t_rx_us - status.t_mono_us;
+      if (!have_offset_ || offset < offset_us_) offset_us_ = offset;
+      have_offset_ = true;
+      return true;
+    }
+    std::uint64_t seq = 0;
+    std::int64_t t_mono = 0;
+    bool valid = false, corrected = false;
+    Eigen::Vector3d p = Eigen::Vector3d::Zero();
+    const bool binary = bytes.size() >= 4 && std::memcmp(bytes.data(), "IRBS", 4) == 0;
+    if (binary) {
+      SolutionMessage m;
+      if (!decodeSolutionBinary(bytes, m)) return malformed();
+      ++binary_;
+      seq = m.seq;
+      t_mono = m.t_mono_us;
+      valid = m.row.position_valid;
+      p = m.row.p_n_m;
+      corrected = m.corrected;
+    } else if (!bytes.empty() && bytes[0] == '$') {  // NMEA: counted, not measured (no sequence, no time base)
+      ++nmea_;
+      return !o_.print || writeStdout(bytes);
+    } else {
+      const nlohmann::json j = nlohmann::json::parse(bytes.begin(), bytes.end(), nullptr, false);
+      if (j.is_discarded() || !readMessage(j, seq, t_mono, valid, p, corrected)) return malformed();
+    }
+    if (valid && !p.allFinite()) return malformed();  // a JSON number beyond a double's range reads as infinite
+    if (have_seq_ && seq > next_seq_) lost_ += seq - next_seq_;
+    if (have_seq_ && seq < next_seq_) ++reordered_;
+    if (!have_seq_ || seq >= next_seq_) next_seq_ = seq + 1;
+    have_seq_ = true;
+    valid_ += valid ? 1u : 0u;
+    corrected_ += corrected ? 1u : 0u;
+    const double e2d = valid ? measure(t_mono, p) : -1.0;
+    if (o_.print && !binary && !writeStdout(bytes)) return false;  // JSON lines as text
+    if (out_.isOpen()) {
+      out_.line(fmt::format("{:.6f},{},{},{},{},{},{},{}", static_cast<double>(t_mono) * 1e-6, seq, valid ? 1 : 0,
+                            valid ? fmt::format("{:.6f}", p.x()) : "", valid ? fmt::format("{:.6f}", p.y()) : "",
+                            valid ? fmt::format("{:.6f}", p.z()) : "", corrected ? 1 : 0,
+                            e2d >= 0 ? fmt::format("{:.6f}", e2d) : ""));
+    }
+    return true;
+  }
+  void onLineError() { ++malformed_; }  // a serial frame the framing dropped (cut short or too long)
+  void onTruncated() { ++truncated_; }  // a datagram longer than the receive buffer
+
+  // The summary on standard output, the bounds judged: the exit code.
+  int finish() const;
+
+ private:
+  bool malformed() {
+    ++malformed_;
+    return true;
+  }
+  static bool writeStdout(std::span<const std::uint8_t> bytes) {
+    if (std::fwrite(bytes.data(), 1, bytes.size(), stdout) == bytes.size() && !std::ferror(stdout)) return true;
+    fmt::print(stderr, "irbnav listen: standard output: writing failed (disk full or output closed)\n");
+    return false;
+  }
+  // The 2D error of a valid solution against the truth, or -1 (no truth, outside it, the clock not yet known).
+  double measure(std::int64_t t_mono, const Eigen::Vector3d& p) {
+    if (truth_.empty()) return -1.0;
+    if (board_clock_ && !have_offset_) {
+      ++before_clock_;
+      return -1.0;
+    }
+    ReferencePose ref;
+    const hal::TimeUs t_walk = t_mono + (board_clock_ ? offset_us_ : 0) - o_.t0_mono_us;
+    if (!interpolateReference(truth_, t_walk, ref, &hint_)) {
+      ++outside_truth_;
+      return -1.0;
+    }
+    const double e2d = (p - ref.p_n_m).head<2>().norm();
+    if (t_walk >= hal::secondsToDuration(o_.settle_s)) errors_.push_back(e2d);
+    return e2d;
+  }
+
+  const ListenOptions& o_;
+  const std::vector<ReferencePose>& truth_;
+  TextWriter& out_;
+  bool board_clock_;
+  std::uint64_t received_ = 0, malformed_ = 0, valid_ = 0, corrected_ = 0, lost_ = 0, reordered_ = 0;
+  std::uint64_t outside_truth_ = 0, before_clock_ = 0, binary_ = 0, nmea_ = 0, statuses_ = 0;
+  bool have_seq_ = false, have_offset_ = false;
+  std::uint64_t next_seq_ = 0;
+  hal::DurationUs offset_us_ = 0;
+  drivers::fixlink::StatusRecord last_status_{};
+  std::vector<double> errors_;
+  std::size_t hint_ = 0;
+  std::uint64_t truncated_ = 0;
+};
+
+std::string describeStatus(const drivers::fixlink::StatusRecord& s) {
+  return fmt::format("{} samples, {} UART0 bytes ({} lost), {} MIP checksum failures, {} MIP bytes skipped; fixes {} "
+                     "accepted, {} refused, {} applied; {} ticks, {} overruns, {} skipped, worst lateness {} µs, "
+                     "worst work {} µs, worst replay {} steps; {} solution and {} status records dropped; {} IMU "
+                     "silences, the longest {} ms",
+                     s.samples, s.uart_rx_bytes, s.uart_rx_lost, s.mip_checksum_failures, s.mip_bytes_skipped,
+                     s.fixes_accepted, s.fixes_refused, s.fixes_applied, s.ticks, s.overruns, s.skipped_ticks,
+                     s.worst_lateness_us, s.worst_work_us, s.worst_replay_steps, s.solutions_dropped,
+                     s.statuses_dropped, s.imu_silences, s.longest_silence_ms);
+}
+
+int ListenSession::finish() const {
+  fmt::print("irbnav listen: {} messages on {} ({} binary, {} NMEA, {} status records): {} valid, {} sent at once "
+             "after a fix; {} lost, {} out of order, {} malformed, {} too long\n",
+             received_, o_.from, binary_, nmea_, statuses_, valid_, corrected_, lost_, reordered_, malformed_,
+             truncated_);
+  if (statuses_ > 0) {
+    fmt::print("  the last status record (the rig's clock {} µs; {} µs behind this machine's): {}\n",
+               last_status_.t_mono_us, offset_us_, describeStatus(last_status_));
+  }
+  if (truth_.empty()) return received_ == 0 ? 1 : 0;
+  if (errors_.empty()) {
+    fmt::print(stderr, "irbnav listen: no valid solution within the truth after the first {} s{}\n", o_.settle_s,
+               board_clock_ && !have_offset_ ? " (no status record came, which maps the rig's clock)" : "");
+    return 1;
+  }
+  std::vector<double> sorted = errors_;
+  std::sort(sorted.begin(), sorted.end());
+  double sq = 0.0, sum = 0.0;
+  for (double e : errors_) {
+    sq += e * e;
+    sum += e;
+  }
+  const double n = static_cast<double>(errors_.size());
+  const double p95 = sorted[static_cast<std::size_t>(0.95 * (n - 1))];
+  const double worst = sorted.back();
+  fmt::print("  2D error against the truth (after {} s): mean {:.3f} m, rms {:.3f} m, p95 {:.3f} m, max {:.3f} m "
+             "(n {}; {} outside the truth's span, {} before the rig's clock was known)\n",
+             o_.settle_s, sum / n, std::sqrt(sq / n), p95, worst, errors_.size(), outside_truth_, before_clock_);
+  bool ok = true;
+  if (o_.max_error_m > 0 && worst > o_.max_error_m) {
+    fmt::print(stderr, "irbnav listen: the worst 2D error {:.3f} m exceeds --max-error-m {}\n", worst, o_.max_error_m);
+    ok = false;
+  }
+  if (o_.max_p95_m > 0 && p95 > o_.max_p95_m) {
+    fmt::print(stderr, "irbnav listen: the 95th percentile {:.3f} m exceeds --max-p95-m {}\n", p95, o_.max_p95_m);
+    ok = false;
+  }
+  return ok ? 0 : 1;
+}
+
+// Datagrams from a UDP or Unix socket until the end or Ctrl-C; false on a socket or write error.
+bool listenDatagrams(const ListenOptions& o, hal::TimeUs t_end, ListenSession& session) {
+  std::string err;
+  px::DatagramEndpoint at;
+  px::DatagramSocket sock;
+  if (!px::parseDatagramEndpoint(o.from, at, err) || !sock.bind(at, o.allow_remote, err)) {
+    fmt::print(stderr, "irbnav listen: {}\n", err);
+    return false;
+  }
+  std::array<std::uint8_t, 4096> buf{};
+  const int fds[] = {sock.fd()};
+  while (!px::interruptRequested() && hal::monotonicNow() < t_end) {
+    const hal::TimeUs left = std::min<hal::TimeUs>(t_end - hal::monotonicNow(), 100'000);
+    if (px::waitReadable(fds, left) < 0) continue;
+    for (;;) {
+      const px::DatagramReceive r = sock.receive(buf);
+      if (r.status != px::DatagramReceive::Status::kDatagram) break;
+      if (r.truncated) {
+        session.onTruncated();
+        continue;
+      }
+      if (!session.onMessage(std::span<const std::uint8_t>(buf.data(), r.length), hal::monotonicNow())) return false;
+    }
+  }
+  return true;
+}
+
+// COBS frames from a serial line (the firmware's UART2: docs/formats.md, "Fix frames on a serial line" frames
+// them the same way) until the end or Ctrl-C; false when the port fails or writing fails.
+bool listenSerial(const ListenOptions& o, const std::string& path, hal::TimeUs t_end, ListenSession& session) {
+  px::SerialPort port;
+  if (!port.open(path, o.baud)) {
+    fmt::print(stderr, "irbnav listen: {}\n", port.error());
+    return false;
+  }
+  drivers::fixlink::BasicCobsFrameDecoder<drivers::fixlink::kSolutionRecordBytes> frames;
+  std::array<std::uint8_t, 1024> buf{};
+  while (!px::interruptRequested() && hal::monotonicNow() < t_end) {
+    const hal::TimeUs left = std::min<hal::TimeUs>(t_end - hal::monotonicNow(), 100'000);
+    const hal::ReadResult r = port.read(buf, left);
+    if (r.status == hal::Status::kDisconnected || r.status == hal::Status::kIoError) {
+      fmt::print(stderr, "irbnav listen: {}: {}\n", path, port.error());
+      return false;
+    }
+    for (std::size_t i = 0; i < r.count; ++i) {
+      const drivers::fixlink::FrameEvent e = frames.push(buf[i]);
+      if (e == drivers::fixlink::FrameEvent::kFrame && !session.onMessage(frames.frame(), r.t_rx_us)) return false;
+      if (e == drivers::fixlink::FrameEvent::kOversize || e == drivers::fixlink::FrameEvent::kMalformed) {
+        session.onLineError();
+      }
+    }
+  }
+  return true;
+}
+
 int runListen(const ListenOptions& o) {
   std::string err;
   std::vector<ReferencePose> truth;
@@ -73,12 +294,6 @@ int runListen(const ListenOptions& o) {
       return 1;
     }
   }
-  px::DatagramEndpoint at;
-  px::DatagramSocket sock;
-  if (!px::parseDatagramEndpoint(o.from, at, err) || !sock.bind(at, o.allow_remote, err)) {
-    fmt::print(stderr, "irbnav listen: {}\n", err);
-    return 1;
-  }
   TextWriter out;
   if (!o.out.empty()) {
     if (!out.open(o.out, err)) {
@@ -87,125 +302,19 @@ int runListen(const ListenOptions& o) {
     }
     writeHeader(out, "irbnav listen: the solution stream as received", "t_mono_s,seq,valid,e_m,n_m,u_m,corrected,error_2d_m");
   }
+  const std::string serial_prefix = "serial:";
+  const bool serial = o.from.rfind(serial_prefix, 0) == 0;
+  ListenSession session(o, truth, out, serial);
   px::installInterruptHandler();
   const hal::TimeUs t_end = o.duration_s > 0 ? hal::monotonicNow() + hal::secondsToDuration(o.duration_s) : INT64_MAX;
-  std::array<std::uint8_t, 4096> buf{};
-  std::uint64_t received = 0, malformed = 0, truncated = 0, valid_n = 0, corrected_n = 0, lost = 0, reordered = 0;
-  std::uint64_t outside_truth = 0, binary_n = 0, nmea_n = 0;
-  bool have_seq = false;
-  std::uint64_t next_seq = 0;
-  std::vector<double> errors;
-  std::size_t hint = 0;
-  const int fds[] = {sock.fd()};
-  while (!px::interruptRequested() && hal::monotonicNow() < t_end) {
-    const hal::TimeUs left = std::min<hal::TimeUs>(t_end - hal::monotonicNow(), 100'000);
-    if (px::waitReadable(fds, left) < 0) continue;
-    for (;;) {
-      const px::DatagramReceive r = sock.receive(buf);
-      if (r.status != px::DatagramReceive::Status::kDatagram) break;
-      ++received;
-      if (r.truncated) {
-        ++truncated;
-        continue;
-      }
-      std::uint64_t seq = 0;
-      std::int64_t t_mono = 0;
-      bool valid = false, corrected = false;
-      Eigen::Vector3d p = Eigen::Vector3d::Zero();
-      const std::span<const std::uint8_t> bytes(buf.data(), r.length);
-      const bool binary = r.length >= 4 && std::memcmp(buf.data(), "IRBS", 4) == 0;
-      if (binary) {  // the binary form
-        SolutionMessage m;
-        if (!decodeSolutionBinary(bytes, m)) {
-          ++malformed;
-          continue;
-        }
-        ++binary_n;
-        seq = m.seq;
-        t_mono = m.t_mono_us;
-        valid = m.row.position_valid;
-        p = m.row.p_n_m;
-        corrected = m.corrected;
-      } else if (r.length >= 1 && buf[0] == '$') {  // NMEA: counted, not measured (no sequence, no time base)
-        ++nmea_n;
-        if (o.print && std::fwrite(buf.data(), 1, r.length, stdout) != r.length) {
-          fmt::print(stderr, "irbnav listen: standard output: writing failed (disk full or output closed)\n");
-          return 1;
-        }
-        continue;
-      } else {
-        const nlohmann::json j = nlohmann::json::parse(bytes.begin(), bytes.end(), nullptr, false);
-        if (j.is_discarded() || !readMessage(j, seq, t_mono, valid, p, corrected)) {
-          ++malformed;
-          continue;
-        }
-      }
-      if (valid && !p.allFinite()) {  // a JSON number beyond a double's range reads as infinite
-        ++malformed;
-        continue;
-      }
-      if (have_seq && seq > next_seq) lost += seq - next_seq;
-      if (have_seq && seq < next_seq) ++reordered;
-      if (!have_seq || seq >= next_seq) next_seq = seq + 1;
-      have_seq = true;
-      valid_n += valid ? 1u : 0u;
-      corrected_n += corrected ? 1u : 0u;
-      double e2d = -1.0;
-      if (valid && !truth.empty()) {
-        ReferencePose ref;
-        const hal::TimeUs t_walk = t_mono - o.t0_mono_us;
-        if (interpolateReference(truth, t_walk, ref, &hint)) {
-          e2d = (p - ref.p_n_m).head<2>().norm();
-          if (t_walk >= hal::secondsToDuration(o.settle_s)) errors.push_back(e2d);
-        } else {
-          ++outside_truth;
-        }
-      }
-      if (o.print && !binary) std::fwrite(buf.data(), 1, r.length, stdout);  // JSON lines as text
-      if (o.print && std::ferror(stdout)) {  // a closed pipe (EPIPE) or a full disk: stop, and say so
-        fmt::print(stderr, "irbnav listen: standard output: writing failed (disk full or output closed)\n");
-        return 1;
-      }
-      if (out.isOpen()) {
-        out.line(fmt::format("{:.6f},{},{},{},{},{},{},{}", static_cast<double>(t_mono) * 1e-6, seq, valid ? 1 : 0,
-                             valid ? fmt::format("{:.6f}", p.x()) : "", valid ? fmt::format("{:.6f}", p.y()) : "",
-                             valid ? fmt::format("{:.6f}", p.z()) : "", corrected ? 1 : 0,
-                             e2d >= 0 ? fmt::format("{:.6f}", e2d) : ""));
-      }
-    }
-  }
+  const bool ok = serial ? listenSerial(o, o.from.substr(serial_prefix.size()), t_end, session)
+                         : listenDatagrams(o, t_end, session);
+  if (!ok) return 1;
   if (out.isOpen() && !out.close(err)) {
     fmt::print(stderr, "irbnav listen: {}\n", err);
     return 1;
   }
-  fmt::print("irbnav listen: {} messages on {} ({} binary, {} NMEA): {} valid, {} sent at once after a fix; {} lost, "
-             "{} out of order, {} malformed, {} too long\n",
-             received, o.from, binary_n, nmea_n, valid_n, corrected_n, lost, reordered, malformed, truncated);
-  if (truth.empty()) return received == 0 ? 1 : 0;
-  if (errors.empty()) {
-    fmt::print(stderr, "irbnav listen: no valid solution within the truth after the first {} s\n", o.settle_s);
-    return 1;
-  }
-  std::vector<double> sorted = errors;
-  std::sort(sorted.begin(), sorted.end());
-  double sq = 0.0;
-  for (double e : errors) sq += e * e;
-  const double p95 = sorted[static_cast<std::size_t>(0.95 * static_cast<double>(sorted.size() - 1))];
-  const double worst = sorted.back();
-  fmt::print("  2D error against the truth (after {} s): mean {:.3f} m, rms {:.3f} m, p95 {:.3f} m, max {:.3f} m "
-             "(n {}; {} outside the truth's span)\n",
-             o.settle_s, [&] { double s = 0; for (double e : errors) s += e; return s / static_cast<double>(errors.size()); }(),
-             std::sqrt(sq / static_cast<double>(errors.size())), p95, worst, errors.size(), outside_truth);
-  bool ok = true;
-  if (o.max_error_m > 0 && worst > o.max_error_m) {
-    fmt::print(stderr, "irbnav listen: the worst 2D error {:.3f} m exceeds --max-error-m {}\n", worst, o.max_error_m);
-    ok = false;
-  }
-  if (o.max_p95_m > 0 && p95 > o.max_p95_m) {
-    fmt::print(stderr, "irbnav listen: the 95th percentile {:.3f} m exceeds --max-p95-m {}\n", p95, o.max_p95_m);
-    ok = false;
-  }
-  return ok ? 0 : 1;
+  return session.finish();
 }
 
 }  // namespace
@@ -213,7 +322,13 @@ int runListen(const ListenOptions& o) {
 CommandAction addListenCommand(CLI::App& app) {
   auto o = std::make_shared<ListenOptions>();
   CLI::App* cmd = app.add_subcommand("listen", "Receive the solution stream of `irbnav run`; with a truth, measure its error");
-  cmd->add_option("--from", o->from, "The UDP endpoint to listen on (HOST:PORT, or unix:PATH)")->capture_default_str();
+  cmd->add_option("--from", o->from,
+                  "Where the stream comes from: a UDP endpoint (HOST:PORT), unix:PATH, or serial:PATH (the firmware's "
+                  "UART2: COBS-framed solution and status records, its clock mapped by the status records)")
+      ->capture_default_str();
+  cmd->add_option("--baud", o->baud, "serial: the line's rate, baud")
+      ->check(CLI::Range(1200u, 4'000'000u))
+      ->capture_default_str();
   cmd->add_flag("--allow-remote", o->allow_remote, "Allow a non-loopback address");
   cmd->add_option("--duration", o->duration_s, "Seconds to listen (default: until Ctrl-C)")->check(finiteRange(0.0, 1e7));
   cmd->add_option("--truth", o->truth, "A reference trajectory to compare with (docs/formats.md)");

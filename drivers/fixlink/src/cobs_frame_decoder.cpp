@@ -31,15 +31,15 @@ std::size_t encodeCobsFrame(std::span<const std::uint8_t> payload, std::span<std
   return w;
 }
 
-void CobsFrameDecoder::append(std::uint8_t b) {
-  if (size_ == buf_.size()) {
+void CobsFrameReader::append(std::uint8_t b, std::span<std::uint8_t> buf) {
+  if (size_ == buf.size()) {
     overflow_ = true;
     return;
   }
-  buf_[size_++] = b;
+  buf[size_++] = b;
 }
 
-FrameEvent CobsFrameDecoder::endFrame() {
+FrameEvent CobsFrameReader::endFrame() {
   const bool empty = code_ == 0;
   const bool cut = remaining_ > 0;
   const bool overflow = overflow_;
@@ -62,15 +62,15 @@ FrameEvent CobsFrameDecoder::endFrame() {
   return FrameEvent::kFrame;
 }
 
-FrameEvent CobsFrameDecoder::push(std::uint8_t byte) {
+FrameEvent CobsFrameReader::push(std::uint8_t byte, std::span<std::uint8_t> buf) {
   ++counters_.bytes;
   if (byte == 0) return endFrame();
   if (remaining_ > 0) {
-    append(byte);
+    append(byte, buf);
     --remaining_;
     return FrameEvent::kNone;
   }
-  if (code_ != 0 && code_ != kFullBlock) append(0);  // the zero the previous block's code implied
+  if (code_ != 0 && code_ != kFullBlock) append(0, buf);  // the zero the previous block's code implied
   code_ = byte;
   remaining_ = static_cast<std::uint8_t>(byte - 1);
   return FrameEvent::kNone;

@@ -22,7 +22,8 @@ struct Fed {
   std::vector<std::vector<std::uint8_t>> frames;
   int oversize = 0, malformed = 0;
 };
-Fed feed(CobsFrameDecoder& d, const std::vector<std::uint8_t>& bytes) {
+template <class Decoder>
+Fed feed(Decoder& d, const std::vector<std::uint8_t>& bytes) {
   Fed f;
   for (const std::uint8_t b : bytes) {
     switch (d.push(b)) {
@@ -144,4 +145,17 @@ TEST(CobsFrameDecoder, AnOverlongFrameIsDroppedAndCountedAndIdleZerosAreNotFrame
   LONGS_EQUAL(1, d.counters().frames);
   LONGS_EQUAL(line.size(), d.counters().bytes);
   LONGS_EQUAL(kFixDatagramBytes, d.frame().size());
+}
+
+TEST(CobsFrameDecoder, ALongerDecoderTakesTheSolutionStreamsRecordsTheFixLinksRefuses) {
+  std::vector<std::uint8_t> record(100);
+  for (std::size_t i = 0; i < record.size(); ++i) record[i] = static_cast<std::uint8_t>(i % 7 == 0 ? 0 : i);
+  BasicCobsFrameDecoder<100> wide;
+  const Fed got = feed(wide, encode(record));
+  LONGS_EQUAL(1, got.frames.size());
+  CHECK(got.frames[0] == record);
+  CobsFrameDecoder fix_link;
+  const Fed refused = feed(fix_link, encode(record));
+  LONGS_EQUAL(0, refused.frames.size());
+  LONGS_EQUAL(1, refused.oversize);
 }

@@ -11,6 +11,8 @@
 /// it: longer than kMaxFrameBytes (kOversize: the rest up to the 0x00 is dropped), or a code byte that promised
 /// more bytes than came before the 0x00 (kMalformed: a byte lost on the line). Zeros in a row are idle, not
 /// frames. Every outcome is counted. Never allocates, never throws; state kMaxFrameBytes + 24 bytes.
+/// BasicCobsFrameDecoder<N> is the same decoder for frames of up to N bytes: the firmware's solution stream on
+/// UART2 uses the same framing (docs/formats.md, "The solution stream on a serial line"), read by the host.
 
 #include <array>
 #include <cstddef>
@@ -39,18 +41,18 @@ struct FrameCounters {
   std::uint64_t malformed = 0;  ///< kMalformed.
 };
 
-class CobsFrameDecoder {
+/// The decoding state machine over a buffer its owner keeps (BasicCobsFrameDecoder below owns one).
+class CobsFrameReader {
  public:
-  FrameEvent push(std::uint8_t byte);
-  /// The last kFrame's decoded bytes (valid until the next push).
-  std::span<const std::uint8_t> frame() const { return {buf_.data(), frame_size_}; }
+  /// One byte of the line; `buf` is the same buffer at every call (its size: the longest frame accepted).
+  FrameEvent push(std::uint8_t byte, std::span<std::uint8_t> buf);
+  std::size_t frameSize() const { return frame_size_; }
   const FrameCounters& counters() const { return counters_; }
 
  private:
   FrameEvent endFrame();
-  void append(std::uint8_t b);
+  void append(std::uint8_t b, std::span<std::uint8_t> buf);
 
-  std::array<std::uint8_t, kMaxFrameBytes> buf_{};
   std::size_t size_ = 0;        ///< Decoded bytes of the frame being received.
   std::size_t frame_size_ = 0;  ///< Of the last complete frame.
   std::uint8_t remaining_ = 0;  ///< Data bytes still due in the current block (0: the next byte is a code).
@@ -58,5 +60,23 @@ class CobsFrameDecoder {
   bool overflow_ = false;
   FrameCounters counters_;
 };
+
+/// A decoder of frames of at most N decoded bytes (the fix link's: a datagram's 96; a solution stream's
+/// listener: its longest record).
+template <std::size_t N>
+class BasicCobsFrameDecoder {
+ public:
+  static constexpr std::size_t kMaxBytes = N;
+  FrameEvent push(std::uint8_t byte) { return reader_.push(byte, buf_); }
+  /// The last kFrame's decoded bytes (valid until the next push).
+  std::span<const std::uint8_t> frame() const { return {buf_.data(), reader_.frameSize()}; }
+  const FrameCounters& counters() const { return reader_.counters(); }
+
+ private:
+  std::array<std::uint8_t, N> buf_{};
+  CobsFrameReader reader_;
+};
+
+using CobsFrameDecoder = BasicCobsFrameDecoder<kMaxFrameBytes>;
 
 }  // namespace irbnav::drivers::fixlink
