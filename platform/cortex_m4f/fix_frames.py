@@ -58,18 +58,19 @@ def cobs_decode(frame):
 SOLUTION = struct.Struct("<4sBBBBQqq3d3f4ffIIf")  # docs/formats.md, "Solution stream", binary, version 2
 
 
-STATUS = struct.Struct("<4sBBBBq18I")  # docs/formats.md, "Status record", version 1
+STATUS = struct.Struct("<4sBBBBq26I")  # docs/formats.md, "Status record", version 2
 STATUS_FIELDS = ["samples", "uart0 bytes", "lost", "fixes accepted", "refused", "applied", "ticks", "overruns",
-                 "skipped", "imu silences", "ms the longest"]
+                 "skipped", "imu silences", "ms the longest", "bad tag", "replayed", "bad length", "bad format",
+                 "implausible", "out of bounds", "rate limited", "fix frames dropped"]
 
 
 def status_line(rec):
     """The last status record's counts, in the line the bench image prints from the record it sent last."""
     v = STATUS.unpack(rec)
-    if v[:5] != (b"IRBT", 1, 0, 0, 0):
+    if v[:5] != (b"IRBT", 2, 0, 0, 0):
         return None
     counts = v[6:]
-    shown = [counts[i] for i in (0, 1, 2, 5, 6, 7, 8, 9, 10, 16, 17)]
+    shown = [counts[i] for i in (0, 1, 2, 5, 6, 7, 8, 9, 10, 16, 17, 18, 19, 20, 21, 22, 23, 24, 25)]
     return "status: " + ", ".join(f"{n} {name}" for n, name in zip(shown, STATUS_FIELDS))
 
 

@@ -6,7 +6,8 @@
 # 1°) every 1 s, 2 s late, into UART1 as COBS frames, with forged, replayed, malformed and implausible ones
 # between them, and `irbnav listen` reads UART2's solution and status records and measures the live 2D error
 # against the walk's truth. Fails unless listen's error is within its bounds, UART2 lost no record, and the
-# firmware's last status record counts every fix sent: the good ones accepted, every hostile one refused.
+# firmware's last status record counts every fix sent: the good ones accepted, every hostile one refused
+# under its reason; and the 2 s silence is one silence, the samples back after it.
 # IRBNAV and SHIM are a host build's `irbnav` and its pseudo-terminal shim (test/hil/pty_modem_shim.c:
 # libserialport refuses ptys, docs/decisions/0005-bench-tests-on-pseudo-terminals.md). Exit 77 (ctest:
 # skipped) when they are absent (the host-release preset builds them), else 0 or 1. Without arguments, from
@@ -92,6 +93,13 @@ status=$(grep "the last status record" "$tmp/listen.txt")
 [ "$(count accepted <<< "$status")" = "$signed" ] || fail "the firmware accepted other than the $signed signed fixes"
 [ "$(count refused <<< "$status")" = "$hostile" ] || fail "the firmware refused other than the $hostile hostile fixes"
 [ "$(count applied <<< "$status")" = "$signed" ] || fail "the filter applied other than the $signed fixes"
+sent() { count "$1" "$tmp/send_fix.txt"; }
+reason() { count "$1" <<< "${status#*refused by reason:}"; }
+[ "$(reason "bad tag")" = $(($(sent forged) + $(sent flipped))) ] || fail "forged + flipped != bad tag"
+[ "$(reason replayed)" = "$(sent replayed)" ] || fail "the replays were not all refused as replayed"
+[ "$(reason "bad length")" = "$(sent cut)" ] || fail "the cut frames were not all refused as bad length"
+[ "$(reason "bad format")" = "$(sent bad-version)" ] || fail "the bad versions were not all refused as bad format"
+[ "$(reason implausible)" = "$(sent implausible)" ] || fail "the implausible fixes were not all refused so"
 [ "$(count "IMU silences" <<< "$status")" = 1 ] || fail "the 2 s unplug was not one silence"
 longest=$(sed -n 's/.*the longest \([0-9]*\) ms.*/\1/p' <<< "$status")
 [ "${longest:-0}" -ge 1500 ] || fail "the unplug's silence lasted ${longest:-?} ms, not about 2 s"

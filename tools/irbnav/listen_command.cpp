@@ -179,11 +179,14 @@ std::string describeStatus(const drivers::fixlink::StatusRecord& s) {
   return fmt::format("{} samples, {} UART0 bytes ({} lost), {} MIP checksum failures, {} MIP bytes skipped; fixes {} "
                      "accepted, {} refused, {} applied; {} ticks, {} overruns, {} skipped, worst lateness {} µs, "
                      "worst work {} µs, worst replay {} steps; {} solution and {} status records dropped; {} IMU "
-                     "silences, the longest {} ms",
+                     "silences, the longest {} ms; refused by reason: {} bad tag, {} replayed, {} bad length, {} bad "
+                     "format, {} implausible, {} capture out of bounds, {} rate limited; {} fix frames dropped",
                      s.samples, s.uart_rx_bytes, s.uart_rx_lost, s.mip_checksum_failures, s.mip_bytes_skipped,
                      s.fixes_accepted, s.fixes_refused, s.fixes_applied, s.ticks, s.overruns, s.skipped_ticks,
                      s.worst_lateness_us, s.worst_work_us, s.worst_replay_steps, s.solutions_dropped,
-                     s.statuses_dropped, s.imu_silences, s.longest_silence_ms);
+                     s.statuses_dropped, s.imu_silences, s.longest_silence_ms, s.refused_bad_tag, s.refused_replayed,
+                     s.refused_bad_length, s.refused_bad_format, s.refused_implausible, s.refused_out_of_bounds,
+                     s.refused_rate_limited, s.fix_frames_dropped);
 }
 
 int ListenSession::finish() const {
@@ -261,7 +264,9 @@ bool listenSerial(const ListenOptions& o, const std::string& path, hal::TimeUs t
     fmt::print(stderr, "irbnav listen: {}\n", port.error());
     return false;
   }
-  drivers::fixlink::BasicCobsFrameDecoder<drivers::fixlink::kSolutionRecordBytes> frames;
+  drivers::fixlink::BasicCobsFrameDecoder<std::max(drivers::fixlink::kSolutionRecordBytes,
+                                                   drivers::fixlink::kStatusRecordBytes)>
+      frames;
   std::array<std::uint8_t, 1024> buf{};
   while (!px::interruptRequested() && hal::monotonicNow() < t_end) {
     const hal::TimeUs left = std::min<hal::TimeUs>(t_end - hal::monotonicNow(), 100'000);

@@ -98,6 +98,7 @@ void publishStatus(irbnav::hal::TimeUs now_us) {
   p.uart0_ring_overruns = g_uart.rxOverruns();
   p.framing = &g_imu.decoder().framing();
   p.fixes = &g_fix_link.link().ingest();
+  p.fix_frames = &g_fix_link.link().frames();
   p.fixes_applied = g_rig.filter().diagnostics().fixes_applied;
   p.loop = &g_schedule.diagnostics();
   p.worst_replay_steps = g_rig.filterLoop().worst_step_replay_steps;

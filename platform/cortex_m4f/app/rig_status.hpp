@@ -9,6 +9,7 @@
 #include "irbnav/core/loop_schedule.hpp"
 #include "irbnav/core/nav_loop.hpp"
 #include "irbnav/core/silence_monitor.hpp"
+#include "irbnav/drivers/fixlink/cobs_frame_decoder.hpp"
 #include "irbnav/drivers/fixlink/fix_ingest.hpp"
 #include "irbnav/drivers/fixlink/status_record.hpp"
 #include "irbnav/drivers/gx3/mip_parser.hpp"
@@ -21,6 +22,7 @@ struct RigStatusParts {
   std::uint32_t uart0_ring_overruns = 0;
   const drivers::gx3::MipParserCounters* framing = nullptr;
   const drivers::fixlink::FixIngest* fixes = nullptr;
+  const drivers::fixlink::FrameCounters* fix_frames = nullptr;  ///< UART1's framing.
   std::uint64_t fixes_applied = 0;
   const core::LoopScheduleDiagnostics* loop = nullptr;
   std::uint64_t worst_replay_steps = 0;
@@ -46,6 +48,16 @@ inline drivers::fixlink::StatusRecord rigStatusOf(hal::TimeUs now_us, const RigS
   r.worst_replay_steps = p.worst_replay_steps;
   r.imu_silences = p.silences->silences;
   r.longest_silence_ms = static_cast<std::uint64_t>(p.silences->longest_us / 1000);
+  using V = drivers::fixlink::IngestVerdict;
+  const drivers::fixlink::FixIngest& f = *p.fixes;
+  r.refused_bad_tag = f.count(V::kBadTag);
+  r.refused_replayed = f.count(V::kReplayed) + f.count(V::kBeforeWindow);
+  r.refused_bad_length = f.count(V::kBadLength);
+  r.refused_bad_format = f.count(V::kBadMagic) + f.count(V::kBadVersion) + f.count(V::kBadFlags) + f.count(V::kBadValue);
+  r.refused_implausible = f.count(V::kImplausible);
+  r.refused_out_of_bounds = f.count(V::kCaptureOutOfBounds);
+  r.refused_rate_limited = f.count(V::kRateLimited);
+  r.fix_frames_dropped = p.fix_frames->malformed + p.fix_frames->oversize;
   return r;
 }
 

@@ -85,6 +85,7 @@ m4::RigStatusParts statusParts(std::uint32_t samples, const irbnav::core::LoopSc
   p.uart0_ring_overruns = g_stream.rxOverruns();
   p.framing = &g_imu.decoder().framing();
   p.fixes = &g_fix_link.link().ingest();
+  p.fix_frames = &g_fix_link.link().frames();
   p.fixes_applied = g_fix_sink.pushed;
   p.loop = &schedule.diagnostics();
   p.silences = &g_silence.counters();
@@ -190,13 +191,19 @@ int main() {
               static_cast<unsigned long>(g_solution.pending()));
   // The line fix_frames.py --check-solutions prints from the last status record it decodes, for uart_bench.sh.
   std::printf("status: %lu samples, %lu uart0 bytes, %lu lost, %lu fixes accepted, %lu refused, %lu applied, "
-              "%lu ticks, %lu overruns, %lu skipped, %lu imu silences, %lu ms the longest\n",
+              "%lu ticks, %lu overruns, %lu skipped, %lu imu silences, %lu ms the longest, %lu bad tag, %lu replayed, "
+              "%lu bad length, %lu bad format, %lu implausible, %lu out of bounds, %lu rate limited, %lu fix frames "
+              "dropped\n",
               static_cast<unsigned long>(last.samples), static_cast<unsigned long>(last.uart_rx_bytes),
               static_cast<unsigned long>(last.uart_rx_lost), static_cast<unsigned long>(last.fixes_accepted),
               static_cast<unsigned long>(last.fixes_refused), static_cast<unsigned long>(last.fixes_applied),
               static_cast<unsigned long>(last.ticks), static_cast<unsigned long>(last.overruns),
               static_cast<unsigned long>(last.skipped_ticks), static_cast<unsigned long>(last.imu_silences),
-              static_cast<unsigned long>(last.longest_silence_ms));
+              static_cast<unsigned long>(last.longest_silence_ms), static_cast<unsigned long>(last.refused_bad_tag),
+              static_cast<unsigned long>(last.refused_replayed), static_cast<unsigned long>(last.refused_bad_length),
+              static_cast<unsigned long>(last.refused_bad_format), static_cast<unsigned long>(last.refused_implausible),
+              static_cast<unsigned long>(last.refused_out_of_bounds),
+              static_cast<unsigned long>(last.refused_rate_limited), static_cast<unsigned long>(last.fix_frames_dropped));
   const irbnav::core::LoopScheduleDiagnostics& ld = schedule.diagnostics();
   std::printf("loop: %lu ticks of 10 ms, %lu stalls of 30 ms, %lu overruns, %lu ticks skipped, worst lateness %lu us, "
               "worst work %lu us\n",

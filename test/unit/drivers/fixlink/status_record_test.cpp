@@ -18,10 +18,12 @@ TEST(StatusRecord, EachCountSitsAtItsOffsetAndSaturates) {
   r.worst_work_us = 30'493;
   r.statuses_dropped = 0x1'0000'0005ull;  // beyond 32 bits: saturated
   r.longest_silence_ms = 2'004;
+  r.refused_bad_tag = 6;
+  r.fix_frames_dropped = 3;
   std::array<std::uint8_t, fl::kStatusRecordBytes> b{};
   fl::encodeStatusRecord(r, b);
   MEMCMP_EQUAL("IRBT", b.data(), 4);
-  CHECK_EQUAL(1, b[4]);
+  CHECK_EQUAL(2, b[4]);
   CHECK_EQUAL(0x08, b[8]);
   CHECK_EQUAL(0x01, b[15]);
   CHECK_EQUAL(4473 & 0xFF, b[16]);
@@ -32,6 +34,8 @@ TEST(StatusRecord, EachCountSitsAtItsOffsetAndSaturates) {
   for (std::size_t i = 76; i < 80; ++i) CHECK_EQUAL(0xFF, b[i]);
   CHECK_EQUAL(2'004 & 0xFF, b[84]);
   CHECK_EQUAL(2'004 >> 8, b[85]);
+  CHECK_EQUAL(6, b[88]);
+  CHECK_EQUAL(3, b[116]);
   fl::StatusRecord d;
   CHECK_TRUE(fl::decodeStatusRecord(b, d));
   CHECK_EQUAL(r.t_mono_us, d.t_mono_us);
@@ -41,6 +45,24 @@ TEST(StatusRecord, EachCountSitsAtItsOffsetAndSaturates) {
   CHECK_EQUAL(0xFFFFFFFFu, d.statuses_dropped);
   CHECK_EQUAL(0u, d.fixes_applied);
   CHECK_EQUAL(2'004u, d.longest_silence_ms);
+  CHECK_EQUAL(6u, d.refused_bad_tag);
+  CHECK_EQUAL(3u, d.fix_frames_dropped);
+}
+
+TEST(StatusRecord, AVersion1RecordStillReadsWithoutTheReasons) {
+  fl::StatusRecord r;
+  r.samples = 17;
+  r.longest_silence_ms = 9;
+  r.refused_bad_tag = 6;
+  std::array<std::uint8_t, fl::kStatusRecordBytes> b{};
+  fl::encodeStatusRecord(r, b);
+  b[4] = 1;  // version 1: the first 88 bytes
+  fl::StatusRecord d;
+  CHECK_TRUE(fl::decodeStatusRecord(std::span<const std::uint8_t>(b.data(), fl::kStatusRecordV1Bytes), d));
+  CHECK_EQUAL(17u, d.samples);
+  CHECK_EQUAL(9u, d.longest_silence_ms);
+  CHECK_EQUAL(0u, d.refused_bad_tag);
+  CHECK_FALSE(fl::decodeStatusRecord(b, d));  // 120 bytes claiming version 1
 }
 
 TEST(StatusRecord, MalformedRecordsAreRefusedUntouched) {
@@ -52,7 +74,8 @@ TEST(StatusRecord, MalformedRecordsAreRefusedUntouched) {
     fl::StatusRecord out = untouched;
     return !fl::decodeStatusRecord(bytes, out) && out.samples == 99;
   };
-  CHECK_TRUE(refused(std::span<const std::uint8_t>(b.data(), 87)));
+  CHECK_TRUE(refused(std::span<const std::uint8_t>(b.data(), 119)));
+  CHECK_TRUE(refused(std::span<const std::uint8_t>(b.data(), fl::kStatusRecordV1Bytes)));  // version 2 cut at 88
   for (std::size_t at : {0u, 4u, 5u, 7u}) {
     auto c = b;
     c[at] ^= 0x40;
