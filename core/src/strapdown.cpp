@@ -91,18 +91,23 @@ BodyIncrement<S> incrementFromRates(const Vec3<S>& omega0_radps, const Vec3<S>& 
   const Vec3<S> b = omega1_radps - omega0_radps;
   const Vec3<S>& c = f0_mps2;
   const Vec3<S> d = f1_mps2 - f0_mps2;
+  // Each cross product once, each series coefficient (1/n · Δt^k) a scalar: multiplications, no division.
+  const Vec3<S> ac = a.cross(c);
+  const Vec3<S> ad = a.cross(d);
+  const Vec3<S> bc = b.cross(c);
+  const Vec3<S> bd = b.cross(d);
   const S dt2 = dt_s * dt_s;
   const S dt3 = dt2 * dt_s;
-  const Vec3<S> omega_mean = a + b / S(2);
-  const Vec3<S> f_mean = c + d / S(2);
+  const S half_dt = dt_s * S(0.5);
+  const Vec3<S> omega_mean = a + b * S(0.5);
+  const Vec3<S> f_mean = c + d * S(0.5);
   BodyIncrement<S> inc;
   inc.dt_s = dt_s;
   inc.dtheta_b_rad = rotationFromRates<S>(omega0_radps, omega1_radps, dt_s);
-  inc.dv_b_mps = f_mean * dt_s +
-                 (a.cross(c) / S(2) + a.cross(d) / S(3) + b.cross(c) / S(6) + b.cross(d) / S(8)) * dt2 +
-                 omega_mean.cross(omega_mean.cross(f_mean)) * (dt3 / S(6));
-  inc.ds_b_m = c * (dt2 / S(2)) + d * (dt2 / S(6)) +
-               (a.cross(c) / S(6) + a.cross(d) / S(12) + b.cross(c) / S(24) + b.cross(d) / S(40)) * dt3;
+  inc.dv_b_mps = f_mean * dt_s + ac * (dt2 * S(0.5)) + ad * (dt2 * S(1.0 / 3.0)) + bc * (dt2 * S(1.0 / 6.0)) +
+                 bd * (dt2 * S(0.125)) + omega_mean.cross(omega_mean.cross(f_mean)) * (dt3 * S(1.0 / 6.0));
+  inc.ds_b_m = c * (dt_s * half_dt) + d * (dt2 * S(1.0 / 6.0)) + ac * (dt3 * S(1.0 / 6.0)) +
+               ad * (dt3 * S(1.0 / 12.0)) + bc * (dt3 * S(1.0 / 24.0)) + bd * (dt3 * S(1.0 / 40.0));
   return inc;
 }
 
