@@ -68,6 +68,7 @@ irbnav_add_test_binary(irbnav_fixlink_tests
           unit/drivers/fixlink/clock_offset_estimator_test.cpp unit/drivers/fixlink/hmac_sha256_test.cpp
           unit/drivers/fixlink/cobs_frame_decoder_test.cpp unit/drivers/fixlink/serial_fix_link_test.cpp
           unit/drivers/fixlink/solution_record_test.cpp unit/drivers/fixlink/status_record_test.cpp
+          unit/drivers/fixlink/input_record_test.cpp
   LIBS irbnav_drv_fixlink irbnav_plat_posix)
 irbnav_add_test_binary(irbnav_platform_tests
   SOURCES unit/platform/posix_clock_test.cpp unit/platform/capture_test.cpp unit/platform/phone_recording_test.cpp

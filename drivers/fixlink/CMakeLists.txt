@@ -8,6 +8,7 @@ add_library(irbnav_drv_fixlink STATIC
   src/fix_datagram.cpp
   src/fix_ingest.cpp
   src/hmac_sha256.cpp
+  src/input_record.cpp
   src/sha256.cpp
   src/solution_record.cpp
   src/status_record.cpp

@@ -49,7 +49,11 @@ target_compile_definitions(irbnav_selftest PRIVATE IRBNAV_M4_STACK_RESERVE=${IRB
 irbnav_m4_image(irbnav_uart_bench SPECS rdimon.specs SOURCES app/uart_bench_main.cpp)
 irbnav_m4_image(irbnav_cost_bench SPECS rdimon.specs SOURCES app/cost_bench_main.cpp)
 irbnav_m4_image(irbnav_planted_heap SPECS nosys.specs SOURCES app/firmware_main.cpp app/planted_heap.cpp)
-foreach(image irbnav_firmware irbnav_planted_heap irbnav_uart_bench)
+# The recording image: the firmware sending its inputs on UART2 too, for the whole-rig bench's host replay.
+irbnav_m4_image(irbnav_firmware_recording SPECS nosys.specs SOURCES app/firmware_main.cpp)
+irbnav_strict(irbnav_firmware_recording)
+target_compile_definitions(irbnav_firmware_recording PRIVATE IRBNAV_M4_RECORD_INPUTS=1)
+foreach(image irbnav_firmware irbnav_firmware_recording irbnav_planted_heap irbnav_uart_bench)
   target_link_libraries(${image} PRIVATE irbnav_drv_fixlink)
   target_compile_definitions(${image} PRIVATE IRBNAV_M4_FIX_KEY_HEX="${IRBNAV_M4_FIX_KEY_HEX}")
 endforeach()
@@ -95,6 +99,14 @@ expected fix link")
   set_tests_properties(firmware_whole_rig_emulate_send_fix_listen_qemu PROPERTIES TIMEOUT 300 RUN_SERIAL TRUE
                        SKIP_RETURN_CODE 77 LABELS hil-emulated
                        PASS_REGULAR_EXPRESSION "rig_bench.sh: the rig navigated [0-9]+ samples")
+  # The same with the recording image: a host replay of the inputs it sends must give its solution.
+  add_test(NAME firmware_whole_rig_matches_a_host_replay_of_its_inputs_qemu
+           COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/rig_bench.sh ${IRBNAV_QEMU_SYSTEM_ARM}
+                   $<TARGET_FILE:irbnav_firmware_recording> ${IRBNAV_HOST_TOOLS_DIR}/tools/irbnav/irbnav
+                   ${IRBNAV_HOST_TOOLS_DIR}/test/hil/irbnav_pty_modem_shim.so ${IRBNAV_M4_FIX_KEY_HEX} 40 replay)
+  set_tests_properties(firmware_whole_rig_matches_a_host_replay_of_its_inputs_qemu PROPERTIES TIMEOUT 300
+                       RUN_SERIAL TRUE SKIP_RETURN_CODE 77 LABELS hil-emulated
+                       PASS_REGULAR_EXPRESSION "firmware against the host replay of its inputs: [0-9]+ corrected.*rig_bench.sh: the rig navigated")
   # The cost per loop step and per late fix, in instructions: -icount shift=0 makes the board clock count them
   # (app/cost_bench_main.cpp; the figures in docs/firmware.md, "Cost on the MCU").
   add_test(NAME firmware_cost_per_step_icount_qemu

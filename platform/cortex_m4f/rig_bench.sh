@@ -20,6 +20,10 @@ irbnav=${3:-$root/build/host-release/tools/irbnav/irbnav}
 shim=${4:-$root/build/host-release/test/hil/irbnav_pty_modem_shim.so}
 key=${5:-$(sed -n 's/^IRBNAV_M4_FIX_KEY_HEX:STRING=//p' "$root/build/cortex-m4f/CMakeCache.txt" 2>/dev/null)}
 seconds=${6:-40}
+# replay: IMAGE is the recording image (irbnav_firmware_recording.elf); listen also writes the inputs it
+# records, and a host replay of them (the filter in float, as on the board) must give its solution within
+# 1 mm at every corrected record (compare_replay.py).
+mode=${7:-}
 [ -n "$key" ] || { echo "rig_bench.sh: no key given and no cortex-m4f build to take it from"; exit 1; }
 [ -r "$image" ] || { echo "rig_bench.sh: $image not found (build the cortex-m4f preset)"; exit 1; }
 for f in "$irbnav" "$shim"; do
@@ -33,7 +37,7 @@ pids=()
 cleanup() {
   for p in "${pids[@]}"; do kill "$p" 2>/dev/null; done
   wait 2>/dev/null
-  if [ -n "${RIG_BENCH_KEEP:-}" ]; then mkdir -p "$RIG_BENCH_KEEP" && cp "$tmp"/*.txt "$tmp"/*.csv "$RIG_BENCH_KEEP"/; fi
+  if [ -n "${RIG_BENCH_KEEP:-}" ]; then mkdir -p "$RIG_BENCH_KEEP" && cp -r "$tmp"/*.txt "$tmp"/*.csv "$tmp"/inputs "$RIG_BENCH_KEEP"/ 2>/dev/null; fi
   rm -rf "$tmp"
 }
 trap cleanup EXIT
@@ -72,7 +76,8 @@ ln -s "$uart1" "$tmp/uart1" && ln -s "$uart2" "$tmp/uart2" || fail "cannot link 
 # firmware's filter); holding the last fix errs by the walk's 1 m/s times the fix's age (2-3 s); a lost or
 # misapplied fix is off by more.
 LD_PRELOAD=$shim "$irbnav" listen --from "serial:/dev/../../..$tmp/uart2" --truth "$tmp/truth.csv" --t0-mono-us "$t0" \
-  --duration "$seconds" --settle-s 10 --max-p95-m 3 --max-error-m 5 --out "$tmp/solution.csv" > "$tmp/listen.txt" 2>&1 &
+  --duration "$seconds" --settle-s 10 --max-p95-m 3 --max-error-m 5 --out "$tmp/solution.csv" \
+  ${mode:+--inputs-out "$tmp/inputs"} > "$tmp/listen.txt" 2>&1 &
 listen=$!
 LD_PRELOAD=$shim "$irbnav" send-fix --fixes "$tmp/fixes.csv" --key "$tmp/key" --to "serial:/dev/../../..$tmp/uart1" \
   --t0-mono-us "$t0" --forge-every 7 --replay-every 9 --malform-every 11 --implausible-every 13 --quiet \
@@ -105,5 +110,14 @@ longest=$(sed -n 's/.*the longest \([0-9]*\) ms.*/\1/p' <<< "$status")
 [ "${longest:-0}" -ge 1500 ] || fail "the unplug's silence lasted ${longest:-?} ms, not about 2 s"
 samples=$(count samples <<< "$status")
 [ "$samples" -ge $(((seconds - 6) * 100)) ] || fail "$samples samples: the stream did not come back after the unplug"
+if [ "$mode" = replay ]; then
+  "$irbnav" replay --imu "$tmp/inputs/imu.csv" --format csv --fixes "$tmp/inputs/fixes.csv" --method eskf \
+    --scalar float --out "$tmp/replay.csv" > "$tmp/replay.txt" 2>&1 || fail "irbnav replay of the inputs failed"
+  /usr/bin/python3 "$(dirname "$0")/compare_replay.py" "$tmp/solution.csv" "$tmp/replay.csv" "$tmp/inputs/imu.csv" 1 \
+    > "$tmp/compare.txt" 2>&1
+  compared=$?
+  cat "$tmp/compare.txt"
+  [ "$compared" = 0 ] || fail "the firmware's solution differs from the host replay of its inputs"
+fi
 echo "rig_bench.sh: the rig navigated $samples samples, accepted $signed fixes and refused $hostile hostile ones, came back from a ${longest} ms unplug"
 exit 0

@@ -6,6 +6,7 @@
 #include <array>
 #include <cmath>
 #include <cstring>
+#include <filesystem>
 #include <memory>
 #include <string>
 #include <vector>
@@ -20,6 +21,7 @@
 #include "irbnav/platform/posix/pseudo_terminal.hpp"
 #include "irbnav/platform/posix/serial_port.hpp"
 #include "irbnav/drivers/fixlink/cobs_frame_decoder.hpp"
+#include "irbnav/drivers/fixlink/input_record.hpp"
 #include "irbnav/drivers/fixlink/status_record.hpp"
 #include "irbnav/tools/nav_files.hpp"
 #include "irbnav/tools/solution_stream.hpp"
@@ -42,6 +44,7 @@ struct ListenOptions {
   std::string out;
   bool print = false;
   std::uint32_t baud = 115200;
+  std::string inputs_out;
 };
 
 // One message's numbers, or false (counted as malformed) when a field is missing or not a number.
@@ -74,6 +77,11 @@ class ListenSession {
  public:
   ListenSession(const ListenOptions& o, const std::vector<ReferencePose>& truth, TextWriter& out, bool board_clock)
       : o_(o), truth_(truth), out_(out), board_clock_(board_clock) {}
+  // The recording firmware's input records go, with exact decimals, to these (open) writers.
+  void recordInputs(TextWriter* imu, TextWriter* fixes) {
+    imu_out_ = imu;
+    fixes_out_ = fixes;
+  }
 
   // One message (a datagram, or a serial frame) that arrived at t_rx_us (this machine's monotonic clock).
   // False when writing failed (said on standard error).
@@ -88,6 +96,7 @@ class ListenSession {
       have_offset_ = true;
       return true;
     }
+    if (onInput(bytes)) return true;
     std::uint64_t seq = 0;
     std::int64_t t_mono = 0;
     bool valid = false, corrected = false;
@@ -133,6 +142,23 @@ class ListenSession {
   int finish() const;
 
  private:
+  // An input record (drivers/fixlink/input_record.hpp), written out when asked for: true when it was one.
+  bool onInput(std::span<const std::uint8_t> bytes) {
+    hal::ImuSample sample;
+    hal::AbsoluteFix fix;
+    if (drivers::fixlink::decodeImuRecord(bytes, sample)) {
+      ++imu_inputs_;
+      if (imu_out_ != nullptr && sample.kind == hal::ImuKind::kRate) imu_out_->line(formatImuRowExact(sample));
+      return true;
+    }
+    if (drivers::fixlink::decodeFixRecord(bytes, fix)) {
+      ++fix_inputs_;
+      if (fixes_out_ != nullptr) fixes_out_->line(formatFixRow(fix, FixPrecision::kExact));
+      return true;
+    }
+    return false;
+  }
+
   bool malformed() {
     ++malformed_;
     return true;
@@ -166,6 +192,9 @@ class ListenSession {
   bool board_clock_;
   std::uint64_t received_ = 0, malformed_ = 0, valid_ = 0, corrected_ = 0, lost_ = 0, reordered_ = 0;
   std::uint64_t outside_truth_ = 0, before_clock_ = 0, binary_ = 0, nmea_ = 0, statuses_ = 0;
+  std::uint64_t imu_inputs_ = 0, fix_inputs_ = 0;
+  TextWriter* imu_out_ = nullptr;
+  TextWriter* fixes_out_ = nullptr;
   bool have_seq_ = false, have_offset_ = false;
   std::uint64_t next_seq_ = 0;
   hal::DurationUs offset_us_ = 0;
@@ -194,6 +223,10 @@ int ListenSession::finish() const {
              "after a fix; {} lost, {} out of order, {} malformed, {} too long\n",
              received_, o_.from, binary_, nmea_, statuses_, valid_, corrected_, lost_, reordered_, malformed_,
              truncated_);
+  if (imu_inputs_ + fix_inputs_ > 0) {
+    fmt::print("  input records (the recording firmware's): {} samples, {} fixes{}\n", imu_inputs_, fix_inputs_,
+               o_.inputs_out.empty() ? "" : fmt::format(", written to {}/imu.csv and fixes.csv", o_.inputs_out));
+  }
   if (statuses_ > 0) {
     fmt::print("  the last status record (the rig's clock {} µs; {} µs behind this machine's): {}\n",
                last_status_.t_mono_us, offset_us_, describeStatus(last_status_));
@@ -310,14 +343,29 @@ int runListen(const ListenOptions& o) {
   const std::string serial_prefix = "serial:";
   const bool serial = o.from.rfind(serial_prefix, 0) == 0;
   ListenSession session(o, truth, out, serial);
+  TextWriter imu_out, fixes_out;
+  if (!o.inputs_out.empty()) {
+    std::error_code ec;
+    std::filesystem::create_directories(o.inputs_out, ec);
+    if (ec || !imu_out.open(o.inputs_out + "/imu.csv", err) || !fixes_out.open(o.inputs_out + "/fixes.csv", err)) {
+      fmt::print(stderr, "irbnav listen: {}\n", ec ? fmt::format("{}: {}", o.inputs_out, ec.message()) : err);
+      return 1;
+    }
+    const std::string comment = "irbnav listen: the rig's inputs as it navigated them, on its board clock";
+    writeHeader(imu_out, comment, kImuCsvHeader);
+    writeHeader(fixes_out, comment, kFixesHeader);
+    session.recordInputs(&imu_out, &fixes_out);
+  }
   px::installInterruptHandler();
   const hal::TimeUs t_end = o.duration_s > 0 ? hal::monotonicNow() + hal::secondsToDuration(o.duration_s) : INT64_MAX;
   const bool ok = serial ? listenSerial(o, o.from.substr(serial_prefix.size()), t_end, session)
                          : listenDatagrams(o, t_end, session);
   if (!ok) return 1;
-  if (out.isOpen() && !out.close(err)) {
-    fmt::print(stderr, "irbnav listen: {}\n", err);
-    return 1;
+  for (TextWriter* w : {&out, &imu_out, &fixes_out}) {
+    if (w->isOpen() && !w->close(err)) {
+      fmt::print(stderr, "irbnav listen: {}\n", err);
+      return 1;
+    }
   }
   return session.finish();
 }
@@ -344,6 +392,9 @@ CommandAction addListenCommand(CLI::App& app) {
   cmd->add_option("--max-p95-m", o->max_p95_m, "Fail (exit 1) when the 95th percentile 2D error exceeds this, m");
   cmd->add_option("--out", o->out, "Write every message received to this CSV");
   cmd->add_flag("--print", o->print, "Print each message (JSON lines) to standard output");
+  cmd->add_option("--inputs-out", o->inputs_out,
+                  "serial: write the recording firmware's input records to DIR/imu.csv and DIR/fixes.csv (exact "
+                  "decimals, the board clock: `irbnav replay` takes them)");
   cmd->footer("Exit codes: 0 done (and within the bounds); 1 nothing received, a bound exceeded, a file or socket error; "
               "2 bad usage.");
   return [o]() { return runListen(*o); };

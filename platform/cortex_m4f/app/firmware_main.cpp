@@ -68,6 +68,20 @@ irbnav::core::LoopSchedule g_schedule(kLoopConfig.period_us);
 // coast across the gap and go on when the samples return (docs/eskf.md, docs/firmware.md).
 irbnav::core::SilenceMonitor g_silence(500'000);  // the ticks' account, for a debugger
 volatile std::uint32_t g_samples_in = 0;  // visible to a debugger
+// The recording image (IRBNAV_M4_RECORD_INPUTS, docs/firmware.md "The whole-rig bench"): UART2 carries
+// every sample navigated and every fix queued too, as input records, for a host replay of the run.
+#if defined(IRBNAV_M4_RECORD_INPUTS)
+constexpr bool kRecordInputs = true;
+#else
+constexpr bool kRecordInputs = false;
+#endif
+// The fix link's sink: the navigators' queues (and, recording, UART2).
+struct FixSink {
+  void pushFix(const irbnav::hal::AbsoluteFix& fix) {
+    g_rig.pushFix(fix);
+    if (kRecordInputs) g_solution.sendInput(fix);
+  }
+} g_fix_sink;
 volatile std::uint32_t g_fixes_in = 0;
 
 }  // namespace
@@ -117,14 +131,17 @@ int main() {
   for (;;) {
     // Until the tick: the fix link's frames, each accepted fix queued as it comes.
     const irbnav::hal::TimeUs t0 = irbnav::platform::cortex_m4f::waitForTick(g_schedule, [] {
-      g_fixes_in = g_fixes_in + g_fix_link.poll(g_rig);
+      g_fixes_in = g_fixes_in + g_fix_link.poll(g_fix_sink);
       g_uart0.service();
     });
     g_schedule.beginTick(t0);
     ImuSample sample;
     while (g_imu.poll(sample) == Status::kOk) {
       g_silence.onSample(sample.t_rx_us);
-      if (g_rig.onImu(sample) == Status::kOk) g_samples_in = g_samples_in + 1;
+      const Status st = g_rig.onImu(sample);
+      if (st == Status::kOk) g_samples_in = g_samples_in + 1;
+      // Recorded by the feed and navigated (the first sample after a gap is kGap): an input of the run.
+      if (kRecordInputs && (st == Status::kOk || st == Status::kGap)) g_solution.sendInput(sample);
     }
     g_uart0.service();
     g_rig.step(t0);

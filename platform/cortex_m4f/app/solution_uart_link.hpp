@@ -14,6 +14,7 @@
 #include "../board/cmsdk_uart_tx.hpp"
 #include "irbnav/core/navigator.hpp"
 #include "irbnav/drivers/fixlink/cobs_frame_decoder.hpp"
+#include "irbnav/drivers/fixlink/input_record.hpp"
 #include "irbnav/drivers/fixlink/solution_record.hpp"
 #include "irbnav/drivers/fixlink/status_record.hpp"
 
@@ -71,6 +72,16 @@ class SolutionUartLink {
                                                             statuses_dropped_);
   }
 
+  /// The recording image's input records (drivers/fixlink/input_record.hpp): a sample navigated, a fix
+  /// queued; false when the queue had no room (counted in the UART's dropped messages).
+  bool sendInput(const hal::ImuSample& s) {
+    return sendFramed<drivers::fixlink::kImuRecordBytes>(s, drivers::fixlink::encodeImuRecord, inputs_dropped_);
+  }
+  bool sendInput(const hal::AbsoluteFix& f) {
+    return sendFramed<drivers::fixlink::kFixRecordBytes>(f, drivers::fixlink::encodeFixRecord, inputs_dropped_);
+  }
+  std::uint32_t inputsDropped() const { return inputs_dropped_; }
+
   const CmsdkUartTxCounters& uart() const { return uart_.counters(); }
   std::uint64_t sent() const { return seq_; }  ///< Solution records numbered (sent or dropped).
   std::size_t pending() const { return uart_.pending(); }  ///< Bytes queued, not yet on the line.
@@ -91,6 +102,7 @@ class SolutionUartLink {
   CmsdkUartTx uart_;
   std::uint64_t seq_ = 0;
   std::uint32_t solutions_dropped_ = 0;
+  std::uint32_t inputs_dropped_ = 0;
   std::uint32_t statuses_dropped_ = 0;
 };
 
