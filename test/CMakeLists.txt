@@ -155,6 +155,8 @@ if(IRBNAV_BUILD_TOOLS)
                     listen --truth ${PROJECT_SOURCE_DIR}/README.md)
   irbnav_cli_expect(irbnav_cli_listen_serial_port_missing 1 "irbnav listen: .*/no/such/uart2"
                     listen --from serial:/no/such/uart2 --duration 1)
+  irbnav_cli_expect(irbnav_cli_listen_t0_beyond_any_clock 2 "--t0-mono-us 9223372036854775807: beyond"
+                    listen --truth ${PROJECT_SOURCE_DIR}/README.md --t0-mono-us 9223372036854775807)
   # The live run with a recording as its IMU source, its record replayed bit for bit, SIGTERM (docs/live.md).
   add_test(NAME irbnav_cli_run_recording COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/run_recording.sh
                                               ${CMAKE_CROSSCOMPILING_EMULATOR} $<TARGET_FILE:irbnav>)

@@ -17,6 +17,7 @@
 #include "finite_range.hpp"
 #include "commands.hpp"
 #include "irbnav/hal/clock.hpp"
+#include "irbnav/hal/plausibility.hpp"
 #include "irbnav/platform/posix/datagram_socket.hpp"
 #include "irbnav/platform/posix/pseudo_terminal.hpp"
 #include "irbnav/platform/posix/serial_port.hpp"
@@ -325,6 +326,10 @@ int runListen(const ListenOptions& o) {
   if (!o.truth.empty()) {
     if (o.t0_mono_us == INT64_MIN) {
       fmt::print(stderr, "irbnav listen: --truth needs --t0-mono-us (the truth's t = 0 on CLOCK_MONOTONIC)\n");
+      return 2;
+    }
+    if (!hal::isPlausibleTime(o.t0_mono_us)) {
+      fmt::print(stderr, "irbnav listen: --t0-mono-us {}: beyond ±2^52 µs, no clock's time\n", o.t0_mono_us);
       return 2;
     }
     if (!readReference(o.truth, truth, err)) {

@@ -4,6 +4,7 @@
 #include <cstring>
 
 #include "irbnav/drivers/fixlink/little_endian.hpp"
+#include "irbnav/hal/plausibility.hpp"
 
 namespace irbnav::drivers::fixlink {
 
@@ -49,6 +50,10 @@ bool decodeImuRecord(std::span<const std::uint8_t> bytes, hal::ImuSample& out) {
   (rate ? s.f_b_mps2 : s.dv_b_mps) = getTriple(p + 24);
   (rate ? s.omega_b_radps : s.dtheta_b_rad) = getTriple(p + 48);
   s.dt_us = rate ? 0 : static_cast<hal::DurationUs>(getU64(p + 72));
+  // Only what a navigator could have taken: a timed, finite sample within any IMU's range.
+  if (hal::checkImuSample(s, hal::withMargin(hal::kAnyImuRange, hal::kDefaultRangeMargin)) != hal::ImuCheck::kPlausible) {
+    return false;
+  }
   out = s;
   return true;
 }
@@ -84,6 +89,7 @@ bool decodeFixRecord(std::span<const std::uint8_t> bytes, hal::AbsoluteFix& out)
   f.sigma_pos_m = getF64(p + 80);
   f.sigma_att_rad = getF64(p + 88);
   f.sequence = getU32(p + 96);
+  if (hal::checkFix(f, hal::FixLimits{}) != hal::FixCheck::kPlausible) return false;  // the fix link's own limits
   out = f;
   return true;
 }

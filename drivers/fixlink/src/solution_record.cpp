@@ -1,6 +1,7 @@
 // The solution record's codec (solution_record.hpp has the layout).
 #include "irbnav/drivers/fixlink/solution_record.hpp"
 
+#include <cmath>
 #include <cstring>
 
 #include "irbnav/drivers/fixlink/little_endian.hpp"
@@ -56,6 +57,12 @@ bool decodeSolutionRecord(std::span<const std::uint8_t> bytes, SolutionRecord& o
   if ((p[6] & 8u) != 0) {
     r.r95_m = getF32(p + 96);
     if (!hal::isPlausibleRadius(static_cast<double>(r.r95_m))) return false;
+  }
+  // Times a clock can hold, and a valid position finite and on the Earth: no point of its surface is 2e7 m
+  // from a local frame's origin on any axis (a solution may drift beyond the fixes' working area).
+  if (!hal::isPlausibleTime(r.t_mono_us) || !hal::isPlausibleTime(r.t_us)) return false;
+  for (const double x : r.p_n_m) {
+    if (r.valid && (!std::isfinite(x) || std::fabs(x) > 2e7)) return false;
   }
   out = r;
   return true;

@@ -5,6 +5,7 @@
 #include <cstring>
 
 #include "irbnav/drivers/fixlink/little_endian.hpp"
+#include "irbnav/hal/plausibility.hpp"
 
 namespace irbnav::drivers::fixlink {
 
@@ -47,6 +48,7 @@ bool decodeStatusRecord(std::span<const std::uint8_t> bytes, StatusRecord& out) 
   if (std::memcmp(p, kMagic, 4) != 0 || p[4] != (v2 ? 2 : 1) || p[5] != 0 || p[6] != 0 || p[7] != 0) return false;
   StatusRecord r;
   r.t_mono_us = static_cast<hal::TimeUs>(getU64(p + 8));
+  if (!hal::isPlausibleTime(r.t_mono_us)) return false;
   const auto c = counts(r);
   for (std::size_t i = 0; i < (v2 ? kCounts : kCountsV1); ++i) *c[i] = getU32(p + 16 + 4 * i);
   out = r;

@@ -3,6 +3,8 @@
 #include "irbnav/drivers/fixlink/input_record.hpp"
 
 #include <array>
+#include <cmath>
+#include <cstdint>
 #include <cstring>
 
 #include "CppUTest/TestHarness.h"
@@ -58,7 +60,7 @@ TEST(InputRecord, AFixComesBackBitForBit) {
   f.t_meas_us = 5'000'000;
   f.t_rx_us = 7'000'123;
   f.p_n_m = {1.0 / 7.0, -2.5, 0.9};
-  f.q_nb = {0.9, 0.1, -0.2, 0.3};
+  f.q_nb = {0.5, 0.5, -0.5, 0.5};
   f.has_attitude = true;
   f.sigma_pos_m = 0.3;
   f.sigma_att_rad = 0.0174533;
@@ -81,10 +83,15 @@ TEST(InputRecord, AFixComesBackBitForBit) {
 }
 
 TEST(InputRecord, WhatIsNotARecordIsRefusedUntouched) {
+  hal::ImuSample sample;  // plausible: only the flipped bytes make these not records
+  sample.t_meas_us = 10'000;
+  hal::AbsoluteFix plausible;
+  plausible.t_meas_us = 10'000;
+  plausible.t_rx_us = 20'000;
   std::array<std::uint8_t, fl::kImuRecordBytes> imu{};
-  fl::encodeImuRecord(hal::ImuSample{}, imu);
+  fl::encodeImuRecord(sample, imu);
   std::array<std::uint8_t, fl::kFixRecordBytes> fix{};
-  fl::encodeFixRecord(hal::AbsoluteFix{}, fix);
+  fl::encodeFixRecord(plausible, fix);
   hal::ImuSample s;
   s.t_meas_us = 99;
   hal::AbsoluteFix f;
@@ -104,4 +111,57 @@ TEST(InputRecord, WhatIsNotARecordIsRefusedUntouched) {
   }
   CHECK_EQUAL(99, s.t_meas_us);
   CHECK_EQUAL(99u, f.sequence);
+  CHECK_TRUE(fl::decodeImuRecord(imu, s));
+  CHECK_TRUE(fl::decodeFixRecord(fix, f));
+}
+
+TEST(InputRecord, ImplausibleValuesAreRefused) {
+  hal::ImuSample good;
+  good.t_meas_us = 1'000;
+  good.f_b_mps2 = {0.0, 0.0, 9.8};
+  hal::AbsoluteFix fix;
+  fix.t_meas_us = 1'000;
+  fix.t_rx_us = 2'000;
+  fix.has_attitude = true;
+  fix.sigma_pos_m = 0.3;
+  std::array<std::uint8_t, fl::kImuRecordBytes> b{};
+  std::array<std::uint8_t, fl::kFixRecordBytes> c{};
+  hal::ImuSample s;
+  hal::AbsoluteFix f;
+  fl::encodeImuRecord(good, b);
+  CHECK_TRUE(fl::decodeImuRecord(b, s));
+  fl::encodeFixRecord(fix, c);
+  CHECK_TRUE(fl::decodeFixRecord(c, f));
+  auto imuRefused = [&](hal::ImuSample bad) {
+    fl::encodeImuRecord(bad, b);
+    return !fl::decodeImuRecord(b, s);
+  };
+  auto fixRefused = [&](hal::AbsoluteFix bad) {
+    fl::encodeFixRecord(bad, c);
+    return !fl::decodeFixRecord(c, f);
+  };
+  hal::ImuSample x = good;
+  x.f_b_mps2[0] = std::nan("");
+  CHECK_TRUE(imuRefused(x));
+  x = good;
+  x.omega_b_radps[2] = 1e300;
+  CHECK_TRUE(imuRefused(x));
+  x = good;
+  x.t_meas_us = INT64_MAX;
+  CHECK_TRUE(imuRefused(x));
+  hal::AbsoluteFix y = fix;
+  y.p_n_m[0] = 1e300;
+  CHECK_TRUE(fixRefused(y));
+  y = fix;
+  y.sigma_pos_m = -0.3;
+  CHECK_TRUE(fixRefused(y));
+  y = fix;
+  y.sigma_att_rad = 1e160;
+  CHECK_TRUE(fixRefused(y));
+  y = fix;
+  y.t_rx_us = INT64_MAX;
+  CHECK_TRUE(fixRefused(y));
+  y = fix;
+  y.q_nb[0] = std::nan("");
+  CHECK_TRUE(fixRefused(y));
 }

@@ -4,6 +4,7 @@
 #include "irbnav/drivers/fixlink/solution_record.hpp"
 
 #include <array>
+#include <cmath>
 #include <cstring>
 
 #include "CppUTest/TestHarness.h"
@@ -117,4 +118,16 @@ TEST(SolutionRecord, VersionOneIsReadAndEveryMalformedRecordIsRefusedUntouched) 
   const float far_m = 2e6f;  // beyond the radius's plausibility
   std::memcpy(far.data() + 96, &far_m, 4);
   CHECK_TRUE(refused(far));
+  for (const std::size_t at : {16u, 24u}) {  // t_mono_us, t_us beyond any clock
+    auto c = b;
+    for (std::size_t i = at; i < at + 8; ++i) c[i] = 0x7F;
+    CHECK_TRUE(refused(c));
+  }
+  for (const double bad : {1e300, std::nan("")}) {  // a valid position beyond the Earth, or NaN
+    fl::SolutionRecord out = sample();
+    out.p_n_m[0] = bad;
+    auto c = b;
+    fl::encodeSolutionRecord(out, c);
+    CHECK_TRUE(refused(c));
+  }
 }

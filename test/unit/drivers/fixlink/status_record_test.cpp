@@ -12,7 +12,7 @@ TEST_GROUP(StatusRecord){};
 
 TEST(StatusRecord, EachCountSitsAtItsOffsetAndSaturates) {
   fl::StatusRecord r;
-  r.t_mono_us = 0x0102030405060708;
+  r.t_mono_us = 0x000F020304050608;  // under 2^52 µs: a time a clock can hold
   r.samples = 4473;
   r.fixes_refused = 21;
   r.worst_work_us = 30'493;
@@ -25,7 +25,7 @@ TEST(StatusRecord, EachCountSitsAtItsOffsetAndSaturates) {
   MEMCMP_EQUAL("IRBT", b.data(), 4);
   CHECK_EQUAL(2, b[4]);
   CHECK_EQUAL(0x08, b[8]);
-  CHECK_EQUAL(0x01, b[15]);
+  CHECK_EQUAL(0x0F, b[14]);
   CHECK_EQUAL(4473 & 0xFF, b[16]);
   CHECK_EQUAL(4473 >> 8, b[17]);
   CHECK_EQUAL(21, b[40]);
@@ -81,6 +81,9 @@ TEST(StatusRecord, MalformedRecordsAreRefusedUntouched) {
     c[at] ^= 0x40;
     CHECK_TRUE(refused(c));
   }
+  auto huge = b;
+  for (std::size_t i = 8; i < 16; ++i) huge[i] = 0x7F;  // t_mono_us beyond any clock
+  CHECK_TRUE(refused(huge));
   fl::StatusRecord ok = untouched;
   CHECK_TRUE(fl::decodeStatusRecord(b, ok));
   CHECK_EQUAL(0u, ok.samples);

@@ -25,11 +25,13 @@ inline constexpr std::size_t kImuRecordBytes = 80;
 inline constexpr std::size_t kFixRecordBytes = 104;
 
 void encodeImuRecord(const hal::ImuSample& s, std::span<std::uint8_t, kImuRecordBytes> out);
-/// False when the bytes are not a version-1 IMU record (length, magic, version, kind); `out` untouched then.
+/// False when the bytes are not a version-1 IMU record (length, magic, version, kind) or hold what no navigator
+/// takes (hal/plausibility.hpp: an untimed or non-finite sample, beyond any IMU's range); `out` untouched then.
 bool decodeImuRecord(std::span<const std::uint8_t> bytes, hal::ImuSample& out);
 
 void encodeFixRecord(const hal::AbsoluteFix& f, std::span<std::uint8_t, kFixRecordBytes> out);
-/// False when the bytes are not a version-1 fix record (length, magic, version, flag, reserved bytes).
+/// False when the bytes are not a version-1 fix record (length, magic, version, flag, reserved bytes) or hold
+/// an implausible fix (hal::checkFix with the default FixLimits: times, finite values, area, σ, |q|).
 bool decodeFixRecord(std::span<const std::uint8_t> bytes, hal::AbsoluteFix& out);
 
 }  // namespace irbnav::drivers::fixlink

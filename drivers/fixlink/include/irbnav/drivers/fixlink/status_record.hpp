@@ -58,7 +58,7 @@ struct StatusRecord {
 
 void encodeStatusRecord(const StatusRecord& r, std::span<std::uint8_t, kStatusRecordBytes> out);
 /// False when the bytes are not a version-2 status record, nor a version-1 one of 88 bytes (length, magic,
-/// version, reserved bytes).
+/// version, reserved bytes, a time beyond ±2^52 µs).
 bool decodeStatusRecord(std::span<const std::uint8_t> bytes, StatusRecord& out);
 
 }  // namespace irbnav::drivers::fixlink
