@@ -5,8 +5,9 @@
 // datagrams are (docs/formats.md, "Fix frames on a serial line"): 102 bytes on the line, a receiver in step
 // again at the next 0x00. Sent by interrupt through a 256-byte queue (board/cmsdk_uart_tx.hpp): two records
 // fit, a record that does not is dropped whole and counted. At 115200 baud a record takes 8.9 ms on the line,
-// so 10 a second use 8.9 % of it. The rig's status record (drivers/fixlink/status_record.hpp: 80 bytes, 82 on
-// the line) goes the same way once a second. Never allocates; send() never blocks.
+// so 10 a second use 8.9 % of it. The rig's status record (drivers/fixlink/status_record.hpp: 120 bytes, 122
+// on the line) goes the same way once a second, and in the recording image every input navigated
+// (drivers/fixlink/input_record.hpp). Never allocates; send() never blocks.
 #include <array>
 #include <cstdint>
 
