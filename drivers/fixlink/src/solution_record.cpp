@@ -58,9 +58,13 @@ bool decodeSolutionRecord(std::span<const std::uint8_t> bytes, SolutionRecord& o
     r.r95_m = getF32(p + 96);
     if (!hal::isPlausibleRadius(static_cast<double>(r.r95_m))) return false;
   }
-  // Times a clock can hold, and a valid position finite and on the Earth: no point of its surface is 2e7 m
-  // from a local frame's origin on any axis (a solution may drift beyond the fixes' working area).
-  if (!hal::isPlausibleTime(r.t_mono_us) || !hal::isPlausibleTime(r.t_us)) return false;
+  // Times a clock can hold (an invalid record's IMU time may be unknown: no sample has arrived yet), and a
+  // valid position finite and on the Earth: no point of its surface is 2e7 m from a local frame's origin on
+  // any axis (a solution may drift beyond the fixes' working area).
+  const bool t_known = r.t_us != hal::kTimeUnknownUs;
+  if (!hal::isPlausibleTime(r.t_mono_us) || (t_known || r.valid ? !hal::isPlausibleTime(r.t_us) : false)) {
+    return false;
+  }
   for (const double x : r.p_n_m) {
     if (r.valid && (!std::isfinite(x) || std::fabs(x) > 2e7)) return false;
   }

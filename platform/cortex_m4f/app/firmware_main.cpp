@@ -92,16 +92,18 @@ extern "C" void Uart2Tx_Handler(void) { g_solution.onTxInterrupt(); }
 
 namespace {
 
-void publishSolution() {
+void publishSolution(irbnav::hal::TimeUs now_us) {
   const irbnav::core::NavOutput<float>& out = g_rig.filter().output();
   const std::uint32_t applied = g_rig.filter().diagnostics().fixes_applied;
   const bool corrected = applied != g_applied_sent && !out.replay_pending;
   if (!corrected && ++g_ticks_since_solution < kTicksPerSolution) return;
   g_ticks_since_solution = 0;
   if (corrected) g_applied_sent = applied;
-  // The samples are on the board clock (the driver's time mapping): the state's time is the rig's.
+  // The samples are on the board clock (the driver's time mapping): the state's time is the rig's. Before the
+  // first sample it is unknown, and the record carries the tick's time.
   const auto rejected = static_cast<std::uint32_t>(g_fix_link.link().ingest().rejected());
-  g_solution.send(irbnav::platform::cortex_m4f::solutionRecordOf(out, out.state.t_us, applied, rejected, corrected));
+  const irbnav::hal::TimeUs t_mono_us = out.state.t_us != irbnav::hal::kTimeUnknownUs ? out.state.t_us : now_us;
+  g_solution.send(irbnav::platform::cortex_m4f::solutionRecordOf(out, t_mono_us, applied, rejected, corrected));
 }
 
 void publishStatus(irbnav::hal::TimeUs now_us) {
@@ -147,7 +149,7 @@ int main() {
     g_rig.step(t0);
     const irbnav::hal::TimeUs t1 = irbnav::hal::monotonicNow();
     g_rig.recordStepDuration(t1 - t0);  // worst step and overruns, in wall time
-    publishSolution();
+    publishSolution(t1);
     g_schedule.endTick(t1);
     g_silence.check(t1);
     publishStatus(t1);

@@ -86,6 +86,26 @@ TEST(SolutionRecord, RoundTripsAndAnInvalidRecordCarriesZerosAndNoRadius) {
   CHECK_EQUAL(-1.0f, r.r95_m);
 }
 
+// What a navigator sends before its first sample (the firmware does, on UART2): not valid, its IMU time
+// unknown. It is read; a valid record with an unknown IMU time is not.
+TEST(SolutionRecord, AnInvalidRecordBeforeTheFirstSampleIsReadWithItsTimeUnknown) {
+  fl::SolutionRecord before = sample();
+  before.valid = false;
+  before.status = fl::SolutionStatus::kInitialising;
+  before.t_us = irbnav::hal::kTimeUnknownUs;
+  std::array<std::uint8_t, fl::kSolutionRecordBytes> b{};
+  fl::encodeSolutionRecord(before, b);
+  fl::SolutionRecord r;
+  CHECK_TRUE(fl::decodeSolutionRecord(b, r));
+  CHECK_FALSE(r.valid);
+  CHECK_EQUAL(irbnav::hal::kTimeUnknownUs, r.t_us);
+  before.valid = true;
+  fl::encodeSolutionRecord(before, b);
+  fl::SolutionRecord untouched = sample();
+  CHECK_FALSE(fl::decodeSolutionRecord(b, untouched));
+  CHECK_EQUAL(sample().t_us, untouched.t_us);
+}
+
 TEST(SolutionRecord, VersionOneIsReadAndEveryMalformedRecordIsRefusedUntouched) {
   std::array<std::uint8_t, fl::kSolutionRecordBytes> b{};
   fl::SolutionRecord s = sample();

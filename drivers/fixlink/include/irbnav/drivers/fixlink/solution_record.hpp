@@ -46,7 +46,8 @@ struct SolutionRecord {
 void encodeSolutionRecord(const SolutionRecord& r, std::span<std::uint8_t, kSolutionRecordBytes> out);
 /// False when the bytes are neither a version-2 record nor a version-1 one of 96 bytes (length, magic,
 /// version, reserved bits, a radius flagged known outside 0 to 1e6 m, a time beyond ±2^52 µs, a valid
-/// position not finite or beyond ±2e7 m on an axis); `out` is then unchanged.
+/// position not finite or beyond ±2e7 m on an axis); `out` is then unchanged. An invalid record's t_us may be
+/// hal::kTimeUnknownUs (a navigator before its first sample); a valid record's may not.
 bool decodeSolutionRecord(std::span<const std::uint8_t> bytes, SolutionRecord& out);
 
 }  // namespace irbnav::drivers::fixlink
