@@ -191,7 +191,7 @@ if(IRBNAV_BUILD_TOOLS)
                     --out ${CMAKE_CURRENT_BINARY_DIR}/tyrex-texting/steps.csv)
   set_tests_properties(irbnav_cli_import_tyrex PROPERTIES FIXTURES_SETUP tyrex_texting)
   set_tests_properties(irbnav_cli_lever_arm irbnav_cli_steps PROPERTIES FIXTURES_REQUIRED tyrex_texting)
-  irbnav_cli_expect(irbnav_cli_steps_full_disk REQUIRE /dev/full 1 "/dev/full: writing failed"
+  irbnav_cli_expect(irbnav_cli_steps_full_disk REQUIRE ${sensorlog} 1 "/dev/full: writing failed"
                     steps --imu ${sensorlog} --out /dev/full)
   irbnav_cli_expect(irbnav_cli_lever_arm_no_truth REQUIRE ${sensorlog} 1 "/no/such/truth.csv: cannot open"
                     lever-arm --imu ${sensorlog} --truth /no/such/truth.csv)
