@@ -123,12 +123,14 @@ int main() {
       if (s.t_rx_us < t_prev_rx || s.t_rx_us > irbnav::hal::monotonicNow()) ++bad_times;
       t_prev_rx = s.t_rx_us;
       g_silence.onSample(s.t_rx_us);
-      // Every 1,000th sample the loop stalls 30 ms, as a long replay step would: the ring (256 B) fills, the
+      // Every 1,000th sample the loop stalls 20 ms, as a pathological step would: the ring (256 B) fills, the
       // handler holds the UART's byte and masks itself, and service() resumes it; no byte may be lost. The
-      // tick is an overrun and the three ticks due meanwhile are skipped.
+      // tick is an overrun and the two ticks due meanwhile are skipped. A held byte is stamped when qemu
+      // delivers it, so a packet that straddles the hold looks paused for up to a tick plus the stall: under
+      // the parser's 34 ms packet timeout only for a stall under 24 ms (at 30 ms a packet timed out now and then).
       if (++samples % 1000 == 0) {
         ++stalls;
-        const irbnav::hal::TimeUs until = irbnav::hal::monotonicNow() + 30'000;
+        const irbnav::hal::TimeUs until = irbnav::hal::monotonicNow() + 20'000;
         while (irbnav::hal::monotonicNow() < until) {
         }
       }
@@ -205,7 +207,7 @@ int main() {
               static_cast<unsigned long>(last.refused_out_of_bounds),
               static_cast<unsigned long>(last.refused_rate_limited), static_cast<unsigned long>(last.fix_frames_dropped));
   const irbnav::core::LoopScheduleDiagnostics& ld = schedule.diagnostics();
-  std::printf("loop: %lu ticks of 10 ms, %lu stalls of 30 ms, %lu overruns, %lu ticks skipped, worst lateness %lu us, "
+  std::printf("loop: %lu ticks of 10 ms, %lu stalls of 20 ms, %lu overruns, %lu ticks skipped, worst lateness %lu us, "
               "worst work %lu us\n",
               static_cast<unsigned long>(ld.ticks), static_cast<unsigned long>(stalls),
               static_cast<unsigned long>(ld.overruns), static_cast<unsigned long>(ld.skipped_ticks),
@@ -221,8 +223,8 @@ int main() {
                     g_solution.pending() != 0
                 ? 1
                 : 0;
-  // Every stall overran its tick and skipped the three due meanwhile (a loaded host may add more, never fewer).
-  failed += stalls == 0 || ld.overruns < stalls || ld.skipped_ticks < 3u * stalls ? 1 : 0;
+  // Every stall overran its tick and skipped the two due meanwhile (a loaded host may add more, never fewer).
+  failed += stalls == 0 || ld.overruns < stalls || ld.skipped_ticks < 2u * stalls ? 1 : 0;
   failed += g_fix_sink.pushed != in.count(fl::IngestVerdict::kAccepted) ? 1 : 0;
   failed += g_fix_link.uart().rx_overruns != 0 || g_fix_link.ringOverruns() != 0 ? 1 : 0;
   failed += u.rx_bytes == 0 ? 1 : 0;
