@@ -35,6 +35,8 @@ if(IRBNAV_BARE_METAL)
   set(IRBNAV_BUILD_TOOLS OFF)
   set(IRBNAV_BUILD_BENCH OFF)
   enable_language(ASM)
+  set(IRBNAV_M4_CORE_OPTIMIZE "-O2" CACHE STRING
+      "The navigation core's optimisation on the firmware (the rest of the image is built for size)")
 endif()
 
 list(APPEND CMAKE_MODULE_PATH ${CMAKE_CURRENT_SOURCE_DIR}/cmake)

@@ -34,6 +34,10 @@ if(IRBNAV_BARE_METAL)
   # Any Eigen heap allocation is a hard error on the firmware (asserts are compiled out by NDEBUG; the
   # firmware's symbol check is the proof that none is linked).
   target_compile_definitions(irbnav_core PUBLIC EIGEN_NO_MALLOC=1 EIGEN_NO_IO=1)
+  # The image is built for size (-Os), but the core is the loop's work: at -Os Eigen's small kernels stay
+  # out-of-line calls, and -O2 halves the instructions of a loop step and of a replay (docs/firmware.md,
+  # "Cost on the MCU") for a few kB of flash. The last -O on the line wins.
+  target_compile_options(irbnav_core PRIVATE ${IRBNAV_M4_CORE_OPTIMIZE})
 endif()
 if(CMAKE_CXX_COMPILER_ID STREQUAL "GNU" AND CMAKE_CXX_COMPILER_VERSION VERSION_LESS 14
    AND CMAKE_SYSTEM_PROCESSOR MATCHES "x86_64|AMD64")
