@@ -6,6 +6,7 @@ add_library(irbnav_core STATIC
   src/step_detector.cpp
   src/error_state_filter.cpp
   src/filter_navigator.cpp
+  src/fix_derivation.cpp
   src/dsp/allan_deviation.cpp
   src/dsp/wavelet.cpp
   src/dsp/wavelet_denoise.cpp

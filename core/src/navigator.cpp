@@ -38,7 +38,7 @@ Navigator<S>::Navigator(const NavigatorConfig& config, SampleHistoryBase<S>& sam
       fixes_(fixes),
       device_(device_attitudes),
       live_(config.strapdown),
-      cursor_(config.strapdown) {}
+      run_(samples, config.strapdown) {}
 
 template <typename S>
 hal::Status Navigator<S>::onDeviceAttitude(const hal::AttitudeSample& sample) {
@@ -142,6 +142,10 @@ FixOutcome Navigator<S>::submitFix(const hal::AbsoluteFix& fix) {
   if (job_.active) {
     ++diag_.jobs_restarted;
     const std::size_t next = job_.next_fix > dropped ? job_.next_fix - dropped : 0;
+    // A derivation under way reads its fix and the two before it: it goes on if they all stay and the new
+    // fix comes after it (it changes nothing the derivation reads); otherwise it begins again.
+    const std::size_t reads_from = job_.next_fix - (job_.next_fix < 2 ? job_.next_fix : 2);
+    job_.deriving = job_.deriving && !job_.replaying && reads_from >= dropped && idx > next;
     job_.next_fix = job_.replaying ? idx : (idx < next ? idx : next);
     job_.first_fix = job_.first_fix > dropped ? job_.first_fix - dropped : 0;
     if (idx < job_.first_fix) job_.first_fix = idx;
@@ -164,26 +168,29 @@ std::uint64_t Navigator<S>::work(std::uint64_t max_steps) {
   while (job_.active && spent < max_steps) {
     if (!job_.replaying) {
       if (job_.next_fix < fixes_.size()) {
-        std::uint64_t steps = 0;
-        deriveFix(job_.next_fix++, &steps);  // one derivation is not split
-        spent += steps;
+        if (!job_.deriving || derivationLostItsSamples()) {
+          beginDerivation(job_.next_fix);
+          job_.deriving = true;
+        }
+        if (continueDerivation(job_.next_fix, max_steps - spent, &spent)) {
+          job_.deriving = false;
+          ++job_.next_fix;
+        }
         continue;
       }
-      // Derivations done: start the replay cursor at the newest fix, primed as SegmentRunner does.
+      // Derivations done: the replay starts at the newest fix, primed as every pass is.
       const FixRecord<S>& last = fixes_.at(fixes_.size() - 1);
-      SegmentRunner<S> run(samples_, config_.strapdown);
-      run.start(last.state, last.corrections);
-      cursor_ = run.strapdown();
+      run_.setOutputs(StrapdownOutputs::kFull);
+      run_.start(last.state, last.corrections);
       job_.replaying = true;
       continue;
     }
     // Step the records after the cursor (found by time: the ring may have moved between calls).
-    std::size_t i = samples_.upperBound(cursor_.state().t_us);
-    while (i < samples_.size() && spent < max_steps) {
-      cursor_.step(samples_.at(i++).toSample());
-      ++spent;
-    }
-    if (i == samples_.size()) finishJob();
+    const std::uint64_t before = run_.steps() + run_.gaps();  // every record stepped counts
+    const auto progress =
+        run_.advanceBy(samples_.newestTimeUs(), max_steps - spent, [](const NavState<S>&, std::size_t) {});
+    spent += run_.steps() + run_.gaps() - before;
+    if (progress != SegmentRunner<S>::Progress::kMore) finishJob();
   }
   job_.steps += spent;
   diag_.replay_steps_total += spent;
@@ -196,7 +203,7 @@ std::uint64_t Navigator<S>::work(std::uint64_t max_steps) {
 
 template <typename S>
 void Navigator<S>::finishJob() {
-  live_ = cursor_;
+  live_ = run_.strapdown();
   live_started_ = true;
   job_.active = false;
   if (job_.calls > 1) ++diag_.jobs_split;
@@ -219,141 +226,11 @@ void Navigator<S>::loseTrack(IntegrityFault fault) {
   fixes_.dropOldest(fixes_.size());
   job_ = Job{};
   live_ = Strapdown<S>(config_.strapdown);
-  cursor_ = live_;
   live_started_ = false;
   lost_ = true;
   output_ = NavOutput<S>{};
   output_.state.t_us = reset_after_us_;
   updateOutput();
-}
-
-template <typename S>
-void Navigator<S>::deriveFix(std::size_t m, std::uint64_t* steps) {
-  FixRecord<S>& r = fixes_.at(m);
-  const hal::AbsoluteFix& f = r.fix;
-  const Quat<S> q_fix(static_cast<S>(f.q_nb[0]), static_cast<S>(f.q_nb[1]), static_cast<S>(f.q_nb[2]),
-                      static_cast<S>(f.q_nb[3]));
-  r.flags = 0;
-  r.condition = 0.0;
-  ImuCorrections<S> c{};
-  bool prev_attitude_known = false;
-  if (m > 0) {
-    c = fixes_.at(m - 1).corrections;
-    prev_attitude_known = (fixes_.at(m - 1).flags & kFixAttitudeKnown) != 0;
-  }
-  // The previous fix's estimate propagated to this fix: only a position-only fix's attitude and a velocity
-  // without a window in history need it, so it is integrated only then (a pass saved on most fixes).
-  NavState<S> predicted{};
-  bool have_predicted = false;
-  const auto predict = [&]() -> const NavState<S>& {
-    if (!have_predicted) {
-      const FixRecord<S>& prev = fixes_.at(m - 1);
-      SegmentRunner<S> run(samples_, config_.strapdown);
-      run.start(prev.state, prev.corrections);
-      run.advanceTo(f.t_meas_us);
-      *steps += run.steps();
-      predicted = run.state();
-      have_predicted = true;
-    }
-    return predicted;
-  };
-  r.state.t_us = f.t_meas_us;
-  r.state.p_n_m = toVec3<S>(f.p_n_m);
-  // kDevice: learn the device-frame → ENU alignment at fixes with an attitude, carry it otherwise.
-  Quat<S> q_dev_now;
-  const bool have_dev = config_.drift == DriftMode::kDevice && interpolateAttitude<S>(*device_, f.t_meas_us, &q_dev_now);
-  if (have_dev && f.has_attitude) {
-    r.device_to_n = (q_fix * q_dev_now.conjugate()).normalized();
-    r.flags |= kFixDeviceAligned;
-  } else if (m > 0 && (fixes_.at(m - 1).flags & kFixDeviceAligned)) {
-    r.device_to_n = fixes_.at(m - 1).device_to_n;
-    r.flags |= kFixDeviceAligned;
-  }
-  if (!f.has_attitude && have_dev && (r.flags & kFixDeviceAligned)) {
-    r.state.q_nb = (r.device_to_n * q_dev_now).normalized();  // the device's attitude, in ENU
-    r.flags |= kFixAttitudeKnown;
-  } else if (f.has_attitude) {
-    r.state.q_nb = q_fix;
-    r.flags |= kFixAttitudeKnown;
-  } else if (m > 0) {
-    r.state.q_nb = predict().q_nb;  // position-only fix: keep the propagated attitude
-    if (prev_attitude_known) r.flags |= kFixAttitudeKnown;
-  } else {
-    r.state.q_nb = Quat<S>::Identity();
-  }
-
-  // Gyro drift over [m-1, m], solved exactly from the two attitudes: the fixes' own, or (kDevice) the
-  // device's at the two fix times. Only the relative rotation matters, so the device's frame cancels.
-  if (config_.drift == DriftMode::kOff) {
-    c.gyro_drift_b_radps = Vec3<S>::Zero();
-  } else if (config_.drift == DriftMode::kDevice && m > 0) {
-    const FixRecord<S>& prev = fixes_.at(m - 1);
-    Quat<S> qa;
-    Quat<S> qb;
-    if (interpolateAttitude<S>(*device_, prev.fix.t_meas_us, &qa) && interpolateAttitude<S>(*device_, f.t_meas_us, &qb)) {
-      const DriftSolution<S> d = solveDrift<S>(samples_, config_.strapdown, prev.fix.t_meas_us, qa, f.t_meas_us, qb,
-                                               prev.corrections.gyro_drift_b_radps, config_.drift_solver);
-      *steps += d.steps;
-      if (d.converged) {
-        c.gyro_drift_b_radps = d.drift_b_radps;
-        r.flags |= kFixDriftEstimated;
-      } else {
-        ++diag_.drift_not_converged;
-      }
-    } else {
-      ++diag_.device_attitude_missing;
-    }
-  } else if (config_.drift == DriftMode::kFixes && m > 0 && f.has_attitude && fixes_.at(m - 1).fix.has_attitude) {
-    const FixRecord<S>& prev = fixes_.at(m - 1);
-    const DriftSolution<S> d = solveDrift<S>(samples_, config_.strapdown, prev.fix.t_meas_us, prev.state.q_nb,
-                                             f.t_meas_us, q_fix, prev.corrections.gyro_drift_b_radps,
-                                             config_.drift_solver);
-    *steps += d.steps;
-    if (d.converged) {
-      c.gyro_drift_b_radps = d.drift_b_radps;
-      r.flags |= kFixDriftEstimated;
-    } else {
-      ++diag_.drift_not_converged;  // keep the previous drift
-    }
-  }
-
-  // Velocity (and bias) from this fix and the ones before it.
-  const bool window3 = m >= 2 && config_.bias == BiasMode::kOn;
-  const bool truncated = window3 && fixes_.at(m - 2).fix.t_meas_us < samples_.oldestTimeUs();
-  if (truncated) {
-    r.flags |= kFixWindowTruncated;
-    ++diag_.windows_truncated;
-  }
-  if (window3 && !truncated) {
-    const VelocityBiasSolution<S> vb = solveVelocityBias<S>(
-        samples_, config_.strapdown, anchorOf(m - 2), anchorOf(m - 1), anchorOf(m),
-        fixes_.at(m - 1).corrections.gyro_drift_b_radps, c.gyro_drift_b_radps, c.accel_bias_b_mps2,
-        config_.max_condition);
-    *steps += vb.steps;
-    c.accel_bias_b_mps2 = vb.accel_bias_b_mps2;
-    r.state.v_n_mps = vb.v_last_n_mps;
-    r.condition = vb.condition;
-    r.flags |= kFixVelocityKnown | kFixBiasEstimated;
-    if (vb.ill_conditioned) {
-      r.flags |= kFixIllConditioned;
-      ++diag_.ill_conditioned;
-    }
-  } else if (m >= 1 && fixes_.at(m - 1).fix.t_meas_us >= samples_.oldestTimeUs()) {
-    if (config_.bias == BiasMode::kOff) c.accel_bias_b_mps2 = Vec3<S>::Zero();
-    const VelocityBiasSolution<S> v2 = solveVelocityTwoFixes<S>(samples_, config_.strapdown, anchorOf(m - 1),
-                                                                anchorOf(m), c.gyro_drift_b_radps,
-                                                                c.accel_bias_b_mps2);
-    *steps += v2.steps;
-    r.state.v_n_mps = v2.v_last_n_mps;
-    r.flags |= kFixVelocityKnown;
-  } else if (m >= 1) {
-    r.state.v_n_mps = predict().v_n_mps;  // no window in history: keep the propagated velocity
-    if (fixes_.at(m - 1).flags & kFixVelocityKnown) r.flags |= kFixVelocityKnown;
-  } else {
-    r.state.v_n_mps = Vec3<S>::Zero();
-  }
-  if (config_.bias == BiasMode::kOff) c.accel_bias_b_mps2 = Vec3<S>::Zero();
-  r.corrections = c;
 }
 
 template <typename S>

@@ -6,7 +6,7 @@ set(IRBNAV_M4_FLASH_BUDGET 131072 CACHE STRING "Flash budget of the firmware ima
 set(IRBNAV_M4_RAM_BUDGET 65536 CACHE STRING "RAM budget of the firmware image (data + bss + stack reserve), bytes")
 # The stack the image reserves (the linker checks RAM holds it; check_image.sh counts it in the budget),
 # and the bound the self-test holds its measured peak to (docs/firmware.md).
-set(IRBNAV_M4_STACK_RESERVE 7168 CACHE STRING "Stack reserve of the firmware image, bytes")
+set(IRBNAV_M4_STACK_RESERVE 5632 CACHE STRING "Stack reserve of the firmware image, bytes")
 
 # OBJECT: every board object (vector table, startup) lands in each image exactly once, and the weak
 # hooks of startup.c are overridden by an image's strong definitions.

@@ -450,9 +450,10 @@ TEST(Navigator, SplitReplaysGiveTheSameBits) {
   CHECK(ld.steps_with_pending_replay > 20u);  // one derivation per step, then the replay chases the samples
   // The fixes captured at 14.5 s and 15.5 s arrive after the end of the data (17.0 s and 16.2 s): the
   // comparison stops at 14.5 s. The job caught up before the data ended, and no loop step spent more
-  // than one derivation over its budget.
+  // than its budget: the derivations' passes are split too.
   CHECK(!split.nav.busy());
-  CHECK(ld.worst_step_replay_steps < 60u + 3000u);
+  CHECK(ld.worst_step_replay_steps <= 60u);
+  CHECK(ld.worst_step_replay_steps > 0u);
   std::size_t k = 0;
   std::size_t compared = 0;
   bool equal = true;
@@ -472,10 +473,51 @@ TEST(Navigator, SplitReplaysGiveTheSameBits) {
   CHECK(compared > 500);
 }
 
+TEST(Navigator, DerivationsSplitAcrossFixArrivalsGiveTheSameBits) {
+  // A budget of 8 steps per loop step: a derivation (about 600 steps) spans more than the second between
+  // two fixes, so fixes arrive while one runs. Every third fix is 1.8 s late and the others 0.3 s, so a
+  // fix captured after the one being derived arrives during its derivation (which goes on), and a late
+  // one captured before it arrives too (which begins it again). The trajectory is still the on-time one.
+  ScenarioSpec spec;
+  spec.duration_s = 16.0;
+  Scenario sc(spec);
+  sc.setLatency([](std::size_t) { return DurationUs{0}; });
+  NavRig<double> on_time;
+  on_time.run(sc.samples(), sc.byArrival());
+  sc.setLatency([](std::size_t i) { return i % 3 == 0 ? DurationUs{1'800'000} : DurationUs{300'000}; });
+  irbnav::core::NavLoopConfig tight;
+  tight.budget_replay_steps = 8;
+  NavRig<double> split(irbnav::core::NavigatorConfig{}, tight);
+  split.run(sc.samples(), sc.byArrival());
+  const auto& d = split.nav.diagnostics();
+  if (verbose()) {
+    std::printf("\n  budget 8: %u jobs split, %u restarted, %u out of order, worst loop step %llu steps", d.jobs_split,
+                d.jobs_restarted, d.fixes_out_of_order,
+                static_cast<unsigned long long>(split.loop.diagnostics().worst_step_replay_steps));
+  }
+  CHECK(d.jobs_restarted > 3u);
+  CHECK(d.fixes_out_of_order > 2u);
+  CHECK(split.loop.diagnostics().worst_step_replay_steps <= 8u);
+  std::size_t k = 0;
+  std::size_t compared = 0;
+  bool equal = true;
+  const irbnav::hal::TimeUs t_last = split.nav.fixHistory().at(split.nav.fixHistory().size() - 1).fix.t_meas_us;
+  split.nav.replayTrajectory(split.samples.oldestTimeUs(), [&](const irbnav::core::NavState<double>& s, NavStatus) {
+    while (k < on_time.outputs.size() && on_time.outputs[k].state.t_us < s.t_us) ++k;
+    if (k < on_time.outputs.size() && on_time.outputs[k].state.t_us == s.t_us && s.t_us < t_last) {
+      equal = equal && sameState(on_time.outputs[k].state, s);
+      ++compared;
+    }
+  });
+  CHECK(equal);
+  CHECK(compared > 500);
+}
+
 TEST(Navigator, WhileAReplayIsPendingTheOutputCoastsOnTheOldEstimates) {
-  // All fixes on time except the one captured at 6.5 s, which arrives at 8.2 s, with a budget of 2 steps
-  // per loop step: the replay of ~70 samples gains one sample per loop step on the live ones, so the
-  // on-time fix at 8.5 s arrives while it still runs, and restarts it. Until its replay catches up, the output is bitwise that of a run that never got it;
+  // All fixes on time except the one captured at 6.5 s, which arrives at 8.2 s, with a budget of 20 steps
+  // per loop step: an on-time fix's job (its derivation, about 600 steps) ends well before the next fix,
+  // but the late one's (two derivations and a replay of ~170 samples) does not, so the on-time fix at
+  // 8.5 s arrives while it still runs, and restarts it. Until its replay catches up, the output is bitwise that of a run that never got it;
   // once caught up, bitwise that of the run that had it all along (the replay then catches up the
   // live samples that came meanwhile).
   ScenarioSpec spec;
@@ -495,7 +537,7 @@ TEST(Navigator, WhileAReplayIsPendingTheOutputCoastsOnTheOldEstimates) {
   NavRig<double> oracle_without;
   oracle_without.run(sc.samples(), std::vector<AbsoluteFix>(without.begin(), without.end()), 9'400'000);
   irbnav::core::NavLoopConfig tight;
-  tight.budget_replay_steps = 2;
+  tight.budget_replay_steps = 20;
   NavRig<double> rig(irbnav::core::NavigatorConfig{}, tight);
   rig.run(sc.samples(), late_one, 9'400'000);
   std::size_t pending = 0;
@@ -514,7 +556,7 @@ TEST(Navigator, WhileAReplayIsPendingTheOutputCoastsOnTheOldEstimates) {
       coasting_equal = coasting_equal && eq;
     }
   }
-  if (verbose()) std::printf("\n  one late fix, budget 2: %zu loop steps coasting on the old estimates", pending);
+  if (verbose()) std::printf("\n  one late fix, budget 20: %zu loop steps coasting on the old estimates", pending);
   CHECK(pending > 10u);
   CHECK(coasting_equal);
   // The on-time fix at 8.5 s arrived while the job ran and restarted it; all caught up by 9.4 s, and then

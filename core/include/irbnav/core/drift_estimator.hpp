@@ -32,6 +32,39 @@ struct DriftSolverConfig {
 };
 
 template <typename S>
+class SegmentRunner;
+
+/// solveDrift() in parts, for a caller that spreads the work over several calls (the navigator's budget):
+/// begin() takes the problem, work() runs the iterations' passes through `run` for at most `max_steps`
+/// strapdown steps a call and is true when the solution is final. The same operations as solveDrift(),
+/// in the same order: the same bits however the work is split. Never allocates.
+template <typename S>
+class DriftSolver {
+ public:
+  void begin(hal::TimeUs t0_us, const Quat<S>& q0_nb, hal::TimeUs t1_us, const Quat<S>& q1_nb,
+             const Vec3<S>& initial_drift_b_radps, const DriftSolverConfig& config);
+  /// The strapdown steps spent are added to *spent.
+  bool work(SegmentRunner<S>& run, std::uint64_t max_steps, std::uint64_t* spent);
+  const DriftSolution<S>& solution() const { return out_; }
+  hal::TimeUs startUs() const { return t0_us_; }  ///< Where each pass starts (the caller keeps it in history).
+
+ private:
+  void startPass(SegmentRunner<S>& run);
+  bool endPass(SegmentRunner<S>& run);  // true when the iterations are over
+
+  hal::TimeUs t0_us_ = 0;
+  hal::TimeUs t1_us_ = 0;
+  Quat<S> q0_nb_ = Quat<S>::Identity();
+  Quat<S> q1_nb_ = Quat<S>::Identity();
+  int max_iterations_ = 0;
+  bool in_pass_ = false;
+  bool done_ = true;
+  Mat3<S> sum_c_dt_ = Mat3<S>::Zero();
+  hal::TimeUs t_prev_us_ = 0;
+  DriftSolution<S> out_{};
+};
+
+template <typename S>
 DriftSolution<S> solveDrift(const SampleHistoryBase<S>& history, const StrapdownConfig& strapdown,
                             hal::TimeUs t0_us, const Quat<S>& q0_nb, hal::TimeUs t1_us, const Quat<S>& q1_nb,
                             const Vec3<S>& initial_drift_b_radps, const DriftSolverConfig& config = {});

@@ -4,15 +4,18 @@
 ///
 /// onImu(sample) records the sample and propagates the real-time state. submitFix(fix) takes a fix whose
 /// capture time the history covers, inserts it in capture order and schedules the re-derivation of every
-/// fix from it to the newest; work(max_steps) carries that job out within a budget of strapdown steps
-/// (onFix() = submitFix() + all the work at once). The job: at each fix the position (and attitude, if the
-/// fix has one) is reset to the fix, the gyro drift is solved exactly from this fix's and the previous
-/// fix's attitudes, the velocity and accelerometer bias from this fix and the two before it (the 6×6
-/// system), and the state is propagated with those estimates to the next fix; finally from the newest fix through the recorded samples to the present (a cursor that
+/// fix from it to the newest; work(max_steps) carries that job out within a budget of strapdown steps,
+/// the derivations' passes split as finely as the replay (onFix() = submitFix() + all the work at once).
+/// The job: at each fix the position (and attitude, if the fix has one) is reset to the fix, the gyro drift
+/// is solved exactly from this fix's and the previous fix's attitudes, the velocity and accelerometer bias
+/// from this fix and the two before it (the 6×6 system), and the state is propagated with those estimates
+/// to the next fix; finally from the newest fix through the recorded samples to the present (a cursor that
 /// chases the newest sample across calls). Until the job completes, the real-time state keeps propagating
 /// on the previous estimates (NavOutput::replay_pending); then the replayed state replaces it. A fix that
-/// arrives during a job restarts the derivation from its own place. Split or not, the steps are the same,
-/// in the same order, so the result is the same bits.
+/// arrives during a job restarts the derivation from its own place; one captured after the fix being
+/// derived lets that derivation go on. Split or not, the steps are the same, in the same order, so the
+/// result is the same bits. (A derivation whose first samples leave the history while it runs starts over
+/// and finds its window truncated, as an unsplit one begun then would.)
 /// Each derivation is a pure function of the fixes and the recorded samples, run through SegmentRunner,
 /// so the result does not depend on when or in which order the fixes arrived: with any latency pattern
 /// the trajectory equals the on-time run's, bit for bit in double (tested).
@@ -159,8 +162,9 @@ class Navigator {
   FixOutcome onFix(const hal::AbsoluteFix& fix);
   /// Accepts a fix into the fix history and schedules its rewind and replay (kApplied), without doing it.
   FixOutcome submitFix(const hal::AbsoluteFix& fix);
-  /// Carries the scheduled job forward by about max_steps strapdown steps (at least one fix derivation,
-  /// which is not split). Returns the steps spent; busy() tells whether work remains.
+  /// Carries the scheduled job forward by at most max_steps strapdown steps (a derivation's closing solves,
+  /// the 3×3 drift update and the 6×6 system, count none). Returns the steps spent; busy() tells whether
+  /// work remains.
   std::uint64_t work(std::uint64_t max_steps);
   bool busy() const { return job_.active; }
 
@@ -179,13 +183,32 @@ class Navigator {
   struct Job {
     bool active = false;
     bool replaying = false;     // derivations done; the cursor chases the newest sample
+    bool deriving = false;      // next_fix's derivation has begun (`derivation_` holds where it is)
     std::size_t next_fix = 0;   // next fix record to derive
     std::size_t first_fix = 0;  // where this job started (for refixes_max)
     std::uint64_t steps = 0;    // spent so far
     std::uint32_t calls = 0;    // work() calls that advanced it
   };
+  // A fix's derivation in parts (fix_derivation.cpp): the passes still due, in this order, and what the
+  // ones done have given. Each pass runs through run_, within the budget of the work() calls.
+  enum class Phase : std::uint8_t { kPredict, kDrift, kVelocity, kDone };
+  enum class VelocityFrom : std::uint8_t { kZero, kThreeFixes, kTwoFixes, kPrediction };
+  struct Derivation {
+    Phase phase = Phase::kDone;
+    bool pass_begun = false;          // the current phase's pass (or solver) has started
+    bool attitude_predicted = false;  // a position-only fix keeps the propagated attitude
+    bool drift_solved = false;        // a drift solve is due (kDrift)
+    VelocityFrom velocity = VelocityFrom::kZero;
+    ImuCorrections<S> c{};
+    hal::TimeUs t_first_us = 0;       // the earliest sample time its passes start from
+    hal::TimeUs oldest_at_begin_us = 0;
+  };
 
-  void deriveFix(std::size_t m, std::uint64_t* steps);
+  // Begins the derivation of fix record m: what needs no pass is written into the record now.
+  void beginDerivation(std::size_t m);
+  // Carries it forward by at most max_steps strapdown steps (added to *spent); true when it is written.
+  bool continueDerivation(std::size_t m, std::uint64_t max_steps, std::uint64_t* spent);
+  bool derivationLostItsSamples() const;
   void finishJob();
   void updateOutput();
   void checkIntegrity();
@@ -197,8 +220,11 @@ class Navigator {
   FixHistoryBase<S>& fixes_;
   AttitudeHistoryBase<S>* device_;
   Strapdown<S> live_;
-  Strapdown<S> cursor_;
+  SegmentRunner<S> run_;  // every pass of a job: the derivations' solves, then the replay to the present
+  DriftSolver<S> drift_;
+  VelocitySolver<S> velocity_;
   Job job_{};
+  Derivation derivation_{};
   bool live_started_ = false;
   bool lost_ = false;
   hal::TimeUs reset_after_us_ = hal::kTimeUnknownUs;  // fixes captured at or before this are refused

@@ -7,8 +7,8 @@
 ///
 /// start() primes the strapdown with the last record at or before the start time (so the first interval
 /// interpolates exactly as a live reset between two samples would), advanceTo() steps every record up to
-/// t_end and then stops exactly at t_end by interpolation. Holds a reference to the history: indices are
-/// stable only while nothing is pushed, so a runner lives within one navigator call.
+/// t_end and then stops exactly at t_end by interpolation; advanceBy() does the same in parts, across calls
+/// between which the history takes new records. Holds a reference to the history.
 /// Never allocates.
 
 #include <cstddef>
@@ -87,18 +87,34 @@ class SegmentRunner {
   /// state is then at the newest record).
   template <typename OnStep>
   bool advanceTo(hal::TimeUs t_end_us, OnStep&& on_step) {
-    while (next_ < history_.size() && history_.at(next_).t_meas_us <= t_end_us) {
-      count(sd_.step(history_.at(next_).toSample()));
-      on_step(sd_.state(), next_);
-      ++next_;
-    }
-    if (sd_.state().t_us >= t_end_us) return true;
-    if (next_ >= history_.size()) return false;
-    count(sd_.stepTo(history_.at(next_).toSample(), t_end_us));
-    return true;
+    return advanceBy(t_end_us, UINT64_MAX, on_step) != Progress::kShort;
   }
   bool advanceTo(hal::TimeUs t_end_us) {
     return advanceTo(t_end_us, [](const NavState<S>&, std::size_t) {});
+  }
+
+  /// advanceTo() in parts of at most `max_steps` strapdown steps (the interpolation to t_end is one): kMore
+  /// when the budget ran out first, kReached at t_end, kShort when the history ends before it. Between
+  /// parts the history may take new records (and drop its oldest): each part finds its next record again
+  /// by time, so the steps are those of one advanceTo(), in the same order (the same bits). The record the
+  /// pass started from must stay in the history: the caller checks (oldestTimeUs()) before it restarts.
+  enum class Progress : std::uint8_t { kMore, kReached, kShort };
+  template <typename OnStep>
+  Progress advanceBy(hal::TimeUs t_end_us, std::uint64_t max_steps, OnStep&& on_step) {
+    next_ = history_.upperBound(sd_.state().t_us);  // the state's time is the last record stepped
+    std::uint64_t n = 0;
+    while (next_ < history_.size() && history_.at(next_).t_meas_us <= t_end_us) {
+      if (n == max_steps) return Progress::kMore;
+      count(sd_.step(history_.at(next_).toSample()));
+      on_step(sd_.state(), next_);
+      ++next_;
+      ++n;
+    }
+    if (sd_.state().t_us >= t_end_us) return Progress::kReached;
+    if (next_ >= history_.size()) return Progress::kShort;
+    if (n == max_steps) return Progress::kMore;
+    count(sd_.stepTo(history_.at(next_).toSample(), t_end_us));
+    return Progress::kReached;
   }
 
   /// Replaces the state at the current time (an attitude or position reset), keeping the sample memory.

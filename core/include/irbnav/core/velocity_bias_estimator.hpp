@@ -49,6 +49,54 @@ struct VelocityBiasSolution {
   std::uint64_t steps = 0;                    ///< Strapdown steps spent.
 };
 
+template <typename S>
+class SegmentRunner;
+
+/// The two solves below in parts, for a caller that spreads the work over several calls (the navigator's
+/// budget): beginThree() or beginTwo() takes the problem, work() runs the window's pass through `run` for
+/// at most `max_steps` strapdown steps a call and is true when the solution is final (the closing solve
+/// counts no step). The same operations as the one-call solves, in the same order: the same bits however
+/// the work is split. Never allocates.
+template <typename S>
+class VelocitySolver {
+ public:
+  void beginThree(const FixAnchor<S>& a0, const FixAnchor<S>& a1, const FixAnchor<S>& a2, const Vec3<S>& drift01,
+                  const Vec3<S>& drift12, const Vec3<S>& fallback_bias, double max_condition);
+  void beginTwo(const FixAnchor<S>& a0, const FixAnchor<S>& a1, const Vec3<S>& drift01, const Vec3<S>& bias);
+  /// The strapdown steps spent are added to *spent.
+  bool work(SegmentRunner<S>& run, std::uint64_t max_steps, std::uint64_t* spent);
+  const VelocityBiasSolution<S>& solution() const { return out_; }
+  hal::TimeUs startUs() const { return a0_.t_us; }  ///< Where the pass starts (the caller keeps it in history).
+
+ private:
+  enum class Leg : std::uint8_t { kFirst, kSecond, kDone };
+  /// The v0 = 0 (and b = 0) run's values at the window's fixes.
+  struct Window {
+    Vec3<S> p1 = Vec3<S>::Zero();
+    Vec3<S> p2 = Vec3<S>::Zero();
+    Vec3<S> v_end = Vec3<S>::Zero();
+    Mat3<S> dp1_db = Mat3<S>::Zero();  ///< ∂p(t1)/∂b (three fixes only)
+    Mat3<S> dp2_db = Mat3<S>::Zero();  ///< ∂p(t2)/∂b
+    Mat3<S> dv_end_db = Mat3<S>::Zero();
+    bool covered = true;
+  };
+  void solveThree();
+  void solveTwo();
+
+  FixAnchor<S> a0_{};
+  FixAnchor<S> a1_{};
+  FixAnchor<S> a2_{};
+  Vec3<S> drift01_ = Vec3<S>::Zero();
+  Vec3<S> drift12_ = Vec3<S>::Zero();
+  Vec3<S> bias_ = Vec3<S>::Zero();  ///< The fallback (three fixes) or the given bias (two).
+  double max_condition_ = 0.0;
+  bool three_ = false;
+  bool started_ = false;
+  Leg leg_ = Leg::kFirst;
+  Window window_{};
+  VelocityBiasSolution<S> out_{};
+};
+
 /// Three fixes: velocity at a0 and the bias. `fallback_bias` is kept when the system is ill-conditioned.
 template <typename S>
 VelocityBiasSolution<S> solveVelocityBias(const SampleHistoryBase<S>& history, const StrapdownConfig& strapdown,
