@@ -205,6 +205,10 @@ template <typename S>
 void Navigator<S>::finishJob() {
   live_ = run_.strapdown();
   live_started_ = true;
+  const FixRecord<S>& last = fixes_.at(fixes_.size() - 1);
+  live_fix_t_us_ = last.fix.t_meas_us;
+  live_fix_flags_ = last.flags;
+  live_corrections_ = last.corrections;
   job_.active = false;
   if (job_.calls > 1) ++diag_.jobs_split;
   const auto refixes = static_cast<std::uint32_t>(fixes_.size() - job_.first_fix);
@@ -241,11 +245,10 @@ void Navigator<S>::updateOutput() {
     output_.replay_pending = job_.active;
     return;
   }
-  const FixRecord<S>& last = fixes_.at(fixes_.size() - 1);
   output_.state = live_.state();
-  output_.corrections = last.corrections;
-  output_.fix_age_us = output_.state.t_us - last.fix.t_meas_us;
-  if ((last.flags & kFixVelocityKnown) == 0) {
+  output_.corrections = live_corrections_;
+  output_.fix_age_us = output_.state.t_us - live_fix_t_us_;
+  if ((live_fix_flags_ & kFixVelocityKnown) == 0) {
     output_.status = NavStatus::kInitialising;
   } else if (output_.fix_age_us > config_.coast_after_us) {
     output_.status = NavStatus::kCoasting;

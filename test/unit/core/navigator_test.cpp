@@ -498,6 +498,8 @@ TEST(Navigator, DerivationsSplitAcrossFixArrivalsGiveTheSameBits) {
   CHECK(d.jobs_restarted > 3u);
   CHECK(d.fixes_out_of_order > 2u);
   CHECK(split.loop.diagnostics().worst_step_replay_steps <= 8u);
+  split.nav.work(UINT64_MAX);  // the job under way when the data ended, finished
+  CHECK(!split.nav.busy());
   std::size_t k = 0;
   std::size_t compared = 0;
   bool equal = true;
@@ -505,12 +507,40 @@ TEST(Navigator, DerivationsSplitAcrossFixArrivalsGiveTheSameBits) {
   split.nav.replayTrajectory(split.samples.oldestTimeUs(), [&](const irbnav::core::NavState<double>& s, NavStatus) {
     while (k < on_time.outputs.size() && on_time.outputs[k].state.t_us < s.t_us) ++k;
     if (k < on_time.outputs.size() && on_time.outputs[k].state.t_us == s.t_us && s.t_us < t_last) {
-      equal = equal && sameState(on_time.outputs[k].state, s);
+      const bool eq = sameState(on_time.outputs[k].state, s);
+      if (!eq && equal && verbose()) {
+        std::printf("\n  budget 8: first mismatch at %lld us, |dp| %.3e", static_cast<long long>(s.t_us),
+                    (on_time.outputs[k].state.p_n_m - s.p_n_m).norm());
+      }
+      equal = equal && eq;
       ++compared;
     }
   });
   CHECK(equal);
   CHECK(compared > 500);
+}
+
+TEST(Navigator, ADerivationWhoseFirstSampleLeavesTheHistoryBeginsAgainTruncated) {
+  // 250 samples (2.5 s) of history, fixes every second 0.2 s late and a budget of 8 steps: a derivation's
+  // window (from two fixes back, 2.2 s old when it begins) loses its first sample before the derivation
+  // ends. It begins again, finds the window truncated (the two-fix velocity) and the job still finishes.
+  ScenarioSpec spec;
+  spec.duration_s = 12.0;
+  Scenario sc(spec);
+  sc.setLatency([](std::size_t) { return DurationUs{200'000}; });
+  irbnav::core::NavLoopConfig tight;
+  tight.budget_replay_steps = 8;
+  NavRig<double, 250> rig(irbnav::core::NavigatorConfig{}, tight);
+  rig.run(sc.samples(), sc.byArrival());
+  const auto& d = rig.nav.diagnostics();
+  if (verbose()) {
+    std::printf("\n  2.5 s of history, budget 8: %u windows truncated, %u fixes applied, busy %d", d.windows_truncated,
+                d.fixes_applied, rig.nav.busy() ? 1 : 0);
+  }
+  CHECK(d.windows_truncated > 0u);
+  CHECK(d.fixes_applied > 5u);
+  CHECK(rig.loop.diagnostics().worst_step_replay_steps <= 8u);
+  CHECK(rig.nav.output().position_valid);
 }
 
 TEST(Navigator, WhileAReplayIsPendingTheOutputCoastsOnTheOldEstimates) {

@@ -200,6 +200,10 @@ class Navigator {
     bool drift_solved = false;        // a drift solve is due (kDrift)
     VelocityFrom velocity = VelocityFrom::kZero;
     ImuCorrections<S> c{};
+    NavState<S> state{};              // the record's state, flags, condition and alignment, written at the end
+    std::uint8_t flags = 0;
+    double condition = 0.0;
+    Quat<S> device_to_n = Quat<S>::Identity();
     hal::TimeUs t_first_us = 0;       // the earliest sample time its passes start from
     hal::TimeUs oldest_at_begin_us = 0;
   };
@@ -209,6 +213,7 @@ class Navigator {
   // Carries it forward by at most max_steps strapdown steps (added to *spent); true when it is written.
   bool continueDerivation(std::size_t m, std::uint64_t max_steps, std::uint64_t* spent);
   bool derivationLostItsSamples() const;
+  FixAnchor<S> anchorOfDerivation(const hal::AbsoluteFix& f) const;  // the fix being derived, as derived so far
   void finishJob();
   void updateOutput();
   void checkIntegrity();
@@ -226,6 +231,11 @@ class Navigator {
   Job job_{};
   Derivation derivation_{};
   bool live_started_ = false;
+  // The fix the real-time state propagates from (the newest when the last job ended): the output's
+  // corrections, fix age and status follow it while a job re-derives the records.
+  hal::TimeUs live_fix_t_us_ = 0;
+  std::uint8_t live_fix_flags_ = 0;
+  ImuCorrections<S> live_corrections_{};
   bool lost_ = false;
   hal::TimeUs reset_after_us_ = hal::kTimeUnknownUs;  // fixes captured at or before this are refused
   NavOutput<S> output_{};
