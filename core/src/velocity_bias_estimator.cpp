@@ -8,30 +8,30 @@
 namespace irbnav::core {
 
 template <typename S>
+void VelocitySolver<S>::begin(const FixAnchor<S>& a0, const FixAnchor<S>& a1, const Vec3<S>& drift01,
+                              const Vec3<S>& drift12, const Vec3<S>& bias) {
+  *this = VelocitySolver<S>{};
+  a0_ = a0;
+  a1_ = a1;
+  drift01_ = drift01;
+  drift12_ = drift12;
+  bias_ = bias;
+}
+
+template <typename S>
 void VelocitySolver<S>::beginThree(const FixAnchor<S>& a0, const FixAnchor<S>& a1, const FixAnchor<S>& a2,
                                    const Vec3<S>& drift01, const Vec3<S>& drift12, const Vec3<S>& fallback_bias,
                                    double max_condition) {
-  *this = VelocitySolver<S>{};
+  begin(a0, a1, drift01, drift12, fallback_bias);
   three_ = true;
-  a0_ = a0;
-  a1_ = a1;
   a2_ = a2;
-  drift01_ = drift01;
-  drift12_ = drift12;
-  bias_ = fallback_bias;
   max_condition_ = max_condition;
 }
 
 template <typename S>
 void VelocitySolver<S>::beginTwo(const FixAnchor<S>& a0, const FixAnchor<S>& a1, const Vec3<S>& drift01,
                                  const Vec3<S>& bias) {
-  *this = VelocitySolver<S>{};
-  three_ = false;
-  a0_ = a0;
-  a1_ = a1;
-  drift01_ = drift01;
-  drift12_ = drift01;
-  bias_ = bias;
+  begin(a0, a1, drift01, drift01, bias);
 }
 
 // The window integrates from a0 with v0 = 0 and (three fixes) b = 0: drift01 to a1 (attitude reset there

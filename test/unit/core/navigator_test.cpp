@@ -73,6 +73,40 @@ std::size_t checkLateEqualsOnTime(Scenario& sc, const std::function<DurationUs(s
   return compared;
 }
 
+// A 16 s scenario run twice: `on_time` with every fix on time, then `late` (with its own loop budget) with
+// the fixes' latencies given by `latency`.
+template <typename Latency>
+void runOnTimeThenLate(NavRig<double>& on_time, NavRig<double>& late, Latency latency) {
+  ScenarioSpec spec;
+  spec.duration_s = 16.0;
+  Scenario sc(spec);
+  sc.setLatency([](std::size_t) { return DurationUs{0}; });
+  on_time.run(sc.samples(), sc.byArrival());
+  sc.setLatency(latency);
+  late.run(sc.samples(), sc.byArrival());
+}
+
+// The trajectory `late` knows now, from its oldest sample to before t_end_us, against the on-time run's
+// real-time outputs: the samples compared, or 0 if one differs in a bit (the first difference printed).
+std::size_t samplesAsOnTime(const NavRig<double>& on_time, const NavRig<double>& late, irbnav::hal::TimeUs t_end_us) {
+  std::size_t k = 0;
+  std::size_t compared = 0;
+  bool equal = true;
+  late.nav.replayTrajectory(late.samples.oldestTimeUs(), [&](const irbnav::core::NavState<double>& s, NavStatus) {
+    while (k < on_time.outputs.size() && on_time.outputs[k].state.t_us < s.t_us) ++k;
+    if (k < on_time.outputs.size() && on_time.outputs[k].state.t_us == s.t_us && s.t_us < t_end_us) {
+      const bool eq = sameState(on_time.outputs[k].state, s);
+      if (!eq && equal && verbose()) {
+        std::printf("\n  first mismatch at %lld us, |dp| %.3e", static_cast<long long>(s.t_us),
+                    (on_time.outputs[k].state.p_n_m - s.p_n_m).norm());
+      }
+      equal = equal && eq;
+      ++compared;
+    }
+  });
+  return equal ? compared : 0;
+}
+
 }  // namespace
 
 TEST_GROUP(Navigator){};
@@ -428,17 +462,12 @@ TEST(Navigator, DeviceAttitudesAreValidated) {
 TEST(Navigator, SplitReplaysGiveTheSameBits) {
   // A budget of 60 strapdown steps per loop step (a fix arrival costs ~1,500): every rewind and replay is
   // spread over many loop steps, and the trajectory is still the on-time one, bit for bit.
-  ScenarioSpec spec;
-  spec.duration_s = 16.0;
-  Scenario sc(spec);
-  sc.setLatency([](std::size_t) { return DurationUs{0}; });
-  NavRig<double> on_time;
-  on_time.run(sc.samples(), sc.byArrival());
-  sc.setLatency([](std::size_t i) { return i % 2 == 0 ? DurationUs{2'500'000} : DurationUs{700'000}; });
   irbnav::core::NavLoopConfig tight;
   tight.budget_replay_steps = 60;
+  NavRig<double> on_time;
   NavRig<double> split(irbnav::core::NavigatorConfig{}, tight);
-  split.run(sc.samples(), sc.byArrival());
+  runOnTimeThenLate(on_time, split,
+                    [](std::size_t i) { return i % 2 == 0 ? DurationUs{2'500'000} : DurationUs{700'000}; });
   const auto& d = split.nav.diagnostics();
   const auto& ld = split.loop.diagnostics();
   if (verbose()) {
@@ -454,23 +483,7 @@ TEST(Navigator, SplitReplaysGiveTheSameBits) {
   CHECK(!split.nav.busy());
   CHECK(ld.worst_step_replay_steps <= 60u);
   CHECK(ld.worst_step_replay_steps > 0u);
-  std::size_t k = 0;
-  std::size_t compared = 0;
-  bool equal = true;
-  split.nav.replayTrajectory(split.samples.oldestTimeUs(), [&](const irbnav::core::NavState<double>& s, NavStatus) {
-    while (k < on_time.outputs.size() && on_time.outputs[k].state.t_us < s.t_us) ++k;
-    if (k < on_time.outputs.size() && on_time.outputs[k].state.t_us == s.t_us && s.t_us < 14'500'000) {
-      const bool eq = sameState(on_time.outputs[k].state, s);
-      if (!eq && equal && verbose()) {
-        std::printf("\n  split: first mismatch at %lld us, |dp| %.3e", static_cast<long long>(s.t_us),
-                    (on_time.outputs[k].state.p_n_m - s.p_n_m).norm());
-      }
-      equal = equal && eq;
-      ++compared;
-    }
-  });
-  CHECK(equal);
-  CHECK(compared > 500);
+  CHECK(samplesAsOnTime(on_time, split, 14'500'000) > 500);
 }
 
 TEST(Navigator, DerivationsSplitAcrossFixArrivalsGiveTheSameBits) {
@@ -478,17 +491,12 @@ TEST(Navigator, DerivationsSplitAcrossFixArrivalsGiveTheSameBits) {
   // two fixes, so fixes arrive while one runs. Every third fix is 1.8 s late and the others 0.3 s, so a
   // fix captured after the one being derived arrives during its derivation (which goes on), and a late
   // one captured before it arrives too (which begins it again). The trajectory is still the on-time one.
-  ScenarioSpec spec;
-  spec.duration_s = 16.0;
-  Scenario sc(spec);
-  sc.setLatency([](std::size_t) { return DurationUs{0}; });
-  NavRig<double> on_time;
-  on_time.run(sc.samples(), sc.byArrival());
-  sc.setLatency([](std::size_t i) { return i % 3 == 0 ? DurationUs{1'800'000} : DurationUs{300'000}; });
   irbnav::core::NavLoopConfig tight;
   tight.budget_replay_steps = 8;
+  NavRig<double> on_time;
   NavRig<double> split(irbnav::core::NavigatorConfig{}, tight);
-  split.run(sc.samples(), sc.byArrival());
+  runOnTimeThenLate(on_time, split,
+                    [](std::size_t i) { return i % 3 == 0 ? DurationUs{1'800'000} : DurationUs{300'000}; });
   const auto& d = split.nav.diagnostics();
   if (verbose()) {
     std::printf("\n  budget 8: %u jobs split, %u restarted, %u out of order, worst loop step %llu steps", d.jobs_split,
@@ -500,24 +508,8 @@ TEST(Navigator, DerivationsSplitAcrossFixArrivalsGiveTheSameBits) {
   CHECK(split.loop.diagnostics().worst_step_replay_steps <= 8u);
   split.nav.work(UINT64_MAX);  // the job under way when the data ended, finished
   CHECK(!split.nav.busy());
-  std::size_t k = 0;
-  std::size_t compared = 0;
-  bool equal = true;
-  const irbnav::hal::TimeUs t_last = split.nav.fixHistory().at(split.nav.fixHistory().size() - 1).fix.t_meas_us;
-  split.nav.replayTrajectory(split.samples.oldestTimeUs(), [&](const irbnav::core::NavState<double>& s, NavStatus) {
-    while (k < on_time.outputs.size() && on_time.outputs[k].state.t_us < s.t_us) ++k;
-    if (k < on_time.outputs.size() && on_time.outputs[k].state.t_us == s.t_us && s.t_us < t_last) {
-      const bool eq = sameState(on_time.outputs[k].state, s);
-      if (!eq && equal && verbose()) {
-        std::printf("\n  budget 8: first mismatch at %lld us, |dp| %.3e", static_cast<long long>(s.t_us),
-                    (on_time.outputs[k].state.p_n_m - s.p_n_m).norm());
-      }
-      equal = equal && eq;
-      ++compared;
-    }
-  });
-  CHECK(equal);
-  CHECK(compared > 500);
+  const auto& fixes = split.nav.fixHistory();
+  CHECK(samplesAsOnTime(on_time, split, fixes.at(fixes.size() - 1).fix.t_meas_us) > 500);
 }
 
 TEST(Navigator, ADerivationWhoseFirstSampleLeavesTheHistoryBeginsAgainTruncated) {

@@ -80,6 +80,8 @@ class VelocitySolver {
     Mat3<S> dv_end_db = Mat3<S>::Zero();
     bool covered = true;
   };
+  void begin(const FixAnchor<S>& a0, const FixAnchor<S>& a1, const Vec3<S>& drift01, const Vec3<S>& drift12,
+             const Vec3<S>& bias);
   void solveThree();
   void solveTwo();
 
