@@ -207,6 +207,14 @@ if(IRBNAV_BUILD_TOOLS)
                     info --port /dev/irbnav-no-such-port)
   irbnav_cli_expect(irbnav_cli_capture_no_out 2 "--out is required" capture --port /dev/null)
   irbnav_cli_expect(irbnav_cli_emulate_relative_link 2 "must be an absolute path" emulate --link gx3)
+  irbnav_cli_expect(irbnav_cli_emulate_two_sources 2 "--imu and --capture are two sources: give one"
+                    emulate --link /tmp/irbnav-cli-gx3 --imu ${PROJECT_SOURCE_DIR}/README.md
+                    --capture ${PROJECT_SOURCE_DIR}/README.md)
+  irbnav_cli_expect(irbnav_cli_emulate_walk_truth_missing 2 "--truth-out with --imu needs the walk's --truth"
+                    emulate --link /tmp/irbnav-cli-gx3 --imu ${PROJECT_SOURCE_DIR}/README.md --duration 1
+                    --truth-out ${CMAKE_CURRENT_BINARY_DIR}/never.csv)
+  irbnav_cli_expect(irbnav_cli_emulate_walk_not_imu 1 "README.md"
+                    emulate --link /tmp/irbnav-cli-gx3 --imu ${PROJECT_SOURCE_DIR}/README.md --duration 1)
   if(NOT CMAKE_CROSSCOMPILING)
     add_test(NAME irbnav_cli_info_permission_denied
              COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/permission_denied.sh $<TARGET_FILE:irbnav>)

@@ -13,6 +13,9 @@
 # skipped) when they are absent (the host-release preset builds them), else 0 or 1. Without arguments, from
 # the checkout: qemu-system-arm, the cortex-m4f and host-release builds, the firmware's compiled-in key, 40 s.
 # RIG_BENCH_KEEP=DIR keeps the truth, the fixes, listen's CSV and every log there.
+# RIG_BENCH_WALK="RECORDING MAT" streams a recorded Tyrex walk instead of the simulated one: the recording's
+# folder and its motion capture (imported with `irbnav import-tyrex`; the emulator sends the phone's rate
+# samples as the device's, and the truth is the motion capture's). Exit 77 when they are absent.
 set -u
 root=$(cd "$(dirname "$0")/../.." && pwd)
 qemu=${1:-qemu-system-arm} image=${2:-$root/build/cortex-m4f/platform/cortex_m4f/irbnav_firmware.elf}
@@ -47,8 +50,23 @@ printf '%s\n' "$key" > "$tmp/key"
 
 # UART0: the emulated GX3-35, streaming from power-on (the firmware only listens), its truth written first;
 # halfway, its line goes silent for 2 s (an unplug, as the firmware sees it).
+source_args=(--motion walk)
+max_p95_m=3 max_error_m=5
+if [ -n "${RIG_BENCH_WALK:-}" ]; then
+  read -r walk_dir walk_mat <<< "$RIG_BENCH_WALK"
+  if [ ! -d "$walk_dir" ] || [ ! -r "$walk_mat" ]; then
+    echo "rig_bench.sh: SKIPPED: the walk $RIG_BENCH_WALK not found (../shared/data is absent)"
+    exit 77
+  fi
+  "$irbnav" import-tyrex "$walk_dir" "$walk_mat" --out "$tmp/walk" > "$tmp/import.txt" 2>&1 ||
+    fail "irbnav import-tyrex failed"
+  source_args=(--imu "$tmp/walk/imu.csv" --truth "$tmp/walk/truth.csv")
+  # A phone's IMU coasts worse than the simulated walk's through the 2 s unplug and the last 5 s, which have
+  # no fix (the sender stops 3 s before the end): docs/firmware.md, "The whole-rig bench".
+  max_p95_m=5 max_error_m=8
+fi
 half=$((seconds / 2))
-"$irbnav" emulate --link "$tmp/gx3" --motion walk --duration $((seconds + 20)) --truth-out "$tmp/truth.csv" \
+"$irbnav" emulate --link "$tmp/gx3" "${source_args[@]}" --duration $((seconds + 20)) --truth-out "$tmp/truth.csv" \
   --origin-out "$tmp/origin" --stall-at "$half" --stall-for 2 > "$tmp/emulate.txt" 2>&1 &
 pids+=($!)
 for _ in $(seq 100); do [ -s "$tmp/origin" ] && [ -e "$tmp/gx3" ] && break; sleep 0.1; done
@@ -76,7 +94,7 @@ ln -s "$uart1" "$tmp/uart1" && ln -s "$uart2" "$tmp/uart2" || fail "cannot link 
 # firmware's filter); holding the last fix errs by the walk's 1 m/s times the fix's age (2-3 s); a lost or
 # misapplied fix is off by more.
 LD_PRELOAD=$shim "$irbnav" listen --from "serial:/dev/../../..$tmp/uart2" --truth "$tmp/truth.csv" --t0-mono-us "$t0" \
-  --duration "$seconds" --settle-s 10 --max-p95-m 3 --max-error-m 5 --out "$tmp/solution.csv" \
+  --duration "$seconds" --settle-s 10 --max-p95-m "$max_p95_m" --max-error-m "$max_error_m" --out "$tmp/solution.csv" \
   ${mode:+--inputs-out "$tmp/inputs"} > "$tmp/listen.txt" 2>&1 &
 listen=$!
 LD_PRELOAD=$shim "$irbnav" send-fix --fixes "$tmp/fixes.csv" --key "$tmp/key" --to "serial:/dev/../../..$tmp/uart1" \

@@ -8,6 +8,7 @@
 #include <random>
 #include <string>
 #include <thread>
+#include <vector>
 
 #include "irbnav/drivers/gx3/gx3_device.hpp"
 #include "irbnav/hal/clock.hpp"
@@ -238,4 +239,31 @@ TEST(HilEmulated, AMissingPortIsAClearError) {
   irbnav::platform::posix::SerialPort port;
   CHECK_FALSE(port.open("/dev/irbnav-no-such-port", 115200));
   CHECK(port.error().find("/dev/irbnav-no-such-port: does not exist") != std::string::npos);
+}
+
+// The recorded walk's source (no pseudo-terminal): the device's AHRS values at its times are the walk's
+// rates interpolated, the increments their trapezoid over the period, and the last sample is held after the end.
+TEST_GROUP(RecordedGx3Source){};
+
+TEST(RecordedGx3Source, TheWalksRatesAtTheDevicesTimes) {
+  std::vector<irbnav::hal::ImuSample> walk(2);
+  walk[0].t_meas_us = -500'000;  // the walk's own time base (the first sample's time ↔ the device's t0)
+  walk[0].f_b_mps2 = {0.0, 0.0, 9.80665};
+  walk[0].omega_b_radps = {0.1, 0.0, -0.2};
+  walk[1].t_meas_us = -490'000;
+  walk[1].f_b_mps2 = {1.0, 0.0, 9.80665};
+  walk[1].omega_b_radps = {0.3, 0.0, -0.2};
+  const irbnav::hal::TimeUs t0 = 7'000'000;
+  irbnav::tools::RecordedGx3Source src(walk, t0);
+  irbnav::drivers::gx3::AhrsPacket p;
+  src.ahrs(t0 + 5'000, 5'000, p);  // halfway between the two samples
+  DOUBLES_EQUAL(0.5 / irbnav::drivers::gx3::kGx3GravityMps2, p.accel_g[0], 1e-7);
+  DOUBLES_EQUAL(1.0, p.accel_g[2], 1e-6);
+  DOUBLES_EQUAL(0.2, p.gyro_radps[0], 1e-7);
+  DOUBLES_EQUAL((0.1 + 0.2) / 2 * 0.005, p.delta_theta_rad[0], 1e-9);  // the trapezoid over the 5 ms before
+  DOUBLES_EQUAL(-0.2 * 0.005, p.delta_theta_rad[2], 1e-9);
+  CHECK_EQUAL(1.0f, p.q[0]);
+  src.ahrs(t0 + 1'000'000, 0, p);  // after the walk: its last sample
+  DOUBLES_EQUAL(0.3, p.gyro_radps[0], 1e-7);
+  DOUBLES_EQUAL(1.0 / irbnav::drivers::gx3::kGx3GravityMps2, p.accel_g[0], 1e-7);
 }

@@ -1,10 +1,12 @@
 // `irbnav emulate --link PATH`: a 3DM-GX3-35 on a pseudo-terminal (tools/gx3_emulator), answering the MIP
-// commands and streaming from a synthetic motion or a capture, with faults injected on request.
+// commands and streaming from a synthetic motion, a capture or a recorded walk, with faults injected on request.
 #include <atomic>
 #include <chrono>
 #include <memory>
 #include <string>
 #include <thread>
+#include <utility>
+#include <vector>
 
 #include <fmt/core.h>
 
@@ -13,6 +15,7 @@
 #include "irbnav/hal/clock.hpp"
 #include "irbnav/platform/posix/pseudo_terminal.hpp"
 #include "irbnav/tools/gx3_sources.hpp"
+#include "irbnav/tools/imu_input.hpp"
 #include "irbnav/tools/nav_files.hpp"
 #include "irbnav/tools/pty_emulator.hpp"
 
@@ -33,6 +36,8 @@ struct EmulateOptions {
   std::string model_number = "6225-4220";
   std::string truth_out;
   std::string origin_out;
+  std::string imu;    ///< A recorded walk's IMU file (any format `replay` reads) ...
+  std::string truth;  ///< ... and its reference trajectory, written to truth_out on the emulator's clock.
 };
 
 core::SyntheticMotion motionNamed(const std::string& name) {
@@ -62,16 +67,67 @@ bool writeTruth(const core::SyntheticMotion& motion, double duration_s, hal::Tim
                         err);
 }
 
+// A recorded walk: its rate samples, and its reference moved to the emulator's clock (t = 0 at the first
+// sample) into `truth_out`. False with `err`.
+bool loadWalk(const EmulateOptions& o, hal::TimeUs origin_mono_us, std::vector<hal::ImuSample>& samples,
+              std::string& err) {
+  InputOptions in;
+  in.files = {o.imu};
+  std::unique_ptr<ImuInput> input = openImuInput(in, err);
+  if (input == nullptr || !readRateSamples(*input, samples, err)) return false;
+  if (samples.empty()) {
+    err = o.imu + ": no rate sample";
+    return false;
+  }
+  if (o.truth_out.empty()) return true;
+  std::vector<ReferencePose> truth;
+  if (!readReference(o.truth, truth, err)) return false;
+  std::vector<ReferencePose> moved;
+  for (ReferencePose p : truth) {
+    p.t_us -= samples.front().t_meas_us;
+    if (p.t_us >= 0) moved.push_back(p);
+  }
+  return writeReference(o.truth_out, moved,
+                        fmt::format("irbnav emulate: the truth of {} (from {}); t = 0 at its first IMU sample, at "
+                                    "CLOCK_MONOTONIC {} µs",
+                                    o.imu, o.truth, origin_mono_us),
+                        err);
+}
+
 int runEmulate(const EmulateOptions& o) {
+  if (!o.imu.empty() && !o.capture.empty()) {
+    fmt::print(stderr, "irbnav emulate: --imu and --capture are two sources: give one\n");
+    return 2;
+  }
+  if (!o.truth_out.empty() && !o.imu.empty() && o.truth.empty()) {
+    fmt::print(stderr, "irbnav emulate: --truth-out with --imu needs the walk's --truth\n");
+    return 2;
+  }
   if ((!o.truth_out.empty() || !o.origin_out.empty()) && (o.duration_s <= 0 || !o.capture.empty())) {
-    fmt::print(stderr, "irbnav emulate: --truth-out and --origin-out need a synthetic motion and --duration\n");
+    fmt::print(stderr, "irbnav emulate: --truth-out and --origin-out need a synthetic motion or --imu, and --duration\n");
     return 2;
   }
   std::unique_ptr<CaptureGx3Source> capture;
   std::unique_ptr<SyntheticGx3Source> synthetic;
+  std::unique_ptr<RecordedGx3Source> walk;
   drivers::gx3::Gx3ModelSource* source = nullptr;
   std::string err;
-  if (!o.capture.empty()) {
+  if (!o.imu.empty()) {
+    const hal::TimeUs origin_us = hal::monotonicNow();
+    std::vector<hal::ImuSample> samples;
+    if (!loadWalk(o, origin_us, samples, err)) {
+      fmt::print(stderr, "irbnav emulate: {}\n", err);
+      return 1;
+    }
+    fmt::print("streaming {} samples ({:.1f} s) of {}\n", samples.size(),
+               hal::durationToSeconds(samples.back().t_meas_us - samples.front().t_meas_us), o.imu);
+    walk = std::make_unique<RecordedGx3Source>(std::move(samples), origin_us);
+    source = walk.get();
+    if (!o.origin_out.empty() && !writeTextFile(o.origin_out, fmt::format("{}\n", origin_us), err)) {
+      fmt::print(stderr, "irbnav emulate: {}\n", err);
+      return 1;
+    }
+  } else if (!o.capture.empty()) {
     capture = std::make_unique<CaptureGx3Source>();
     if (!capture->load(o.capture, err)) {
       fmt::print(stderr, "irbnav emulate: {}\n", err);
@@ -162,6 +218,10 @@ CommandAction addEmulateCommand(CLI::App& app) {
   cmd->add_option("--truth-out", opts->truth_out, "Write the motion's truth (a reference CSV, t = 0 at the start) for --duration");
   cmd->add_option("--origin-out", opts->origin_out, "Write the CLOCK_MONOTONIC µs of the motion's t = 0 (for send-fix --t0-mono-us)");
   cmd->add_option("--capture", opts->capture, "Stream the AHRS values of this capture instead")->check(CLI::ExistingFile);
+  cmd->add_option("--imu", opts->imu, "Stream this recorded walk's rate samples instead (an IMU file replay reads)")
+      ->check(CLI::ExistingFile);
+  cmd->add_option("--truth", opts->truth, "The walk's reference trajectory, for --truth-out (moved to t = 0 at its first sample)")
+      ->check(CLI::ExistingFile);
   cmd->add_option("--duration", opts->duration_s, "Seconds to run (default: until Ctrl-C)")->check(finiteRange(0.0, 1e7));
   cmd->add_option("--drop-every", opts->drop_every, "Fault: drop every Nth output byte");
   cmd->add_option("--corrupt-every", opts->corrupt_every, "Fault: corrupt the checksum of every Nth data packet");

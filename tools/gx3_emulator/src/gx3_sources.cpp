@@ -1,5 +1,6 @@
 #include "irbnav/tools/gx3_sources.hpp"
 
+#include <algorithm>
 #include <array>
 #include <cmath>
 
@@ -132,5 +133,43 @@ void CaptureGx3Source::gps(hal::TimeUs, gx3::GpsPacket& out) {
   out = gps_[next_gps_];
   next_gps_ = (next_gps_ + 1) % gps_.size();
 }
+
+void RecordedGx3Source::ratesAt(hal::TimeUs t_us, Eigen::Vector3d& f, Eigen::Vector3d& w) const {
+  const auto later = std::upper_bound(samples_.begin(), samples_.end(), t_us,
+                                      [](hal::TimeUs t, const hal::ImuSample& s) { return t < s.t_meas_us; });
+  const hal::ImuSample& b = later == samples_.end() ? samples_.back() : *later;
+  const hal::ImuSample& a = later == samples_.begin() ? b : *(later - 1);
+  const double span = static_cast<double>(b.t_meas_us - a.t_meas_us);
+  const double r = span > 0 ? static_cast<double>(t_us - a.t_meas_us) / span : 0.0;
+  for (int i = 0; i < 3; ++i) {
+    const auto k = static_cast<std::size_t>(i);
+    f(i) = a.f_b_mps2[k] + (b.f_b_mps2[k] - a.f_b_mps2[k]) * r;
+    w(i) = a.omega_b_radps[k] + (b.omega_b_radps[k] - a.omega_b_radps[k]) * r;
+  }
+}
+
+void RecordedGx3Source::ahrs(hal::TimeUs t_us, hal::DurationUs period_us, gx3::AhrsPacket& out) {
+  const hal::TimeUs t_walk = samples_.front().t_meas_us + (t_us - t0_us_);
+  Eigen::Vector3d f, w;
+  ratesAt(t_walk, f, w);
+  put(out.accel_g, f, 1.0 / kG);
+  put(out.gyro_radps, w);
+  if (period_us > 0) {
+    Eigen::Vector3d f0, w0;
+    ratesAt(t_walk - period_us, f0, w0);
+    const double dt_s = hal::durationToSeconds(period_us);
+    put(out.delta_theta_rad, Eigen::Vector3d((w0 + w) * (dt_s / 2.0)));
+    put(out.delta_velocity_gs, Eigen::Vector3d((f0 + f) * (dt_s / 2.0)), 1.0 / kG);
+  }
+  out.q = {1.0f, 0.0f, 0.0f, 0.0f};
+  out.m = {1.0f, 0.0f, 0.0f, 0.0f, 1.0f, 0.0f, 0.0f, 0.0f, 1.0f};
+  out.euler_rad = {0.0f, 0.0f, 0.0f};
+  const Eigen::Vector3d mag_ned(0.23, 0.0, 0.40);
+  put(out.mag_gauss, mag_ned);
+  put(out.stab_mag_gauss, mag_ned);
+  put(out.stab_accel_g, Eigen::Vector3d(0.0, 0.0, -1.0));
+}
+
+void RecordedGx3Source::gps(hal::TimeUs, gx3::GpsPacket&) {}  // no fix: every valid flag clear
 
 }  // namespace irbnav::tools

@@ -9,9 +9,17 @@
 ///    local flat-earth approximation (metres to degrees by the WGS-84 radii of curvature at the origin),
 ///    NED velocity, GPS time = origin time of week + elapsed time.
 ///  - CaptureGx3Source: the AHRS values of a recorded capture, replayed in order and cycled at its end.
+///  - RecordedGx3Source: a recorded walk's rate samples (another IMU's or a phone's: body frame, SI units), as
+///    the device's AHRS values at its times (t0_us ↔ the first sample): accel (g) and gyro linearly
+///    interpolated, Δθ and Δv the trapezoid of the interpolated values over the period; the last sample held
+///    after the end. The walk carries no device attitude: the quaternion, matrix and Euler fields are the
+///    identity's, the magnetometer's fixed field and the GPS packet are left without a fix.
 
 #include <string>
+#include <utility>
 #include <vector>
+
+#include <Eigen/Core>
 
 #include "irbnav/core/gravity.hpp"
 #include "irbnav/core/synthetic_motion.hpp"
@@ -50,6 +58,22 @@ class CaptureGx3Source final : public drivers::gx3::Gx3ModelSource {
   std::vector<drivers::gx3::AhrsPacket> ahrs_;
   std::vector<drivers::gx3::GpsPacket> gps_;
   std::size_t next_ahrs_ = 0, next_gps_ = 0;
+};
+
+class RecordedGx3Source final : public drivers::gx3::Gx3ModelSource {
+ public:
+  /// `samples`: rate samples (hal::ImuKind::kRate) in increasing time; at least one.
+  RecordedGx3Source(std::vector<hal::ImuSample> samples, hal::TimeUs t0_us)
+      : samples_(std::move(samples)), t0_us_(t0_us) {}
+  void ahrs(hal::TimeUs t_us, hal::DurationUs period_us, drivers::gx3::AhrsPacket& out) override;
+  void gps(hal::TimeUs t_us, drivers::gx3::GpsPacket& out) override;
+
+ private:
+  // The rates at the walk's time t_us (interpolated; held before the first sample and after the last).
+  void ratesAt(hal::TimeUs t_us, Eigen::Vector3d& f_b_mps2, Eigen::Vector3d& omega_b_radps) const;
+
+  std::vector<hal::ImuSample> samples_;
+  hal::TimeUs t0_us_;
 };
 
 }  // namespace irbnav::tools
