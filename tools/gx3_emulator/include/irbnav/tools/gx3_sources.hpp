@@ -19,8 +19,6 @@
 #include <utility>
 #include <vector>
 
-#include <Eigen/Core>
-
 #include "irbnav/core/gravity.hpp"
 #include "irbnav/core/synthetic_motion.hpp"
 #include "irbnav/drivers/gx3/gx3_device_model.hpp"
